@@ -1,0 +1,20 @@
+# dsgx::planner — exploration: the Planner interface, the weighted-entropy utility of the scene
+# graph, viewpoints, TSP ordering and navigation paths. Keep each source list alphabetical.
+set(DSGX_PLANNER_CORE_SOURCES
+  src/planner.cc
+)
+# Utility of the DSG's entities (thesis eq. 7.17-7.31).
+set(DSGX_PLANNER_UTILITY_SOURCES
+)
+# Viewpoints, TSP, paths (places graph, OMPL, footprint).
+set(DSGX_PLANNER_NAVIGATION_SOURCES
+)
+add_library(dsgx_planner
+  ${DSGX_PLANNER_CORE_SOURCES}
+  ${DSGX_PLANNER_UTILITY_SOURCES}
+  ${DSGX_PLANNER_NAVIGATION_SOURCES}
+)
+add_library(dsgx::planner ALIAS dsgx_planner)
+target_include_directories(dsgx_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh Eigen3::Eigen)
+dsgx_target_warnings(dsgx_planner)
