@@ -38,6 +38,7 @@ add_subdirectory(planner/spectral)
 add_subdirectory(mesh)
 add_subdirectory(render)
 add_subdirectory(places)
+add_subdirectory(rooms)
 add_subdirectory(planner)
 add_subdirectory(app)
 

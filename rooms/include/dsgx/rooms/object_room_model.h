@@ -8,6 +8,7 @@
 // in a room of class r is of class o". Each row sums to 1; classes a row does not list share
 // the row's remaining mass equally (at least `floor_probability` each, then renormalised).
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,7 +26,13 @@ class ObjectRoomModel {
   ObjectRoomModel(const Table& table, double floor_probability);
   // dsgx's default table (rooms/src/object_room_model.cc): kitchen, bedroom, bathroom,
   // living_room, dining_room, office, corridor, ... — the room labels the ground truth uses.
+  // Built from defaultTable() and kDefaultFloorProbability.
   static ObjectRoomModel defaults();
+  // The default table itself (weights on a 0-10 "how typical" scale; provenance in
+  // rooms/src/object_room_table.cc). RoomsConfig starts from it.
+  static Table defaultTable();
+  // Default floor for each P(o | r): about a tenth of the uniform 1/46.
+  static constexpr double kDefaultFloorProbability = 0.002;
 
   // Room classes, sorted; index r of the vectors below.
   const std::vector<std::string>& roomClasses() const { return room_classes_; }
@@ -41,6 +48,14 @@ class ObjectRoomModel {
   //   P(r | O) ∝ prod_i sum_o P(o_i = o) P(o | r).
   // Empty input gives the uniform distribution.
   Eigen::VectorXd roomPosterior(const std::vector<Eigen::VectorXd>& object_class_probs) const;
+  // The same with a prior over roomClasses() (non-negative, positive sum; need not be
+  // normalised). Throws InputError on a prior or distribution of the wrong size.
+  Eigen::VectorXd roomPosterior(const std::vector<Eigen::VectorXd>& object_class_probs,
+                                const Eigen::VectorXd& prior) const;
+
+  // Index of a class in roomClasses() / objectClasses(), or nullopt.
+  std::optional<std::size_t> findRoomIndex(std::string_view room_class) const;
+  std::optional<std::size_t> findObjectIndex(std::string_view object_class) const;
 
   // Room-determining object class: max_r P(o|r) / min_r P(o|r) > ratio.
   bool isRoomDetermining(std::string_view object_class, double ratio) const;
