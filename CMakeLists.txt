@@ -39,6 +39,7 @@ add_subdirectory(mesh)
 add_subdirectory(render)
 add_subdirectory(places)
 add_subdirectory(rooms)
+add_subdirectory(eval)
 add_subdirectory(planner)
 add_subdirectory(app)
 
