@@ -4,6 +4,10 @@
 add_library(dsgx_rooms
   src/object_room_model.cc
   src/object_room_table.cc
+  src/room_finder.cc
+  src/room_labeler.cc
+  src/room_segmentation.cc
+  src/rooms_config.cc
 )
 add_library(dsgx::rooms ALIAS dsgx_rooms)
 target_include_directories(dsgx_rooms PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

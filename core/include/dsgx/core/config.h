@@ -42,6 +42,9 @@ struct OneOf {
 // No constraint beyond the type.
 struct Any {};
 
+// A two-level table of numbers, e.g. P(object class | room class): {row: {column: value}}.
+using NestedTable = std::map<std::string, std::map<std::string, double>>;
+
 namespace detail {
 
 inline std::string join(const std::string& prefix, const std::string& key) {
@@ -77,6 +80,9 @@ void check(const std::string& key, const T& value, const Range& r) {
     for (double v : value) one(v);
   } else if constexpr (std::is_same_v<T, std::map<std::string, double>>) {
     for (const auto& [k, v] : value) one(v);
+  } else if constexpr (std::is_same_v<T, NestedTable>) {
+    for (const auto& [k, row] : value)
+      for (const auto& [k2, v] : row) check(key + "." + k + "." + k2, v, r);
   }
 }
 
@@ -94,6 +100,7 @@ std::string typeName() {
   else if constexpr (std::is_same_v<T, std::string>) return "a string";
   else if constexpr (std::is_same_v<T, std::vector<double>>) return "a list of numbers";
   else if constexpr (std::is_same_v<T, std::vector<std::string>>) return "a list of strings";
+  else if constexpr (std::is_same_v<T, NestedTable>) return "a map of maps of numbers";
   else return "a map of numbers";
 }
 
@@ -139,6 +146,12 @@ T convert(const std::string& key, const nlohmann::json& j) {
       if (!e.is_string()) throw bad();
       out.push_back(e.get<std::string>());
     }
+    return out;
+  } else if constexpr (std::is_same_v<T, NestedTable>) {
+    if (!j.is_object()) throw bad();
+    T out;
+    for (auto it = j.begin(); it != j.end(); ++it)
+      out[it.key()] = convert<std::map<std::string, double>>(key + "." + it.key(), *it);
     return out;
   } else {
     static_assert(std::is_same_v<T, std::map<std::string, double>>, "unsupported config type");

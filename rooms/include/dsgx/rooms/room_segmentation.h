@@ -1,0 +1,78 @@
+#pragma once
+// Room segmentation of a places graph by distance filtration (thesis Sec. 7.2, as Hydra
+// detects rooms): for a sweep of dilation thresholds t, keep the places whose clearance
+// `distance` >= t and count the connected components (through place-place edges) that have at
+// least `min_room_places` places. Narrow passages (doors) disconnect first, so over a range of
+// t the count is stable at the number of rooms; a plateau of the count picks t, its
+// components seed the rooms, and the seeds grow into the remaining places along the edges
+// (multi-source Dijkstra on edge length, ties to the lower seed).
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/dsg/scene_graph.h"
+#include "dsgx/rooms/rooms_config.h"
+
+namespace dsgx::rooms {
+
+// A compact copy of the places layer: index i is the place ids[i] (ids sorted).
+struct PlaceGraph {
+  struct Neighbour {
+    std::size_t index = 0;
+    double length_m = 0.0;  // distance between the two place centres
+  };
+  std::vector<dsg::NodeId> ids;
+  std::vector<Eigen::Vector3d> positions;  // m
+  std::vector<double> distances_m;         // clearance of each place
+  std::vector<std::vector<Neighbour>> adjacency;  // sorted by neighbour index
+
+  // The PlaceNodeAttributes nodes of layout::kPlaceLayer and the edges among them.
+  static PlaceGraph fromSceneGraph(const dsg::SceneGraph& graph);
+  std::size_t size() const { return ids.size(); }
+  std::optional<std::size_t> findIndex(dsg::NodeId id) const;
+};
+
+struct FiltrationStep {
+  double threshold_m = 0.0;
+  std::size_t num_components = 0;  // components with >= min_room_places places
+};
+
+struct Segmentation {
+  std::vector<FiltrationStep> sweep;   // ascending thresholds
+  std::optional<double> threshold_m;   // nullopt: no threshold gave any room
+  // Child places of each room (sorted ids); rooms ordered by their smallest place id.
+  std::vector<std::vector<dsg::NodeId>> rooms;
+  std::vector<dsg::NodeId> unassigned;  // places no seed reaches (sorted)
+};
+
+// The thresholds of the sweep: min, min + step, ..., <= max (+1e-9).
+std::vector<double> dilationThresholds(const RoomsConfig& config);
+
+// Component counts for every threshold, in one union-find pass over places sorted by
+// decreasing clearance: O((N + E) log N) for the whole sweep.
+std::vector<FiltrationStep> distanceFiltration(const PlaceGraph& places,
+                                               const std::vector<double>& thresholds,
+                                               std::size_t min_room_places);
+
+// Index into `sweep` of the chosen threshold by config.plateau_rule, or nullopt when every
+// count is 0. A plateau is a run of consecutive steps with the same non-zero count; the chosen
+// threshold is the lowest of its run (the largest seeds).
+std::optional<std::size_t> selectPlateau(const std::vector<FiltrationStep>& sweep,
+                                         const RoomsConfig& config);
+
+// Components (place indices, sorted) of the places with distance >= threshold having at least
+// min_size places, ordered by their smallest index.
+std::vector<std::vector<std::size_t>> componentsAbove(const PlaceGraph& places, double threshold_m,
+                                                      std::size_t min_size);
+
+// Grows the seeds into every reachable place: label[i] = seed index, or -1 when unreachable.
+std::vector<int> growSeeds(const PlaceGraph& places,
+                           const std::vector<std::vector<std::size_t>>& seeds);
+
+// The whole segmentation.
+Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config);
+
+}  // namespace dsgx::rooms

@@ -1,0 +1,73 @@
+#pragma once
+// Configuration of the rooms and building layers (config section "rooms"): the distance
+// filtration that segments the places graph into rooms, the incremental schedule, and the
+// room-label model (prior and the P(object class | room class) table shared with the planner).
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "dsgx/core/config.h"
+#include "dsgx/rooms/object_room_model.h"
+
+namespace dsgx::rooms {
+
+struct RoomsConfig {
+  // Dilation sweep: places whose clearance `distance` >= threshold survive; thresholds run
+  // from min to max in steps [m]. A doorway narrower than 2 x threshold then cuts two rooms.
+  double min_dilation_m = 0.30;
+  double max_dilation_m = 1.50;
+  double dilation_step_m = 0.05;
+  // Surviving components with fewer places are not rooms (clutter, a wide spot in a corridor).
+  int min_room_places = 3;
+  // Which threshold of the sweep segments the rooms:
+  //  "most_components": the largest component count held for >= min_plateau_steps
+  //                     consecutive thresholds (its lowest threshold);
+  //  "longest_plateau": the count held for the most consecutive thresholds (ties: more
+  //                     components), Hydra's "stable" choice.
+  std::string plateau_rule = "most_components";
+  int min_plateau_steps = 3;
+  // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
+  // the updates in between only attach new places to the room of their neighbours.
+  int resegment_every_n_updates = 10;
+  // Label prior over room classes (unnormalised weights; a class not listed gets weight 1;
+  // empty = uniform). Rooms without objects get the prior and the label "unknown".
+  std::map<std::string, double> label_prior = {};
+  // Floor of each P(o | r) (see ObjectRoomModel).
+  double floor_probability = ObjectRoomModel::kDefaultFloorProbability;
+  // table[room class][object class] = weight; rows are normalised (ObjectRoomModel).
+  config::NestedTable object_room_table = ObjectRoomModel::defaultTable();
+
+  template <class V>
+  void declare(V& v) {
+    using config::OneOf;
+    using config::Range;
+    v.field("min_dilation_m", min_dilation_m, "lowest dilation threshold of the sweep, m",
+            Range{0.0, 10.0});
+    v.field("max_dilation_m", max_dilation_m, "highest dilation threshold of the sweep, m",
+            Range{0.0, 10.0});
+    v.field("dilation_step_m", dilation_step_m, "step of the dilation sweep, m", Range{0.005, 5.0});
+    v.field("min_room_places", min_room_places, "smallest component (places) that seeds a room",
+            Range{1, 100000});
+    v.field("plateau_rule", plateau_rule, "which threshold of the sweep is used",
+            OneOf{{"most_components", "longest_plateau"}});
+    v.field("min_plateau_steps", min_plateau_steps,
+            "consecutive thresholds a count must hold (most_components)", Range{1, 1000});
+    v.field("resegment_every_n_updates", resegment_every_n_updates,
+            "full filtration every n updates (1 = every update)", Range{1, 1000000});
+    v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",
+            Range{0.0, 1e9});
+    v.field("floor_probability", floor_probability, "floor of each P(object | room)",
+            Range{1e-9, 0.02});
+    v.field("object_room_table", object_room_table,
+            "weights of P(object class | room class), rows normalised", Range{0.0, 1e9});
+  }
+};
+
+// Validates `config` (keys under `prefix`, e.g. "rooms"): ranges, min <= max dilation, label
+// prior classes, and the table (through ObjectRoomModel). Throws InputError naming the key.
+void validateRoomsConfig(const RoomsConfig& config, const std::string& prefix = "rooms");
+
+// The model of config.object_room_table / floor_probability (errors name the table's key).
+ObjectRoomModel makeObjectRoomModel(const RoomsConfig& config, const std::string& prefix = "rooms");
+
+}  // namespace dsgx::rooms

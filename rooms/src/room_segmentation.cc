@@ -1,0 +1,231 @@
+#include "dsgx/rooms/room_segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <tuple>
+
+#include "dsgx/dsg/dsgx_layout.h"
+
+namespace dsgx::rooms {
+namespace {
+
+// Union-find with sizes (path halving, union by size).
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  }
+  std::size_t find(std::size_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  std::size_t size(std::size_t root) const { return size_[root]; }
+  // Returns the new root.
+  std::size_t unite(std::size_t a, std::size_t b) {
+    if (size_[a] < size_[b]) std::swap(a, b);
+    parent_[b] = a;
+    size_[a] += size_[b];
+    return a;
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+  std::vector<std::size_t> size_;
+};
+
+struct Run {
+  std::size_t begin = 0;
+  std::size_t length = 0;
+  std::size_t count = 0;
+};
+
+std::vector<Run> plateaus(const std::vector<FiltrationStep>& sweep) {
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    if (!runs.empty() && runs.back().count == sweep[i].num_components &&
+        runs.back().begin + runs.back().length == i)
+      ++runs.back().length;
+    else if (sweep[i].num_components > 0)
+      runs.push_back({i, 1, sweep[i].num_components});
+  }
+  return runs;
+}
+
+}  // namespace
+
+PlaceGraph PlaceGraph::fromSceneGraph(const dsg::SceneGraph& graph) {
+  PlaceGraph out;
+  for (dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer)) {
+    const auto* attrs = graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+    if (!attrs) continue;
+    out.ids.push_back(id);
+    out.positions.push_back(attrs->position);
+    out.distances_m.push_back(attrs->distance);
+  }
+  out.adjacency.resize(out.ids.size());
+  for (const dsg::EdgeKey& key : graph.intraLayerEdges(dsg::layout::kPlaceLayer)) {
+    const auto a = out.findIndex(key.lo);
+    const auto b = out.findIndex(key.hi);
+    if (!a || !b) continue;
+    const double length = (out.positions[*a] - out.positions[*b]).norm();
+    out.adjacency[*a].push_back({*b, length});
+    out.adjacency[*b].push_back({*a, length});
+  }
+  for (auto& list : out.adjacency)
+    std::sort(list.begin(), list.end(),
+              [](const Neighbour& x, const Neighbour& y) { return x.index < y.index; });
+  return out;
+}
+
+std::optional<std::size_t> PlaceGraph::findIndex(dsg::NodeId id) const {
+  auto it = std::lower_bound(ids.begin(), ids.end(), id);
+  if (it == ids.end() || *it != id) return std::nullopt;
+  return static_cast<std::size_t>(it - ids.begin());
+}
+
+std::vector<double> dilationThresholds(const RoomsConfig& config) {
+  std::vector<double> out;
+  const double span = config.max_dilation_m - config.min_dilation_m;
+  const auto steps = static_cast<std::size_t>(std::floor(span / config.dilation_step_m + 1e-9));
+  for (std::size_t k = 0; k <= steps; ++k)
+    out.push_back(config.min_dilation_m + static_cast<double>(k) * config.dilation_step_m);
+  return out;
+}
+
+std::vector<FiltrationStep> distanceFiltration(const PlaceGraph& places,
+                                               const std::vector<double>& thresholds,
+                                               std::size_t min_room_places) {
+  std::vector<std::size_t> order(places.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return places.distances_m[a] > places.distances_m[b];
+  });
+  std::vector<std::size_t> by_threshold(thresholds.size());
+  std::iota(by_threshold.begin(), by_threshold.end(), std::size_t{0});
+  std::sort(by_threshold.begin(), by_threshold.end(),
+            [&](std::size_t a, std::size_t b) { return thresholds[a] > thresholds[b]; });
+
+  DisjointSets sets(places.size());
+  std::vector<bool> added(places.size(), false);
+  std::size_t big = 0;  // components with >= min_room_places places
+  auto isBig = [&](std::size_t size) { return size >= min_room_places ? std::size_t{1} : 0; };
+  std::vector<FiltrationStep> sweep(thresholds.size());
+  std::size_t next = 0;
+  for (std::size_t t : by_threshold) {
+    while (next < order.size() && places.distances_m[order[next]] >= thresholds[t]) {
+      const std::size_t i = order[next++];
+      added[i] = true;
+      big += isBig(1);
+      for (const auto& n : places.adjacency[i]) {
+        if (!added[n.index]) continue;
+        const std::size_t ra = sets.find(i), rb = sets.find(n.index);
+        if (ra == rb) continue;
+        big -= isBig(sets.size(ra)) + isBig(sets.size(rb));
+        big += isBig(sets.size(sets.unite(ra, rb)));
+      }
+    }
+    sweep[t] = {thresholds[t], big};
+  }
+  return sweep;
+}
+
+std::optional<std::size_t> selectPlateau(const std::vector<FiltrationStep>& sweep,
+                                         const RoomsConfig& config) {
+  const std::vector<Run> runs = plateaus(sweep);
+  if (runs.empty()) return std::nullopt;
+  // Orders compared lexicographically; the first run wins ties (lowest threshold).
+  auto longest = [](const Run& r) { return std::make_tuple(r.length, r.count); };
+  auto most = [](const Run& r) { return std::make_tuple(r.count, r.length); };
+  const Run* best = nullptr;
+  if (config.plateau_rule == "most_components") {
+    for (const Run& r : runs)
+      if (r.length >= static_cast<std::size_t>(config.min_plateau_steps) &&
+          (!best || most(r) > most(*best)))
+        best = &r;
+  }
+  if (!best)
+    for (const Run& r : runs)
+      if (!best || longest(r) > longest(*best)) best = &r;
+  return best->begin;
+}
+
+std::vector<std::vector<std::size_t>> componentsAbove(const PlaceGraph& places, double threshold_m,
+                                                      std::size_t min_size) {
+  std::vector<std::vector<std::size_t>> out;
+  std::vector<bool> seen(places.size(), false);
+  for (std::size_t s = 0; s < places.size(); ++s) {
+    if (seen[s] || places.distances_m[s] < threshold_m) continue;
+    std::vector<std::size_t> component{s};
+    seen[s] = true;
+    for (std::size_t k = 0; k < component.size(); ++k)
+      for (const auto& n : places.adjacency[component[k]])
+        if (!seen[n.index] && places.distances_m[n.index] >= threshold_m) {
+          seen[n.index] = true;
+          component.push_back(n.index);
+        }
+    if (component.size() < min_size) continue;
+    std::sort(component.begin(), component.end());
+    out.push_back(std::move(component));
+  }
+  return out;  // ordered by smallest index: components start at increasing s
+}
+
+std::vector<int> growSeeds(const PlaceGraph& places,
+                           const std::vector<std::vector<std::size_t>>& seeds) {
+  std::vector<int> label(places.size(), -1);
+  std::vector<double> cost(places.size(), std::numeric_limits<double>::infinity());
+  using Item = std::tuple<double, int, std::size_t>;  // cost, seed, place: ties to lower seed
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (std::size_t s = 0; s < seeds.size(); ++s)
+    for (std::size_t i : seeds[s]) {
+      cost[i] = 0.0;
+      label[i] = static_cast<int>(s);
+      queue.emplace(0.0, static_cast<int>(s), i);
+    }
+  while (!queue.empty()) {
+    const auto [c, s, i] = queue.top();
+    queue.pop();
+    if (c > cost[i] || label[i] != s) continue;
+    for (const auto& n : places.adjacency[i]) {
+      const double next = c + n.length_m;
+      if (next < cost[n.index] || (next == cost[n.index] && s < label[n.index])) {
+        cost[n.index] = next;
+        label[n.index] = s;
+        queue.emplace(next, s, n.index);
+      }
+    }
+  }
+  return label;
+}
+
+Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) {
+  Segmentation out;
+  const auto min_size = static_cast<std::size_t>(config.min_room_places);
+  out.sweep = distanceFiltration(places, dilationThresholds(config), min_size);
+  const auto chosen = selectPlateau(out.sweep, config);
+  if (!chosen) {
+    out.unassigned = places.ids;
+    return out;
+  }
+  out.threshold_m = out.sweep[*chosen].threshold_m;
+  const auto seeds = componentsAbove(places, *out.threshold_m, min_size);
+  const std::vector<int> label = growSeeds(places, seeds);
+  out.rooms.resize(seeds.size());
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    if (label[i] < 0)
+      out.unassigned.push_back(places.ids[i]);
+    else
+      out.rooms[static_cast<std::size_t>(label[i])].push_back(places.ids[i]);
+  }
+  // Each room holds its seed's smallest place, and seeds are ordered by it, but growth can
+  // reach a smaller id: order rooms by their smallest place id (ids are sorted per room).
+  std::sort(out.rooms.begin(), out.rooms.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return out;
+}
+
+}  // namespace dsgx::rooms

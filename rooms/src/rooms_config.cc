@@ -1,0 +1,29 @@
+#include "dsgx/rooms/rooms_config.h"
+
+#include "dsgx/core/error.h"
+
+namespace dsgx::rooms {
+
+ObjectRoomModel makeObjectRoomModel(const RoomsConfig& config, const std::string& prefix) {
+  try {
+    return ObjectRoomModel(config.object_room_table, config.floor_probability);
+  } catch (const InputError& e) {
+    throw InputError("config key '" + config::detail::join(prefix, "object_room_table") +
+                     "': " + e.what());
+  }
+}
+
+void validateRoomsConfig(const RoomsConfig& config, const std::string& prefix) {
+  config::validateConfig(config, prefix);
+  if (config.min_dilation_m > config.max_dilation_m)
+    throw InputError("config key '" + config::detail::join(prefix, "min_dilation_m") + "': " +
+                     std::to_string(config.min_dilation_m) + " is above max_dilation_m " +
+                     std::to_string(config.max_dilation_m));
+  const ObjectRoomModel model = makeObjectRoomModel(config, prefix);
+  for (const auto& [room, weight] : config.label_prior)
+    if (!model.findRoomIndex(room))
+      throw InputError("config key '" + config::detail::join(prefix, "label_prior." + room) +
+                       "': unknown room class '" + room + "' (not in object_room_table)");
+}
+
+}  // namespace dsgx::rooms

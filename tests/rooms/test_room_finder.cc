@@ -1,0 +1,206 @@
+// RoomFinder on hand-built place graphs with known rooms.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/rooms/room_finder.h"
+#include "place_fixtures.h"
+
+namespace dsgx::rooms {
+namespace {
+
+using dsg::NodeId;
+using test::Box;
+
+// Two 4 m x 4 m rooms, 2 m apart, joined at y = 1.5 by a doorway corridor one place wide with
+// clearance 0.2 m (narrower than any room place): the analytic answer is two rooms.
+struct TwoRooms {
+  dsg::SceneGraph graph;
+  std::vector<NodeId> a, b, corridor;
+};
+
+TwoRooms twoRooms() {
+  TwoRooms t;
+  t.a = test::addBoxPlaces(t.graph, Box{-0.25, -0.25, 3.75, 3.75}, 0.5, 0.25, 0);
+  t.b = test::addBoxPlaces(t.graph, Box{5.25, -0.25, 9.25, 3.75}, 0.5, 0.25, 100);
+  for (int k = 0; k < 3; ++k)
+    t.corridor.push_back(test::addPlace(t.graph, 200 + k, {4.0 + 0.5 * k, 1.5, 1.0}, 0.2));
+  // a's row y = 1.5 is row 3 of 8, last column; b's first column.
+  test::connectPlaces(t.graph, t.a[3 * 8 + 7], t.corridor[0]);
+  test::connectPlaces(t.graph, t.corridor[0], t.corridor[1]);
+  test::connectPlaces(t.graph, t.corridor[1], t.corridor[2]);
+  test::connectPlaces(t.graph, t.corridor[2], t.b[3 * 8 + 0]);
+  return t;
+}
+
+std::set<NodeId> childrenOf(const dsg::SceneGraph& g, NodeId room) {
+  const auto c = g.children(room);
+  return {c.begin(), c.end()};
+}
+
+TEST(RoomFinder, TwoRoomsJoinedByADoorway) {
+  TwoRooms t = twoRooms();
+  RoomFinder finder;
+  const RoomUpdateStats stats = finder.update(t.graph);
+  EXPECT_TRUE(stats.resegmented);
+  ASSERT_EQ(t.graph.numNodes(dsg::layout::kRoomLayer), 2u);
+  EXPECT_EQ(stats.unassigned_places, 0u);
+  ASSERT_TRUE(stats.threshold_m);
+  EXPECT_GT(*stats.threshold_m, 0.2);  // above the doorway's clearance
+  const NodeId ra = *finder.findRoomOf(t.a[0]);
+  const NodeId rb = *finder.findRoomOf(t.b[0]);
+  ASSERT_NE(ra, rb);
+  for (NodeId p : t.a) EXPECT_EQ(finder.findRoomOf(p), ra);
+  for (NodeId p : t.b) EXPECT_EQ(finder.findRoomOf(p), rb);
+  // Corridor places join the room they are nearer along the graph (the middle one: a tie,
+  // to the lower seed).
+  EXPECT_EQ(finder.findRoomOf(t.corridor[0]), ra);
+  EXPECT_EQ(finder.findRoomOf(t.corridor[1]), ra);
+  EXPECT_EQ(finder.findRoomOf(t.corridor[2]), rb);
+  EXPECT_EQ(childrenOf(t.graph, ra).size(), 64u + 2u);
+  EXPECT_EQ(childrenOf(t.graph, rb).size(), 64u + 1u);
+  // Exactly one room-room edge, and the building parents both rooms.
+  EXPECT_EQ(t.graph.intraLayerEdges(dsg::layout::kRoomLayer).size(), 1u);
+  EXPECT_TRUE(t.graph.hasEdge(ra, rb));
+  ASSERT_TRUE(t.graph.hasNode(RoomFinder::buildingId()));
+  EXPECT_EQ(t.graph.parent(ra), RoomFinder::buildingId());
+  EXPECT_EQ(t.graph.parent(rb), RoomFinder::buildingId());
+  for (NodeId p : t.a) EXPECT_EQ(t.graph.parent(p), ra);
+  // Room position: the child place nearest the centroid (in free space, inside the room).
+  const auto& pa = t.graph.getNode(ra).attributes().position;
+  EXPECT_TRUE(std::any_of(t.a.begin(), t.a.end(), [&](NodeId p) {
+    return t.graph.getNode(p).attributes().position == pa;
+  }));
+  EXPECT_NEAR(pa.x(), 1.5, 0.51);
+  EXPECT_NEAR(pa.y(), 1.5, 0.51);
+  // Rooms without objects: label "unknown".
+  EXPECT_EQ(t.graph.getNode(ra).as<dsg::RoomNodeAttributes>()->name, "unknown");
+  // The sweep: one component at no threshold (the doorway is the narrowest place), two rooms
+  // on the whole sweep up to where the rooms' cores fall under min_room_places.
+  const auto& sweep = finder.lastSegmentation()->sweep;
+  ASSERT_FALSE(sweep.empty());
+  EXPECT_EQ(sweep.front().num_components, 2u);
+}
+
+TEST(RoomFinder, SingleRoomGivesOneRoom) {
+  dsg::SceneGraph g;
+  const auto ids = test::addBoxPlaces(g, Box{0, 0, 5, 4}, 0.5, 0.25, 0);
+  RoomFinder finder;
+  const auto stats = finder.update(g);
+  EXPECT_EQ(stats.num_rooms, 1u);
+  const auto rooms = g.nodeIds(dsg::layout::kRoomLayer);
+  ASSERT_EQ(rooms.size(), 1u);
+  EXPECT_EQ(g.children(rooms[0]).size(), ids.size());
+  EXPECT_TRUE(g.intraLayerEdges(dsg::layout::kRoomLayer).empty());
+}
+
+TEST(RoomFinder, DeterministicWhateverTheInsertionOrder) {
+  TwoRooms t1 = twoRooms();
+  // The same graph built in reverse node order.
+  dsg::SceneGraph g2;
+  const auto& nodes = t1.graph.nodes();
+  for (auto it = nodes.rbegin(); it != nodes.rend(); ++it)
+    g2.addNode(dsg::layout::kPlaceLayer, it->first, it->second.attributes().clone());
+  const auto& edges = t1.graph.edges();
+  for (auto it = edges.rbegin(); it != edges.rend(); ++it)
+    g2.addEdge(it->second.target, it->second.source, it->second.attributes);
+  RoomFinder f1, f2;
+  f1.update(t1.graph);
+  f2.update(g2);
+  ASSERT_EQ(f1.roomIds(), f2.roomIds());
+  for (NodeId room : f1.roomIds()) {
+    EXPECT_EQ(childrenOf(t1.graph, room), childrenOf(g2, room));
+    EXPECT_EQ(t1.graph.getNode(room).attributes().position, g2.getNode(room).attributes().position);
+  }
+}
+
+TEST(RoomFinder, IncrementalUpdatesAttachNewPlacesAndKeepIds) {
+  RoomsConfig config;
+  config.resegment_every_n_updates = 1000;
+  RoomFinder finder(config);
+  TwoRooms full = twoRooms();
+  // First only room a: one room.
+  dsg::SceneGraph g;
+  for (NodeId p : full.a) g.addNode(dsg::layout::kPlaceLayer, p, full.graph.getNode(p).attributes().clone());
+  for (const auto& key : full.graph.intraLayerEdges(dsg::layout::kPlaceLayer))
+    if (g.hasNode(key.lo) && g.hasNode(key.hi)) g.addEdge(key.lo, key.hi, full.graph.getEdge(key.lo, key.hi).attributes);
+  auto stats = finder.update(g);
+  ASSERT_EQ(stats.num_rooms, 1u);
+  const NodeId ra = *finder.findRoomOf(full.a[0]);
+
+  // Then the corridor and room b arrive: between resegmentations they join room a.
+  for (const auto& [id, node] : full.graph.nodes())
+    if (!g.hasNode(id)) g.addNode(dsg::layout::kPlaceLayer, id, node.attributes().clone());
+  for (const auto& key : full.graph.intraLayerEdges(dsg::layout::kPlaceLayer))
+    if (!g.hasEdge(key.lo, key.hi)) g.addEdge(key.lo, key.hi, full.graph.getEdge(key.lo, key.hi).attributes);
+  stats = finder.update(g);
+  EXPECT_FALSE(stats.resegmented);
+  EXPECT_EQ(stats.new_places, 64u + 3u);
+  EXPECT_EQ(stats.touched_rooms, 1u);
+  EXPECT_EQ(stats.num_rooms, 1u);
+  for (NodeId p : full.b) EXPECT_EQ(finder.findRoomOf(p), ra);
+
+  // A full resegmentation splits them again; room a keeps its id.
+  finder.requestResegmentation();
+  stats = finder.update(g);
+  EXPECT_TRUE(stats.resegmented);
+  EXPECT_EQ(stats.num_rooms, 2u);
+  EXPECT_EQ(finder.findRoomOf(full.a[0]), ra);
+  const NodeId rb = *finder.findRoomOf(full.b[0]);
+  EXPECT_NE(rb, ra);
+  EXPECT_TRUE(g.hasEdge(ra, rb));
+
+  // Removing room b's places (and the corridor place it holds) removes room b and the room-room edge.
+  for (NodeId p : full.b) g.removeNode(p);
+  g.removeNode(full.corridor[2]);
+  stats = finder.update(g);
+  EXPECT_FALSE(stats.resegmented);
+  EXPECT_EQ(stats.removed_places, 65u);
+  EXPECT_EQ(stats.num_rooms, 1u);
+  EXPECT_FALSE(g.hasNode(rb));
+  EXPECT_TRUE(g.intraLayerEdges(dsg::layout::kRoomLayer).empty());
+  EXPECT_EQ(g.children(RoomFinder::buildingId()), std::vector<NodeId>{ra});
+}
+
+TEST(RoomFinder, ConfigErrorsNameTheKey) {
+  auto message = [](const RoomsConfig& c) {
+    try {
+      RoomFinder f(c);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  RoomsConfig c;
+  c.min_dilation_m = 2.0;
+  c.max_dilation_m = 1.0;
+  EXPECT_NE(message(c).find("rooms.min_dilation_m"), std::string::npos);
+  c = {};
+  c.plateau_rule = "median";
+  EXPECT_NE(message(c).find("rooms.plateau_rule"), std::string::npos);
+  c = {};
+  c.object_room_table["kitchen"]["spoon"] = 1.0;
+  const std::string m = message(c);
+  EXPECT_NE(m.find("rooms.object_room_table"), std::string::npos);
+  EXPECT_NE(m.find("spoon"), std::string::npos);
+  c = {};
+  c.object_room_table["kitchen"]["bed"] = -1.0;
+  EXPECT_NE(message(c).find("rooms.object_room_table.kitchen.bed"), std::string::npos);
+  c = {};
+  c.label_prior["cellar"] = 1.0;
+  EXPECT_NE(message(c).find("rooms.label_prior.cellar"), std::string::npos);
+  // The nested table is read from JSON like any field.
+  c = {};
+  config::loadConfig(c, nlohmann::json::parse(R"({"object_room_table": {"kitchen": {"stove": 2}}})"),
+                     "rooms");
+  EXPECT_EQ(c.object_room_table.size(), 1u);
+  EXPECT_THROW(config::loadConfig(c, nlohmann::json::parse(R"({"object_room_table": {"kitchen": 3}})"),
+                                  "rooms"),
+               InputError);
+}
+
+}  // namespace
+}  // namespace dsgx::rooms
