@@ -8,6 +8,12 @@ set(DSGX_PLANNER_UTILITY_SOURCES
 )
 # Viewpoints, TSP, paths (places graph, OMPL, footprint).
 set(DSGX_PLANNER_NAVIGATION_SOURCES
+  src/navigator.cc
+  src/ompl_planner_2d.cc
+  src/place_paths.cc
+  src/traversability.cc
+  src/tsp.cc
+  src/viewpoints.cc
 )
 add_library(dsgx_planner
   ${DSGX_PLANNER_CORE_SOURCES}
@@ -17,4 +23,9 @@ add_library(dsgx_planner
 add_library(dsgx::planner ALIAS dsgx_planner)
 target_include_directories(dsgx_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh Eigen3::Eigen)
+# OMPL stays inside planner/src (navigator's RRT-Connect wrapper). Debian's omplConfig also lists
+# Boost's -dev libraries, which libompl.so already links itself: link libompl alone.
+find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+target_include_directories(dsgx_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(dsgx_planner PRIVATE ${DSGX_OMPL_LIBRARY})
 dsgx_target_warnings(dsgx_planner)

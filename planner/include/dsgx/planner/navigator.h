@@ -1,0 +1,128 @@
+#pragma once
+// The path of the leg the robot actually executes, in one of two navigation modes:
+//
+//  map (default): plan only on what was mapped. A* over the places graph gives a corridor of
+//    place spheres from the place the start attaches to to the goal's; then OMPL's RRT-Connect
+//    plans in the plane inside that corridor (each sphere widened by corridor_margin_m), a state
+//    being valid when the ESDF column over it is observed and clear of the robot (EsdfClearance),
+//    and OMPL's path simplifier shortens it. When the straight segment is valid it is used as is
+//    (no sampling). The whole path is then checked for traversability over the places layer:
+//    every point, at path_check_step_m, lies inside some place's sphere widened by
+//    places_tolerance_m (the check the thesis left as future work).
+//  ground_truth: plan on the scene's true navigable footprint (as the thesis's simulator did):
+//    the 8-connected shortest path of mesh::footprintPath, with collinear cells merged.
+//
+// Unreachable goals are statuses, never exceptions. Determinism: every OMPL object is made per
+// call, the state sampler and the simplifier are seeded from `seed` with their own (local)
+// generators and the nearest-neighbour structure is linear (no random pivots), so one input
+// gives one path regardless of OMPL's global seed.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/core/config.h"
+#include "dsgx/core/timing.h"
+#include "dsgx/planner/place_paths.h"
+#include "dsgx/planner/traversability.h"
+
+namespace dsgx::mesh {
+struct GroundTruth;
+}
+
+namespace dsgx::planner {
+
+struct NavigationConfig {
+  std::string mode = "map";            // "map" | "ground_truth"
+  double corridor_margin_m = 0.5;      // OMPL may leave the corridor's spheres by this much [m]
+  double planning_time_s = 0.5;        // RRT-Connect's time limit (it stops at its first path) [s]
+  double planner_range_m = 0.5;        // RRT-Connect's extension step [m]
+  int simplify_steps = 200;            // vertex-reduction and shortcut attempts
+  bool check_places_layer = true;      // map mode: check the whole path against the places
+  double places_tolerance_m = 0.15;    // a path point may lie this far outside every sphere [m]
+  double path_check_step_m = 0.05;     // spacing of the checked path points [m]
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void declare(V& v) {
+    using config::OneOf;
+    using config::Range;
+    v.field("mode", mode, "plan on the map or on the GT footprint",
+            OneOf{{"map", "ground_truth"}});
+    v.field("corridor_margin_m", corridor_margin_m, "OMPL region beyond the corridor [m]",
+            Range{0.0, 10.0});
+    v.field("planning_time_s", planning_time_s, "RRT-Connect time limit [s]", Range{0.001, 60.0});
+    v.field("planner_range_m", planner_range_m, "RRT-Connect extension step [m]",
+            Range{0.01, 10.0});
+    v.field("simplify_steps", simplify_steps, "simplifier attempts", Range{0, 100000});
+    v.field("check_places_layer", check_places_layer, "check paths against the places layer");
+    v.field("places_tolerance_m", places_tolerance_m,
+            "distance a path point may lie outside every place sphere [m]", Range{0.0, 5.0});
+    v.field("path_check_step_m", path_check_step_m, "spacing of checked path points [m]",
+            Range{0.001, 1.0});
+    v.field("seed", seed, "seed of OMPL's sampler and simplifier", Range{0, 4.2e9});
+  }
+};
+
+enum class NavigationStatus {
+  kOk,
+  kStartNotFree,    // map: the start's ESDF column is not clear
+  kGoalNotFree,     // map: the goal's ESDF column is not clear
+  kNoPlacePath,     // map: an end attaches to no place, or no place path joins them
+  kNoMotionPlan,    // map: OMPL found no valid path in the corridor in time
+  kNotTraversable,  // map: the path leaves the places layer
+  kNoFootprintPath, // ground_truth: no footprint path (or no ground truth given)
+};
+
+const char* toString(NavigationStatus status);
+
+struct NavigationResult {
+  NavigationStatus status = NavigationStatus::kNoPlacePath;
+  std::vector<Eigen::Vector2d> waypoints;  // from start to goal inclusive; empty unless kOk
+  double length_m = 0.0;
+  std::vector<dsg::NodeId> corridor;       // map mode: the place path used
+  bool used_sampling = false;              // map mode: OMPL ran (the straight line was blocked)
+  std::string message;
+
+  bool ok() const { return status == NavigationStatus::kOk; }
+};
+
+// What a plan reads; pointers that the mode needs must be non-null (`places` and `clearance`
+// for map, `ground_truth` for ground_truth).
+struct NavigationMaps {
+  PlaceGraphPaths* places = nullptr;
+  const EsdfClearance* clearance = nullptr;
+  const mesh::GroundTruth* ground_truth = nullptr;
+  double floor_z_m = 0.0;
+};
+
+class Navigator {
+ public:
+  // Throws InputError (key "navigation.<field>") on a bad config. Timers "planner/navigate",
+  // "planner/navigate_ompl".
+  explicit Navigator(NavigationConfig config, core::Timings* timings = nullptr);
+
+  NavigationResult plan(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                        const NavigationMaps& maps) const;
+
+  // Every point of the polyline, at path_check_step_m, lies within places_tolerance_m of a
+  // place sphere (horizontally).
+  bool onPlacesLayer(const std::vector<Eigen::Vector2d>& path, const PlaceGraphPaths& places) const;
+
+  const NavigationConfig& config() const { return config_; }
+
+ private:
+  NavigationResult planOnMap(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                             const NavigationMaps& maps) const;
+  NavigationResult planOnFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                   const NavigationMaps& maps) const;
+
+  NavigationConfig config_;
+  core::Timings* timings_;
+};
+
+// Length of a polyline [m].
+double polylineLength(const std::vector<Eigen::Vector2d>& path);
+
+}  // namespace dsgx::planner

@@ -1,0 +1,147 @@
+#pragma once
+// Candidate viewpoints for DSG entities, by sectors (thesis Sec. 7.4.3, Figs. 7.8-7.9).
+//
+// The space around a target (a place's sphere, or an object's box through its enclosing
+// sphere) is split into num_sectors equal angular sectors about the vertical through its
+// centre; sector s spans bearings [s, s + 1) * 2 pi / k from +x. The sector nearest the robot is
+// the one whose mid-bearing is angularly closest to the bearing target -> robot. In it, a
+// bearing is drawn at random and the viewpoint is put at horizontal distance h from the centre,
+// facing it, where h is the smallest distance at which the whole sphere lies in the camera
+// frustum (both fields of view, the camera's height and downward pitch, min and max range).
+// With the camera level with the centre and no pitch that is r / sin(vfov / 2) = 2.52 r for a
+// 46.8 deg vertical FoV. h is capped by the sensor range and by the caller's cap (the room's
+// extent); a capped viewpoint reports fully_in_view = false and the radius of the part of the
+// sphere that is in view.
+//
+// Acceptance (traversability, Fig. 7.9A): the viewpoint must lie in observed free space, i.e.
+// horizontally inside the sphere of some place other than the target, and (when an ESDF check
+// is given) have the robot's clearance. After max_failures_per_sector rejected samples the
+// sector is blacklisted for that target and the next nearest sector is tried.
+//
+// Passive visibility (Fig. 7.9B): when the robot visited a target's viewpoint and the target
+// still has utility, nextSector marks the sector visited and samples in the next nearest sector
+// that is neither visited nor blacklisted.
+//
+// Randomness is counter-based: a sample is a pure function of (seed, target id, sector,
+// attempt), so results do not depend on the order in which targets are sampled.
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/core/config.h"
+#include "dsgx/planner/place_paths.h"
+#include "dsgx/planner/planner.h"
+#include "dsgx/planner/traversability.h"
+
+namespace dsgx::planner {
+
+struct ViewpointConfig {
+  int num_sectors = 8;                 // k
+  int max_failures_per_sector = 10;    // N rejected samples before a sector is blacklisted
+  double horizontal_fov_deg = 60.0;    // render::CameraConfig default
+  double vertical_fov_deg = 46.8;      // 640 x 480 at 60 deg horizontal
+  double camera_height_m = 1.0;        // above the floor (agent config default)
+  double camera_pitch_rad = 0.2;       // positive looks down (agent config default)
+  double min_range_m = 0.1;            // sensor min range [m]
+  double max_range_m = 10.0;           // sensor max range [m]: the whole sphere within it
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void declare(V& v) {
+    using config::Range;
+    v.field("num_sectors", num_sectors, "sectors around each target (k)", Range{1, 360});
+    v.field("max_failures_per_sector", max_failures_per_sector,
+            "rejected samples before a sector is blacklisted (N)", Range{1, 10000});
+    v.field("horizontal_fov_deg", horizontal_fov_deg, "camera horizontal FoV [deg]",
+            Range{1.0, 179.0});
+    v.field("vertical_fov_deg", vertical_fov_deg, "camera vertical FoV [deg]", Range{1.0, 179.0});
+    v.field("camera_height_m", camera_height_m, "camera height above the floor [m]",
+            Range{0.0, 5.0});
+    v.field("camera_pitch_rad", camera_pitch_rad, "camera pitch, positive down [rad]",
+            Range{-1.5, 1.5});
+    v.field("min_range_m", min_range_m, "sensor min range [m]", Range{0.0, 100.0});
+    v.field("max_range_m", max_range_m, "sensor max range [m]", Range{0.01, 1000.0});
+    v.field("seed", seed, "seed of the sector sampling", Range{0, 1.8e19});
+  }
+};
+
+// What to look at: a sphere (a place) or the sphere enclosing a box (an object).
+struct ViewTarget {
+  dsg::NodeId id = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world [m]
+  double radius_m = 0.0;
+  double utility = 0.0;
+
+  static ViewTarget sphere(dsg::NodeId id, const Eigen::Vector3d& centre, double radius_m,
+                           double utility = 0.0);
+  // Box of edge lengths `dimensions_m` (any orientation): enclosing sphere = half the diagonal.
+  static ViewTarget box(dsg::NodeId id, const Eigen::Vector3d& centre,
+                        const Eigen::Vector3d& dimensions_m, double utility = 0.0);
+};
+
+// Geometry of viewing one sphere.
+struct ViewGeometry {
+  double required_distance_m = 0.0;  // smallest horizontal distance with the sphere in view; inf if none
+  double distance_m = 0.0;           // the distance used: min(required, cap)
+  bool fully_in_view = true;         // false when the cap bound (or no distance works)
+  double in_view_radius_m = 0.0;     // radius of the concentric sphere in view at distance_m
+};
+
+struct ViewpointSample {
+  Viewpoint viewpoint;   // pose facing the target; target id and utility
+  int sector = 0;
+  int attempts = 0;      // samples drawn in this sector until acceptance
+  ViewGeometry geometry;
+};
+
+struct SectorState {
+  std::set<int> blacklisted;
+  std::set<int> visited;
+  std::optional<int> last_sector;  // sector of the last returned sample
+};
+
+class ViewpointSampler {
+ public:
+  // `free_space` (required) answers "inside another place's sphere"; `clearance` (may be null)
+  // adds the ESDF robot-clearance check. Both must outlive the sampler. Throws InputError (key
+  // "viewpoints.<field>") on a bad config.
+  ViewpointSampler(ViewpointConfig config, const PlaceGraphPaths* free_space,
+                   const EsdfClearance* clearance = nullptr);
+
+  // A viewpoint in the nearest usable sector, or nullopt when every sector is blacklisted or
+  // visited. `max_distance_m` caps the view distance (e.g. the room's extent).
+  std::optional<ViewpointSample> sample(const ViewTarget& target, const Eigen::Vector2d& robot_xy,
+                                        double floor_z_m,
+                                        double max_distance_m = std::numeric_limits<double>::infinity());
+  // After a visit left utility: the last sector becomes visited, then sample() again.
+  std::optional<ViewpointSample> nextSector(const ViewTarget& target, const Eigen::Vector2d& robot_xy,
+                                            double floor_z_m,
+                                            double max_distance_m = std::numeric_limits<double>::infinity());
+
+  // The view distance for a sphere of `radius_m` whose centre is `dz_m` above the camera.
+  ViewGeometry viewGeometry(double radius_m, double dz_m, double max_distance_m) const;
+  // Sectors in order of angular distance from the bearing target -> robot (ties: lower index).
+  std::vector<int> sectorsByProximity(const Eigen::Vector2d& target_xy,
+                                      const Eigen::Vector2d& robot_xy) const;
+  // Nullptr when the target was never sampled.
+  const SectorState* findSectors(dsg::NodeId target) const;
+  // Forgets a target's sectors (e.g. when the entity changed a lot).
+  void reset(dsg::NodeId target) { sectors_.erase(target); }
+  const ViewpointConfig& config() const { return config_; }
+
+ private:
+  double inViewRadius(double h, double dz) const;
+  bool accept(const Eigen::Vector2d& xy, dsg::NodeId target, double floor_z_m) const;
+
+  ViewpointConfig config_;
+  const PlaceGraphPaths* free_space_;
+  const EsdfClearance* clearance_;
+  std::map<dsg::NodeId, SectorState> sectors_;
+};
+
+}  // namespace dsgx::planner

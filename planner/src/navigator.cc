@@ -1,0 +1,167 @@
+#include "dsgx/planner/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dsgx/mesh/ground_truth.h"
+#include "dsgx/mesh/ground_truth_tour.h"
+#include "ompl_planner_2d.h"
+
+namespace dsgx::planner {
+
+namespace {
+
+NavigationResult failure(NavigationStatus status, std::string message) {
+  NavigationResult r;
+  r.status = status;
+  r.message = std::move(message);
+  return r;
+}
+
+// Drops interior points where the direction does not change (footprint cells on a line).
+std::vector<Eigen::Vector2d> mergeCollinear(const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() < 3) return path;
+  std::vector<Eigen::Vector2d> out{path.front()};
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i] - out.back(), b = path[i + 1] - path[i];
+    if (std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-9 || a.dot(b) < 0.0) out.push_back(path[i]);
+  }
+  out.push_back(path.back());
+  return out;
+}
+
+}  // namespace
+
+const char* toString(NavigationStatus status) {
+  switch (status) {
+    case NavigationStatus::kOk:
+      return "ok";
+    case NavigationStatus::kStartNotFree:
+      return "start_not_free";
+    case NavigationStatus::kGoalNotFree:
+      return "goal_not_free";
+    case NavigationStatus::kNoPlacePath:
+      return "no_place_path";
+    case NavigationStatus::kNoMotionPlan:
+      return "no_motion_plan";
+    case NavigationStatus::kNotTraversable:
+      return "not_traversable";
+    case NavigationStatus::kNoFootprintPath:
+      return "no_footprint_path";
+  }
+  return "unknown";
+}
+
+double polylineLength(const std::vector<Eigen::Vector2d>& path) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
+  return l;
+}
+
+Navigator::Navigator(NavigationConfig config, core::Timings* timings)
+    : config_(std::move(config)), timings_(timings) {
+  config::validateConfig(config_, "navigation");
+}
+
+NavigationResult Navigator::plan(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                 const NavigationMaps& maps) const {
+  core::ScopedTimer timer(timings_, "planner/navigate");
+  NavigationResult r = config_.mode == "ground_truth" ? planOnFootprint(from, to, maps)
+                                                      : planOnMap(from, to, maps);
+  if (r.ok()) r.length_m = polylineLength(r.waypoints);
+  return r;
+}
+
+bool Navigator::onPlacesLayer(const std::vector<Eigen::Vector2d>& path,
+                              const PlaceGraphPaths& places) const {
+  for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i) {
+    const Eigen::Vector2d a = path[i], b = path.size() == 1 ? path[i] : path[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / config_.path_check_step_m)));
+    for (int k = 0; k <= n; ++k)
+      if (places.freeSpaceGap(a + (b - a) * (static_cast<double>(k) / n)) > config_.places_tolerance_m)
+        return false;
+  }
+  return true;
+}
+
+NavigationResult Navigator::planOnFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                            const NavigationMaps& maps) const {
+  if (!maps.ground_truth || maps.ground_truth->footprint.empty())
+    return failure(NavigationStatus::kNoFootprintPath, "no ground-truth footprint given");
+  std::vector<Eigen::Vector2d> cells = mesh::footprintPath(maps.ground_truth->footprint, from, to);
+  if (cells.empty())
+    return failure(NavigationStatus::kNoFootprintPath, "no path over the navigable footprint");
+  NavigationResult r;
+  r.status = NavigationStatus::kOk;
+  r.waypoints.push_back(from);
+  for (const Eigen::Vector2d& c : mergeCollinear(cells))
+    if ((c - r.waypoints.back()).norm() > 1e-9) r.waypoints.push_back(c);
+  if ((to - r.waypoints.back()).norm() > 1e-9) r.waypoints.push_back(to);
+  r.message = "footprint path";
+  return r;
+}
+
+NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                      const NavigationMaps& maps) const {
+  if (!maps.places || !maps.clearance)
+    return failure(NavigationStatus::kNoPlacePath, "map mode needs the places graph and the ESDF");
+  const EsdfClearance& clear = *maps.clearance;
+  const double z = maps.floor_z_m;
+  if (!clear.isFree(from, z)) return failure(NavigationStatus::kStartNotFree, "start is not clear in the ESDF");
+  if (!clear.isFree(to, z)) return failure(NavigationStatus::kGoalNotFree, "goal is not clear in the ESDF");
+  PlaceGraphPaths& places = *maps.places;
+  const auto pa = places.attach(from), pb = places.attach(to);
+  if (!pa || !pb) return failure(NavigationStatus::kNoPlacePath, "an end attaches to no place");
+  const auto corridor = places.aStar(*pa, *pb);
+  if (!corridor) return failure(NavigationStatus::kNoPlacePath, "no path over the places graph");
+
+  NavigationResult r;
+  r.corridor = corridor->nodes;
+  std::vector<const PathPlace*> spheres;
+  Eigen::Vector2d lo = from.cwiseMin(to), hi = from.cwiseMax(to);
+  for (dsg::NodeId id : corridor->nodes) {
+    const PathPlace* p = places.findPlace(id);
+    spheres.push_back(p);
+    const double reach = p->radius_m + config_.corridor_margin_m;
+    lo = lo.cwiseMin(p->xy - Eigen::Vector2d::Constant(reach));
+    hi = hi.cwiseMax(p->xy + Eigen::Vector2d::Constant(reach));
+  }
+  auto inCorridor = [&](const Eigen::Vector2d& xy) {
+    for (const PathPlace* p : spheres)
+      if ((p->xy - xy).norm() <= p->radius_m + config_.corridor_margin_m) return true;
+    return (xy - from).norm() <= config_.corridor_margin_m || (xy - to).norm() <= config_.corridor_margin_m;
+  };
+  auto valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && clear.isFree(xy, z); };
+
+  if (clear.isSegmentFree(from, to, z)) {
+    r.waypoints = {from, to};
+  } else {
+    core::ScopedTimer ompl_timer(timings_, "planner/navigate_ompl");
+    detail::OmplQuery q;
+    q.lo = lo;
+    q.hi = hi;
+    q.start = from;
+    q.goal = to;
+    q.valid = valid;
+    q.check_resolution_m = 0.5 * clear.voxelSizeM();
+    q.range_m = config_.planner_range_m;
+    q.time_limit_s = config_.planning_time_s;
+    q.simplify_steps = config_.simplify_steps;
+    q.seed = static_cast<std::uint32_t>(config_.seed);
+    auto path = detail::planOmpl2d(q);
+    if (!path) return failure(NavigationStatus::kNoMotionPlan, "OMPL found no path in the corridor");
+    r.waypoints = std::move(*path);
+    r.used_sampling = true;
+  }
+  if (config_.check_places_layer && !onPlacesLayer(r.waypoints, places)) {
+    NavigationResult f = failure(NavigationStatus::kNotTraversable, "the path leaves the places layer");
+    f.corridor = r.corridor;
+    return f;
+  }
+  r.status = NavigationStatus::kOk;
+  r.message = r.used_sampling ? "corridor + RRT-Connect" : "straight segment";
+  return r;
+}
+
+}  // namespace dsgx::planner

@@ -1,0 +1,44 @@
+#include "dsgx/planner/traversability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dsgx::planner {
+
+EsdfClearance::EsdfClearance(const places::Layer<places::EsdfVoxel>& esdf, ClearanceConfig config)
+    : esdf_(esdf), config_(config) {
+  config::validateConfig(config_, "clearance");
+  if (config_.min_height_m > config_.max_height_m)
+    throw InputError("config key 'clearance.min_height_m': value " +
+                     std::to_string(config_.min_height_m) + " is above clearance.max_height_m");
+}
+
+double EsdfClearance::clearance(const Eigen::Vector2d& xy, double floor_z_m) const {
+  const places::GridGeometry& g = esdf_.geometry();
+  const int k0 = static_cast<int>(std::floor((floor_z_m + config_.min_height_m) / g.voxel_size_m));
+  const int k1 = static_cast<int>(std::floor((floor_z_m + config_.max_height_m) / g.voxel_size_m));
+  const places::GlobalIndex base = g.globalIndexOf({xy.x(), xy.y(), 0.0});
+  double out = std::numeric_limits<double>::infinity();
+  for (int k = k0; k <= k1; ++k) {
+    const places::EsdfVoxel* v = esdf_.findVoxel({base.x, base.y, k});
+    if (!v || !v->observed || v->inside || v->fixed) return -std::numeric_limits<double>::infinity();
+    out = std::min(out, static_cast<double>(v->distance_m));
+  }
+  return out;
+}
+
+bool EsdfClearance::isFree(const Eigen::Vector2d& xy, double floor_z_m) const {
+  return clearance(xy, floor_z_m) >= config_.robot_radius_m + config_.margin_m;
+}
+
+bool EsdfClearance::isSegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                  double floor_z_m) const {
+  const double step = 0.5 * voxelSizeM();
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  for (int i = 0; i <= n; ++i)
+    if (!isFree(a + (b - a) * (static_cast<double>(i) / n), floor_z_m)) return false;
+  return true;
+}
+
+}  // namespace dsgx::planner
