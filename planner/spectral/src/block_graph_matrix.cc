@@ -133,6 +133,13 @@ double BlockGraphMatrix::logPseudoDet() const {
   return b_ * std::log(static_cast<double>(n_)) + logDetReduced();
 }
 
+void BlockGraphMatrix::solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  if (!factorized()) throw PoseGraphError("solveReduced needs a factorised matrix");
+  if (b.size() != reducedDim()) throw PoseGraphError("solveReduced: wrong right-hand side size");
+  x.resize(reducedDim());
+  chol_->solve(b.data(), x.data());
+}
+
 double BlockGraphMatrix::pseudoInverseTrace() {
   if (!factorized()) return std::numeric_limits<double>::quiet_NaN();
   double t = chol_->inverseTrace();

@@ -47,6 +47,8 @@ class BlockGraphMatrix {
   bool factorized() const { return chol_ && chol_->factorized(); }
   double logDetReduced() const;  // log det M_r
   double logPseudoDet() const;   // b log n + log det M_r
+  // x = M_r⁻¹ b (both reducedDim()); needs factorize().
+  void solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x);
   // trace(M⁺) = trace(M_r⁻¹) − (1/n) Σ_c (1⊗e_c)ᵀ G (1⊗e_c); exact (block solves).
   double pseudoInverseTrace();
 

@@ -1,0 +1,153 @@
+#include "dsgx/spectral/low_rank_dopt.h"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <Eigen/Cholesky>
+
+#include "dsgx/spectral/agent_graph.h"
+#include "dsgx/spectral/fim.h"
+#include "dsgx/spectral/hallucination.h"
+#include "dsgx/spectral/pose_graph.h"
+
+namespace dsgx::spectral {
+namespace {
+
+constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+
+struct Incidence {
+  std::vector<std::pair<std::size_t, double>> existing;  // (reduced node + 1, sign), anchor skipped
+  std::vector<std::pair<std::size_t, double>> added;     // (new node − n, sign)
+};
+
+}  // namespace
+
+double DOptUpdate::d_opt() const { return std::exp(log_d_opt); }
+
+double logDOptFromLogDet(std::size_t nodes, double log_det_reduced) {
+  if (nodes == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double n = static_cast<double>(nodes);
+  return (std::log(n) + log_det_reduced) / n;
+}
+
+DOptEvaluator::DOptEvaluator(std::size_t num_nodes, EdgeEnds ends,
+                             const std::vector<double>& weights)
+    : n_(num_nodes) {
+  if (n_ == 0) throw PoseGraphError("D-opt of an empty graph");
+  if (weights.size() != ends.size()) throw PoseGraphError("one weight per edge is required");
+  if (n_ < 2) return;
+  laplacian_.emplace(n_, 1, std::move(ends), SparseCholesky::Mode::kAuto);
+  laplacian_->setWeights(weights);
+  if (!laplacian_->factorize())
+    throw PoseGraphError("the reduced Laplacian is not positive definite (disconnected graph?)");
+  log_det_ = laplacian_->logDetReduced();
+}
+
+DOptEvaluator DOptEvaluator::fromAgentGraph(const AgentGraph& graph) {
+  return DOptEvaluator(graph.numKeyframes(), edgeEnds(graph.poseGraph()), graph.edgeWeights());
+}
+
+double DOptEvaluator::dOpt() const { return std::exp(logDOpt()); }
+
+const Eigen::VectorXd& DOptEvaluator::column(std::size_t node, std::size_t& solves) {
+  auto it = columns_.find(node);
+  if (it != columns_.end()) return it->second;
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(laplacian_->reducedDim()), x;
+  e[static_cast<Eigen::Index>(node) - 1] = 1.0;
+  laplacian_->solveReduced(e, x);
+  ++solves;
+  return columns_.emplace(node, std::move(x)).first->second;
+}
+
+DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges) {
+  const std::size_t total = n_ + extra_nodes;
+  const Eigen::Index m = static_cast<Eigen::Index>(edges.size());
+  DOptUpdate out;
+  out.nodes = total;
+  // Incidence of each new edge, split into existing (reduced) and new rows.
+  std::vector<Incidence> inc(edges.size());
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    const WeightedEdge& e = edges[j];
+    if (e.from >= total || e.to >= total || e.from == e.to)
+      throw PoseGraphError("candidate edge with invalid end nodes");
+    if (!std::isfinite(e.weight) || e.weight < 0.0)
+      throw PoseGraphError("candidate edge weight must be finite and non-negative");
+    for (const auto& [node, sign] : {std::pair{e.from, 1.0}, std::pair{e.to, -1.0}}) {
+      if (node >= n_) inc[j].added.emplace_back(node - n_, sign);
+      else if (node > 0) inc[j].existing.emplace_back(node, sign);
+    }
+  }
+  // G = U_Eᵀ L_r⁻¹ U_E from cached columns of L_r⁻¹.
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m, m);
+  for (Eigen::Index l = 0; l < m; ++l)
+    for (const auto& [y, sy] : inc[l].existing) {
+      const Eigen::VectorXd& col = column(y, out.new_solves);
+      for (Eigen::Index j = 0; j <= l; ++j)
+        for (const auto& [x, sx] : inc[j].existing)
+          g(j, l) += sx * sy * col[static_cast<Eigen::Index>(x) - 1];
+    }
+  const Eigen::MatrixXd g_full = g.selfadjointView<Eigen::Upper>();
+  Eigen::VectorXd w_half(m);
+  for (Eigen::Index j = 0; j < m; ++j) w_half[j] = std::sqrt(edges[j].weight);
+  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(m, m) +
+                            w_half.asDiagonal() * g_full * w_half.asDiagonal();
+  const Eigen::LLT<Eigen::MatrixXd> h_llt(h);
+  if (h_llt.info() != Eigen::Success) throw PoseGraphError("low-rank update: H is not SPD");
+  const double log_det_h = 2.0 * h_llt.matrixLLT().diagonal().array().log().sum();
+  // S = U_N K U_Nᵀ with K = W^½ H⁻¹ W^½.
+  const Eigen::MatrixXd k =
+      w_half.asDiagonal() * h_llt.solve(Eigen::MatrixXd(w_half.asDiagonal()));
+  const Eigen::Index kn = static_cast<Eigen::Index>(extra_nodes);
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(kn, kn);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index l = 0; l < m; ++l)
+      for (const auto& [a, sa] : inc[j].added)
+        for (const auto& [b, sb] : inc[l].added)
+          s(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) += sa * sb * k(j, l);
+  double log_det_s = 0.0;
+  if (kn > 0) {
+    const Eigen::LLT<Eigen::MatrixXd> s_llt(s);
+    if (s_llt.info() != Eigen::Success) {
+      out.log_det_reduced = kMinusInf;
+      out.log_d_opt = kMinusInf;
+      return out;
+    }
+    log_det_s = 2.0 * s_llt.matrixLLT().diagonal().array().log().sum();
+  }
+  out.log_det_reduced = log_det_ + log_det_h + log_det_s;
+  out.log_d_opt = logDOptFromLogDet(total, out.log_det_reduced);
+  return out;
+}
+
+std::vector<WeightedEdge> weightedEdges(const Branch& branch) {
+  std::vector<WeightedEdge> out;
+  out.reserve(branch.edges.size());
+  for (const BranchEdge& e : branch.edges) out.push_back({e.from, e.to, e.weight});
+  return out;
+}
+
+DOptUpdate DOptEvaluator::evaluate(const Branch& branch) {
+  if (branch.base_nodes != n_)
+    throw PoseGraphError("the branch was hallucinated from a graph of another size");
+  return evaluate(branch.numNodes(), weightedEdges(branch));
+}
+
+double refactorizedLogDetReduced(std::size_t num_nodes, const EdgeEnds& ends,
+                                 const std::vector<double>& weights, std::size_t extra_nodes,
+                                 const std::vector<WeightedEdge>& edges) {
+  const std::size_t total = num_nodes + extra_nodes;
+  if (total < 2) return 0.0;
+  EdgeEnds all = ends;
+  std::vector<double> w = weights;
+  for (const WeightedEdge& e : edges) {
+    all.emplace_back(e.from, e.to);
+    w.push_back(e.weight);
+  }
+  BlockGraphMatrix l(total, 1, std::move(all), SparseCholesky::Mode::kAuto);
+  l.setWeights(w);
+  if (!l.factorize()) return kMinusInf;
+  return l.logDetReduced();
+}
+
+}  // namespace dsgx::spectral
