@@ -1,0 +1,472 @@
+// Places layer tests. Oracles: an analytic two-room scene with a doorway (distances to the
+// walls known in closed form) mapped through the front end from synthetic frames; a batch
+// extraction of the same GVD for the incremental updates; an analytic box TSDF for removals;
+// the studio's ground truth (rooms, navigable footprint) for a run with the real sensor.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/mesh/ground_truth_tour.h"
+#include "dsgx/mesh/scene_io.h"
+#include "dsgx/places/distance_oracle.h"
+#include "dsgx/places/front_end.h"
+#include "dsgx/places/place_extractor.h"
+#include "dsgx/places/place_queries.h"
+#include "dsgx/render/sensor.h"
+#include "map_test_util.h"
+#include "synthetic_frames.h"
+
+namespace dsgx::places {
+namespace {
+
+using dsg::NodeId;
+using Eigen::Vector3d;
+
+// Two 3.9 x 4 x 2.5 m rooms side by side, split by a 0.2 m wall at x in [3.9, 4.1] with a
+// 1.0 m wide, 2.0 m high doorway at y in [1.5, 2.5].
+struct TwoRooms {
+  static constexpr double kLength = 8.0, kWidth = 4.0, kHeight = 2.5;
+  static constexpr double kWallLo = 3.9, kWallHi = 4.1;
+  static constexpr double kDoorLo = 1.5, kDoorHi = 2.5, kDoorTop = 2.0;
+
+  std::vector<oracle::Box> wallParts() const {
+    return {{{kWallLo, 0, 0}, {kWallHi, kDoorLo, kHeight}},
+            {{kWallLo, kDoorHi, 0}, {kWallHi, kWidth, kHeight}},
+            {{kWallLo, kDoorLo, kDoorTop}, {kWallHi, kDoorHi, kHeight}}};
+  }
+  testing::SyntheticScene scene() const {
+    testing::SyntheticScene s;
+    s.addRoom({0, 0, 0}, {kLength, kWidth, kHeight});
+    std::uint32_t instance = 2;
+    for (const oracle::Box& b : wallParts())
+      s.addBox(b.lo, b.hi, testing::SyntheticScene::cls("wall"), instance++);
+    return s;
+  }
+  // Distance from an interior point to the nearest surface (room faces, wall parts) [m].
+  double clearance(const Vector3d& p) const {
+    double d = std::min({p.x(), kLength - p.x(), p.y(), kWidth - p.y(), p.z(), kHeight - p.z()});
+    for (const oracle::Box& b : wallParts()) {
+      const Vector3d q = p.cwiseMax(b.lo).cwiseMin(b.hi);
+      d = std::min(d, (q - p).norm());
+    }
+    return d;
+  }
+  bool interior(const Vector3d& p) const {
+    if (p.x() <= 0 || p.x() >= kLength || p.y() <= 0 || p.y() >= kWidth || p.z() <= 0 ||
+        p.z() >= kHeight)
+      return false;
+    for (const oracle::Box& b : wallParts())
+      if (b.contains(p)) return false;
+    return true;
+  }
+  std::vector<Eigen::Isometry3d> poses() const {
+    std::vector<Eigen::Isometry3d> out;
+    for (const Vector3d& c : {Vector3d(2.0, 2.0, 1.2), Vector3d(4.0, 2.0, 1.2), Vector3d(6.0, 2.0, 1.2)}) {
+      const auto p = testing::lookAround(c, 8, {0.0, 35.0, -35.0});
+      out.insert(out.end(), p.begin(), p.end());
+    }
+    return out;
+  }
+};
+
+FrontEndConfig frontEndConfig() {
+  FrontEndConfig c;
+  c.map.voxel_size_m = 0.10;
+  c.mesh_every_n_frames = 1000;  // the mesh is not under test
+  // Floor seen at grazing incidence from far away (the doorway, the other room) gets projective
+  // TSDF values beyond the site band, which removes floor sites from the ESDF; keep the range
+  // to what each viewpoint sees at a steep enough angle.
+  c.map.max_integration_range_m = 3.2;
+  return c;
+}
+
+struct Mapped {
+  std::vector<render::Frame> frames;
+  std::vector<Vector3d> sensors;
+};
+
+const Mapped& twoRoomFrames() {
+  static const Mapped m = [] {
+    Mapped out;
+    const TwoRooms rooms;
+    const testing::SyntheticScene scene = rooms.scene();
+    const render::Intrinsics k = testing::intrinsics(160, 120, 90.0);
+    for (const Eigen::Isometry3d& T : rooms.poses()) {
+      out.frames.push_back(scene.render(k, T, 10.0));
+      out.sensors.push_back(T.translation());
+    }
+    return out;
+  }();
+  return m;
+}
+
+// Every place-place edge as (lo, hi, weight), sorted.
+std::vector<std::tuple<NodeId, NodeId, double>> placeEdges(const dsg::SceneGraph& g) {
+  std::vector<std::tuple<NodeId, NodeId, double>> out;
+  for (const dsg::EdgeKey& e : g.intraLayerEdges(dsg::layout::kPlaceLayer))
+    out.emplace_back(e.lo, e.hi, g.getEdge(e.lo, e.hi).attributes.weight);
+  return out;
+}
+
+const dsg::PlaceNodeAttributes& place(const dsg::SceneGraph& g, NodeId id) {
+  return *g.getNode(id).as<dsg::PlaceNodeAttributes>();
+}
+
+// Connected components of the places layer: place -> component label.
+std::map<NodeId, int> components(const dsg::SceneGraph& g) {
+  std::map<NodeId, int> label;
+  int next = 0;
+  for (const NodeId start : g.nodeIds(dsg::layout::kPlaceLayer)) {
+    if (label.count(start)) continue;
+    std::vector<NodeId> stack{start};
+    label[start] = next;
+    while (!stack.empty()) {
+      const NodeId n = stack.back();
+      stack.pop_back();
+      for (const NodeId m : g.neighbours(n))
+        if (!label.count(m)) label[m] = next, stack.push_back(m);
+    }
+    ++next;
+  }
+  return label;
+}
+
+// Whether the places satisfying `in` form one connected set through edges among themselves.
+template <typename Pred>
+bool inducedConnected(const dsg::SceneGraph& g, Pred in) {
+  std::vector<NodeId> members;
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer))
+    if (in(place(g, id).position)) members.push_back(id);
+  if (members.empty()) return false;
+  std::set<NodeId> seen{members.front()};
+  std::vector<NodeId> stack{members.front()};
+  while (!stack.empty()) {
+    const NodeId n = stack.back();
+    stack.pop_back();
+    for (const NodeId m : g.neighbours(n))
+      if (in(place(g, m).position) && seen.insert(m).second) stack.push_back(m);
+  }
+  return seen.size() == members.size();
+}
+
+// Every place of `a` within `radius` of some place of `b`; returns the worst distance.
+double worstCover(const dsg::SceneGraph& a, const dsg::SceneGraph& b) {
+  double worst = 0.0;
+  for (const NodeId ia : a.nodeIds(dsg::layout::kPlaceLayer)) {
+    double best = 1e9;
+    for (const NodeId ib : b.nodeIds(dsg::layout::kPlaceLayer))
+      best = std::min(best, (place(a, ia).position - place(b, ib).position).norm());
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(PlacesConfigTest, RejectsBadValuesNamingTheKey) {
+  PlacesConfig c;
+  c.compression_distance_m = -1;
+  try {
+    PlaceExtractor e(c);
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("places.compression_distance_m"), std::string::npos)
+        << err.what();
+  }
+  PlacesConfig m;
+  m.min_component_size = 0;
+  EXPECT_THROW(PlaceExtractor{m}, InputError);
+}
+
+TEST(PlaceQueriesTest, NearestAndContainingPlace) {
+  dsg::SceneGraph g;
+  EXPECT_FALSE(findNearestPlace(g, Vector3d::Zero()));
+  auto add = [&](std::uint64_t i, Vector3d p, double r) {
+    dsg::PlaceNodeAttributes a;
+    a.position = p;
+    a.distance = r;
+    g.addNode(dsg::layout::kPlaceLayer, dsg::NodeSymbol('p', i), a);
+  };
+  add(0, {0, 0, 0}, 1.0);   // big sphere
+  add(1, {1.5, 0, 0}, 0.2); // small sphere, nearer to (1.2, 0, 0) but not containing it
+  EXPECT_EQ(*findNearestPlace(g, {0.9, 0, 0}), NodeId(dsg::NodeSymbol('p', 0)));  // contained
+  EXPECT_EQ(*findNearestPlace(g, {1.45, 0, 0}), NodeId(dsg::NodeSymbol('p', 1)));
+  EXPECT_EQ(*findNearestPlace(g, {3, 0, 0}), NodeId(dsg::NodeSymbol('p', 1)));  // nearest centre
+  EXPECT_FALSE(placeContaining(g, {3, 0, 0}));
+  EXPECT_EQ(*placeContaining(g, {0.5, 0, 0}), NodeId(dsg::NodeSymbol('p', 0)));
+}
+
+// (oracle) The two-room scene mapped from the rooms' centres and the doorway.
+class TwoRoomPlacesTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Mapped& m = twoRoomFrames();
+    fe_ = new FrontEnd(frontEndConfig());
+    graph_ = new dsg::SceneGraph();
+    PlaceExtractor ex;
+    for (std::size_t i = 0; i < m.frames.size(); ++i) {
+      fe_->processFrame(m.frames[i]);
+      const PlaceUpdateStats s = ex.update(fe_->esdf(), *graph_, m.sensors[i], i);
+      total_s_ += s.elapsed_s;
+      max_s_ = std::max(max_s_, s.elapsed_s);
+    }
+  }
+  static void TearDownTestSuite() {
+    delete fe_;
+    delete graph_;
+  }
+  static FrontEnd* fe_;
+  static dsg::SceneGraph* graph_;
+  static double total_s_, max_s_;
+};
+FrontEnd* TwoRoomPlacesTest::fe_ = nullptr;
+dsg::SceneGraph* TwoRoomPlacesTest::graph_ = nullptr;
+double TwoRoomPlacesTest::total_s_ = 0.0;
+double TwoRoomPlacesTest::max_s_ = 0.0;
+
+TEST_F(TwoRoomPlacesTest, PlacesLieInFreeSpaceWithTheirClearance) {
+  const TwoRooms rooms;
+  const dsg::SceneGraph& g = *graph_;
+  const auto ids = g.nodeIds(dsg::layout::kPlaceLayer);
+  std::printf("two rooms: %zu places, %zu place edges, %zu GVD voxels; update mean %.2f ms, max %.2f ms\n",
+              ids.size(), placeEdges(g).size(), fe_->gvd().size(),
+              1e3 * total_s_ / twoRoomFrames().frames.size(), 1e3 * max_s_);
+  ASSERT_GT(ids.size(), 20u);
+  double worst = 0.0;
+  for (const NodeId id : ids) {
+    const auto& a = place(g, id);
+    ASSERT_TRUE(rooms.interior(a.position)) << dsg::symbolName(id) << " at " << a.position.transpose();
+    const double truth = rooms.clearance(a.position);
+    worst = std::max(worst, std::fabs(truth - a.distance));
+    EXPECT_NEAR(a.distance, truth, 0.15) << dsg::symbolName(id) << " at " << a.position.transpose();
+    EXPECT_GE(truth, PlacesConfig{}.min_distance_m - 0.15);
+    EXPECT_GE(a.num_basis_points, 2u);
+    EXPECT_TRUE(fe_->gvd().contains(fe_->esdf().geometry().globalIndexOf(a.position)));
+  }
+  std::printf("worst |distance - analytic clearance| %.3f m\n", worst);
+}
+
+TEST_F(TwoRoomPlacesTest, RoomsConnectedOnlyThroughTheDoor) {
+  const TwoRooms rooms;
+  const dsg::SceneGraph& g = *graph_;
+  const double mid = 0.5 * (TwoRooms::kWallLo + TwoRooms::kWallHi);
+  EXPECT_TRUE(inducedConnected(g, [&](const Vector3d& p) { return p.x() < mid; }));
+  EXPECT_TRUE(inducedConnected(g, [&](const Vector3d& p) { return p.x() >= mid; }));
+  std::size_t crossing = 0;
+  for (const auto& [a, b, w] : placeEdges(g)) {
+    const Vector3d pa = place(g, a).position, pb = place(g, b).position;
+    // No edge passes through a wall: every point of it has positive analytic clearance, and
+    // its weight is the clearance along it (within the ESDF's error).
+    double min_truth = 1e9;
+    for (int i = 0; i <= 50; ++i) {
+      const Vector3d q = pa + (pb - pa) * (i / 50.0);
+      ASSERT_TRUE(rooms.interior(q)) << "edge through a wall at " << q.transpose();
+      min_truth = std::min(min_truth, rooms.clearance(q));
+    }
+    EXPECT_NEAR(w, min_truth, 0.2);
+    EXPECT_TRUE(g.getEdge(a, b).attributes.weighted);
+    if ((pa.x() < mid) == (pb.x() < mid)) continue;
+    ++crossing;
+    const Vector3d q = pa + (pb - pa) * ((mid - pa.x()) / (pb.x() - pa.x()));
+    EXPECT_GE(q.y(), TwoRooms::kDoorLo);
+    EXPECT_LE(q.y(), TwoRooms::kDoorHi);
+    EXPECT_LE(q.z(), TwoRooms::kDoorTop);
+  }
+  EXPECT_GE(crossing, 1u);
+  const auto comp = components(g);
+  std::set<int> labels;
+  for (const auto& [id, c] : comp) labels.insert(c);
+  EXPECT_EQ(labels.size(), 1u) << "the places graph is one component";
+}
+
+TEST(PlaceExtractorTest, IncrementalMatchesBatchAndIsDeterministic) {
+  const Mapped& m = twoRoomFrames();
+  FrontEnd fe(frontEndConfig());
+  dsg::SceneGraph inc, inc2;
+  PlaceExtractor ex, ex2;
+  std::size_t removed = 0, kept = 0;
+  FrontEnd fe2(frontEndConfig());
+  for (std::size_t i = 0; i < m.frames.size(); ++i) {
+    fe.processFrame(m.frames[i]);
+    fe2.processFrame(m.frames[i]);
+    const PlaceUpdateStats s = ex.update(fe.esdf(), inc, m.sensors[i], i);
+    ex2.update(fe2.esdf(), inc2, m.sensors[i], i);
+    removed += s.removed;
+    kept += s.kept;
+    EXPECT_FALSE(s.resynced);
+    EXPECT_EQ(s.places, inc.numNodes(dsg::layout::kPlaceLayer));
+  }
+  // Determinism: the same input gives the same graph.
+  ASSERT_EQ(inc.nodeIds(dsg::layout::kPlaceLayer), inc2.nodeIds(dsg::layout::kPlaceLayer));
+  for (const NodeId id : inc.nodeIds(dsg::layout::kPlaceLayer)) {
+    EXPECT_EQ(place(inc, id).position, place(inc2, id).position);
+    EXPECT_EQ(place(inc, id).distance, place(inc2, id).distance);
+  }
+  EXPECT_EQ(placeEdges(inc), placeEdges(inc2));
+
+  dsg::SceneGraph batch;
+  PlaceExtractor bx;
+  bx.extractAll(fe.esdf(), batch);
+  const std::size_t ni = inc.numNodes(dsg::layout::kPlaceLayer);
+  const std::size_t nb = batch.numNodes(dsg::layout::kPlaceLayer);
+  const double compression = PlacesConfig{}.compression_distance_m;
+  const double w1 = worstCover(inc, batch), w2 = worstCover(batch, inc);
+  std::printf("incremental %zu places (%zu kept, %zu removed over the run), batch %zu; worst cover "
+              "%.3f / %.3f m\n", ni, kept, removed, nb, w1, w2);
+  EXPECT_LE(std::abs(static_cast<double>(ni) - static_cast<double>(nb)), 0.15 * nb + 2);
+  EXPECT_LE(w1, compression + 0.1);
+  EXPECT_LE(w2, compression + 0.1);
+  EXPECT_GT(kept, 0u);
+}
+
+// An obstacle appears in a mapped room (analytic TSDF): the places where it stands disappear,
+// their children move to surviving places, and the result matches a batch extraction.
+TEST(PlaceExtractorTest, PlacesDisappearWithTheirGvdVoxels) {
+  const GridGeometry geo{0.10, 8};
+  const double trunc = 0.3;
+  oracle::BoxScene scene = oracle::roomScene({4.0, 3.0, 2.4}, 0.2, true);
+  Layer<TsdfVoxel> tsdf(geo);
+  const auto blocks = oracle::blocksOverlapping(geo, scene.region);
+  oracle::writeTsdf(scene, trunc, blocks, tsdf);
+  EsdfIntegrator esdf(geo, EsdfConfig{});
+  esdf.update(tsdf, blocks);
+  dsg::SceneGraph g;
+  PlacesConfig cfg;
+  cfg.active_radius_m = 0.0;  // only what changed is re-extracted
+  PlaceExtractor ex(cfg);
+  const PlaceUpdateStats first = ex.update(esdf, g, Vector3d(2, 1.5, 1.2), 1);
+  ASSERT_GT(first.added, 10u);
+  // Objects and an agent hang below the places where the box will stand.
+  const oracle::Box box{{1.2, 0.8, 0.0}, {2.8, 2.2, 1.6}};
+  std::vector<NodeId> children;
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+    const Vector3d p = place(g, id).position;
+    if (!box.contains(p) || children.size() >= 3) continue;
+    dsg::ObjectNodeAttributes o;
+    o.position = p;
+    const NodeId child = dsg::NodeSymbol('O', children.size());
+    g.addNode(dsg::layout::kObjectLayer, child, o);
+    g.addEdge(id, child);
+    children.push_back(child);
+  }
+  ASSERT_FALSE(children.empty());
+
+  scene.solids.push_back(box);
+  oracle::writeTsdf(scene, trunc, blocks, tsdf);
+  esdf.update(tsdf, blocks);
+  ASSERT_FALSE(esdf.gvd().removed().empty());
+  const PlaceUpdateStats s = ex.update(esdf, g, Vector3d(100, 100, 100), 2);
+  std::printf("box appears: region %zu cells, %zu removed (%zu merged), %zu added, %zu kept, %zu "
+              "re-parented, %zu places\n", s.region_cells, s.removed, s.merged, s.added, s.kept,
+              s.reparented, s.places);
+  EXPECT_GT(s.removed, 0u);
+  EXPECT_EQ(s.reparented, children.size());
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+    const auto& a = place(g, id);
+    EXPECT_FALSE(box.contains(a.position)) << dsg::symbolName(id);
+    EXPECT_GE(scene.signedDistance(a.position), cfg.min_distance_m - 0.15);
+    EXPECT_TRUE(esdf.gvd().contains(geo.globalIndexOf(a.position))) << dsg::symbolName(id);
+  }
+  for (const NodeId child : children) {
+    const auto parent = g.parent(child);
+    ASSERT_TRUE(parent.has_value());
+    EXPECT_TRUE(dsg::layout::isPlace(*parent));
+    EXPECT_TRUE(g.hasNode(*parent));
+  }
+  dsg::SceneGraph batch;
+  PlaceExtractor bx(cfg);
+  bx.extractAll(esdf, batch);
+  const double w1 = worstCover(g, batch), w2 = worstCover(batch, g);
+  std::printf("after the box: %zu places vs batch %zu; worst cover %.3f / %.3f m\n",
+              g.numNodes(dsg::layout::kPlaceLayer), batch.numNodes(dsg::layout::kPlaceLayer), w1, w2);
+  EXPECT_LE(w1, cfg.compression_distance_m + 0.1);
+  EXPECT_LE(w2, cfg.compression_distance_m + 0.1);
+
+  // Removing the box again brings places back where it stood.
+  scene.solids.pop_back();
+  oracle::writeTsdf(scene, trunc, blocks, tsdf);
+  esdf.update(tsdf, blocks);
+  const PlaceUpdateStats back = ex.update(esdf, g, Vector3d(100, 100, 100), 3);
+  EXPECT_GT(back.added + back.moved, 0u);
+  std::size_t inside = 0;
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) inside += box.contains(place(g, id).position);
+  EXPECT_GT(inside, 0u);
+}
+
+// The studio through the real sensor along its ground-truth tour.
+TEST(PlaceExtractorStudioTest, PlacesInsideRoomsAndConnected) {
+  std::optional<mesh::Scene> scene;
+  try {
+    scene = mesh::loadScene("studio", mesh::ImportConfig{});
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "studio not loadable: " << e.what();
+  }
+  const mesh::GroundTruth& gt = scene->ground_truth;
+  ASSERT_TRUE(gt.start.has_value());
+  const auto tour = mesh::groundTruthTour(gt, mesh::TourConfig{});
+  ASSERT_FALSE(tour.empty());
+  render::SensorConfig sc;
+  sc.camera.width_px = 320;
+  sc.camera.height_px = 240;
+  const render::Sensor sensor(*scene, sc);
+  FrontEnd fe(frontEndConfig());
+  dsg::SceneGraph g;
+  PlaceExtractor ex;
+  const std::size_t stride = std::max<std::size_t>(1, tour.size() / 120);
+  double total_s = 0.0, max_s = 0.0;
+  std::size_t updates = 0;
+  for (std::size_t i = 0; i < tour.size(); i += stride) {
+    const Vector3d eye(tour[i].xy.x(), tour[i].xy.y(), gt.start->position.z() + 1.0);
+    fe.processFrame(sensor.render(render::sensorPose(eye, tour[i].yaw_rad, 0.2), i));
+    const PlaceUpdateStats s = ex.update(fe.esdf(), g, eye, i);
+    total_s += s.elapsed_s;
+    max_s = std::max(max_s, s.elapsed_s);
+    ++updates;
+  }
+  const auto ids = g.nodeIds(dsg::layout::kPlaceLayer);
+  ASSERT_GT(ids.size(), 10u);
+  std::size_t outside = 0;
+  for (const NodeId id : ids) {
+    const Vector3d p = place(g, id).position;
+    if (!gt.roomAt(p) && !gt.footprint.navigable(p.head<2>())) ++outside;
+  }
+  const double outside_frac = static_cast<double>(outside) / ids.size();
+
+  const auto comp = components(g);
+  std::vector<Eigen::Vector2d> cells;
+  const mesh::NavigableFootprint& f = gt.footprint;
+  for (int iy = 0; iy < f.height; ++iy)
+    for (int ix = 0; ix < f.width; ++ix)
+      if (f.cells[static_cast<std::size_t>(iy) * f.width + ix])
+        cells.push_back(f.origin + f.resolution_m * Eigen::Vector2d(ix + 0.5, iy + 0.5));
+  ASSERT_FALSE(cells.empty());
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+  const double z = gt.start->position.z() + 1.2;
+  int connected = 0;
+  const int pairs = 200;
+  for (int k = 0; k < pairs; ++k) {
+    const Eigen::Vector2d a = cells[pick(rng)], b = cells[pick(rng)];
+    const auto pa = findNearestPlace(g, Vector3d(a.x(), a.y(), z));
+    const auto pb = findNearestPlace(g, Vector3d(b.x(), b.y(), z));
+    if (pa && pb && comp.at(*pa) == comp.at(*pb)) ++connected;
+  }
+  std::set<int> labels;
+  for (const auto& [id, c] : comp) labels.insert(c);
+  std::printf("studio: %zu updates, %zu places, %zu edges, %zu components; %.1f%% outside GT; %d / %d "
+              "pairs connected; update mean %.2f ms, max %.2f ms\n",
+              updates, ids.size(), placeEdges(g).size(), labels.size(), 100 * outside_frac,
+              connected, pairs, 1e3 * total_s / updates, 1e3 * max_s);
+  EXPECT_LE(outside_frac, 0.03);
+  EXPECT_GE(connected, static_cast<int>(0.7 * pairs));
+}
+
+}  // namespace
+}  // namespace dsgx::places
