@@ -1,1 +1,3 @@
 dsgx_add_test(test_planner_tsp SOURCES test_tsp.cc LIBS dsgx::planner)
+dsgx_add_test(test_planner_paths SOURCES test_paths.cc LIBS dsgx::planner)
+dsgx_add_test(test_planner_viewpoints SOURCES test_viewpoints.cc LIBS dsgx::planner dsgx::render)

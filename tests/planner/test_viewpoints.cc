@@ -1,0 +1,233 @@
+// Sector-based viewpoints on the analytic room: view distance against a frustum oracle (the
+// renderer's camera pose), the cap, the sector nearest the robot, rejection outside free
+// space, blacklisting after N failures, nextSector, ESDF clearance and determinism.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "dsgx/planner/viewpoints.h"
+#include "dsgx/render/camera.h"
+#include "navigation_fixtures.h"
+
+namespace dsgx::planner {
+namespace {
+
+using testing::gridPlaces;
+
+// Fraction of points on the sphere (centre c, radius r) inside the frustum of a camera at
+// `cam` facing the centre horizontally, pitched down by `pitch`: tan bounds from the FoVs,
+// positive depth beyond min range, within max range.
+double fractionInView(const ViewpointConfig& cfg, const Eigen::Vector3d& cam, const Eigen::Vector3d& c,
+                      double r) {
+  const double yaw = std::atan2(c.y() - cam.y(), c.x() - cam.x());
+  const Eigen::Isometry3d T = render::sensorPose(cam, yaw, cfg.camera_pitch_rad);
+  const double th = std::tan(0.5 * cfg.horizontal_fov_deg * M_PI / 180);
+  const double tv = std::tan(0.5 * cfg.vertical_fov_deg * M_PI / 180);
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> n(0, 1);
+  int in = 0, total = 4000;
+  for (int i = 0; i < total; ++i) {
+    const Eigen::Vector3d p = c + r * Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+    const Eigen::Vector3d s = T.inverse() * p;
+    if (s.z() > cfg.min_range_m && std::abs(s.x()) <= th * s.z() && std::abs(s.y()) <= tv * s.z() &&
+        s.norm() <= cfg.max_range_m)
+      ++in;
+  }
+  return static_cast<double>(in) / total;
+}
+
+struct ViewpointFixture : ::testing::Test {
+  dsg::SceneGraph graph = gridPlaces(false);
+  PlaceGraphPaths places{PlaceGraphConfig{}};
+  void SetUp() override { places.update(graph); }
+};
+
+TEST_F(ViewpointFixture, ViewDistanceIsTwoAndAHalfRadiiForALevelCamera) {
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  ViewpointSampler sampler(cfg, &places);
+  for (double r : {0.2, 0.5, 1.0}) {
+    const ViewGeometry g = sampler.viewGeometry(r, 0.0, 100.0);
+    EXPECT_NEAR(g.required_distance_m, r / std::sin(23.4 * M_PI / 180), 1e-6);
+    EXPECT_NEAR(g.required_distance_m / r, 2.52, 0.01);
+    EXPECT_TRUE(g.fully_in_view);
+    EXPECT_DOUBLE_EQ(g.distance_m, g.required_distance_m);
+  }
+}
+
+TEST_F(ViewpointFixture, ViewDistanceAgreesWithTheFrustumOracle) {
+  ViewpointConfig cfg;  // pitched 0.2 rad down, camera 1 m above the floor
+  ViewpointSampler sampler(cfg, &places);
+  for (const auto& [r, z] : std::vector<std::pair<double, double>>{{0.5, 1.0}, {0.4, 0.4}, {0.8, 1.6}}) {
+    const Eigen::Vector3d c(0.0, 0.0, z);
+    const ViewGeometry g = sampler.viewGeometry(r, z - cfg.camera_height_m, 100.0);
+    ASSERT_TRUE(std::isfinite(g.required_distance_m));
+    const Eigen::Vector3d at(-g.required_distance_m - 1e-6, 0.0, cfg.camera_height_m);
+    EXPECT_EQ(fractionInView(cfg, at, c, r), 1.0) << "r=" << r << " z=" << z;
+    const Eigen::Vector3d closer(-0.95 * g.required_distance_m, 0.0, cfg.camera_height_m);
+    EXPECT_LT(fractionInView(cfg, closer, c, r), 1.0) << "r=" << r << " z=" << z;
+  }
+}
+
+TEST_F(ViewpointFixture, CappedDistanceReportsWhatIsInView) {
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  ViewpointSampler sampler(cfg, &places);
+  const ViewGeometry g = sampler.viewGeometry(1.0, 0.0, 1.5);  // needs 2.52 m
+  EXPECT_FALSE(g.fully_in_view);
+  EXPECT_LE(g.distance_m, 1.5 + 1e-12);
+  EXPECT_NEAR(g.in_view_radius_m, 1.5 * std::sin(23.4 * M_PI / 180), 1e-9);
+  // The reported sphere is in view; the full one is not.
+  const Eigen::Vector3d cam(-g.distance_m, 0.0, cfg.camera_height_m), c(0.0, 0.0, cfg.camera_height_m);
+  EXPECT_EQ(fractionInView(cfg, cam, c, g.in_view_radius_m - 1e-6), 1.0);
+  EXPECT_LT(fractionInView(cfg, cam, c, 1.0), 1.0);
+  // The sensor's range caps too: a 4 m sphere needs 10.1 m.
+  const ViewGeometry far = sampler.viewGeometry(4.0, 0.0, 100.0);
+  EXPECT_FALSE(far.fully_in_view);
+  EXPECT_LT(far.in_view_radius_m, 4.0);
+}
+
+TEST_F(ViewpointFixture, SamplesTheSectorNearestTheRobot) {
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  ViewpointSampler sampler(cfg, &places);
+  const ViewTarget t = ViewTarget::sphere(testing::placeId(500), {3.0, 2.0, 1.0}, 0.4, 2.0);
+  const double width = 2 * M_PI / cfg.num_sectors;
+  for (double bearing : {0.1, 1.0, 2.0, 3.0, -2.5, -0.7}) {
+    sampler.reset(t.id);
+    const Eigen::Vector2d robot = t.centre.head<2>() + 2.0 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    const auto s = sampler.sample(t, robot, 0.0);
+    ASSERT_TRUE(s);
+    const int expected = static_cast<int>(std::floor(std::fmod(bearing + 2 * M_PI, 2 * M_PI) / width));
+    EXPECT_EQ(s->sector, expected) << "bearing " << bearing;
+    const Eigen::Vector2d d = s->viewpoint.pose.xy - t.centre.head<2>();
+    double phi = std::atan2(d.y(), d.x());
+    if (phi < 0) phi += 2 * M_PI;
+    EXPECT_GE(phi, expected * width - 1e-9);
+    EXPECT_LE(phi, (expected + 1) * width + 1e-9);
+    EXPECT_NEAR(d.norm(), 0.4 / std::sin(23.4 * M_PI / 180), 1e-6);  // on the arc
+    // Faces the target.
+    EXPECT_NEAR(std::cos(s->viewpoint.pose.yaw_rad - std::atan2(-d.y(), -d.x())), 1.0, 1e-12);
+    EXPECT_EQ(s->viewpoint.target, t.id);
+    EXPECT_DOUBLE_EQ(s->viewpoint.utility, 2.0);
+    EXPECT_TRUE(places.inFreeSpace(s->viewpoint.pose.xy, t.id));
+  }
+}
+
+TEST_F(ViewpointFixture, RejectsOutsideFreeSpaceAndBlacklistsAfterNFailures) {
+  // Places of radius 0.35 m only for x <= 3: free space ends at x = 3.35, so the east of a
+  // target at x = 3.2 is not observed free space.
+  const dsg::SceneGraph west = gridPlaces(false, 0.15, 0.0, 3.0, 0.35);
+  PlaceGraphPaths west_places{PlaceGraphConfig{}};
+  west_places.update(west);
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  cfg.max_failures_per_sector = 5;
+  ViewpointSampler sampler(cfg, &west_places);
+  const ViewTarget t = ViewTarget::sphere(testing::placeId(500), {3.2, 2.0, 1.0}, 0.6);
+  const Eigen::Vector2d robot(5.5, 2.1);  // east, bearing ~0.05 rad: sector 0 first
+  const auto s = sampler.sample(t, robot, 0.0);
+  ASSERT_TRUE(s);
+  const SectorState* st = sampler.findSectors(t.id);
+  ASSERT_NE(st, nullptr);
+  EXPECT_TRUE(st->blacklisted.count(0));   // nearest sector: all 5 samples east of x = 3.6
+  EXPECT_TRUE(st->blacklisted.count(7));   // next nearest (bearing just below 0)
+  EXPECT_FALSE(st->blacklisted.count(s->sector));
+  EXPECT_TRUE(west_places.inFreeSpace(s->viewpoint.pose.xy, t.id));
+  EXPECT_LE(s->viewpoint.pose.xy.x(), 3.35 + 1e-9);
+  // The order of sectors tried follows proximity: the accepted one is the first not blacklisted.
+  for (int k : sampler.sectorsByProximity(t.centre.head<2>(), robot)) {
+    if (st->blacklisted.count(k)) continue;
+    EXPECT_EQ(k, s->sector);
+    break;
+  }
+  // With no place other than the target, every sector ends blacklisted.
+  dsg::SceneGraph lone;
+  testing::addPlace(lone, t.id, t.centre, 0.6);
+  PlaceGraphPaths lone_places{PlaceGraphConfig{}};
+  lone_places.update(lone);
+  ViewpointSampler lonely(cfg, &lone_places);
+  EXPECT_FALSE(lonely.sample(t, robot, 0.0));
+  EXPECT_EQ(lonely.findSectors(t.id)->blacklisted.size(), static_cast<std::size_t>(cfg.num_sectors));
+}
+
+TEST_F(ViewpointFixture, NextSectorAfterAVisit) {
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  ViewpointSampler sampler(cfg, &places);
+  const ViewTarget t = ViewTarget::sphere(testing::placeId(500), {3.0, 2.0, 1.0}, 0.3);
+  const Eigen::Vector2d robot(1.0, 2.1);
+  const auto first = sampler.sample(t, robot, 0.0);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(sampler.sample(t, robot, 0.0)->sector, first->sector);  // repeatable
+  const auto second = sampler.nextSector(t, first->viewpoint.pose.xy, 0.0);
+  ASSERT_TRUE(second);
+  EXPECT_NE(second->sector, first->sector);
+  EXPECT_TRUE(sampler.findSectors(t.id)->visited.count(first->sector));
+  // The next sector is the nearest remaining one to where the robot now stands.
+  const auto order = sampler.sectorsByProximity(t.centre.head<2>(), first->viewpoint.pose.xy);
+  EXPECT_EQ(order[0], first->sector);
+  EXPECT_EQ(second->sector, order[1]);
+  // Visiting every sector exhausts the target.
+  std::optional<ViewpointSample> s = second;
+  int visits = 2;
+  while ((s = sampler.nextSector(t, s->viewpoint.pose.xy, 0.0))) ++visits;
+  EXPECT_EQ(visits, cfg.num_sectors);
+}
+
+TEST_F(ViewpointFixture, EsdfClearanceRejectsViewpointsNearWalls) {
+  const testing::AnalyticRoom room(false);
+  const EsdfClearance clear(room.esdf->layer(), ClearanceConfig{});
+  // One big sphere claims the whole room as free: only the ESDF can reject the walls' margin.
+  dsg::SceneGraph big;
+  testing::addPlace(big, testing::placeId(0), {3.0, 2.0, 1.0}, 5.0);
+  PlaceGraphPaths big_places{PlaceGraphConfig{}};
+  big_places.update(big);
+  ViewpointConfig cfg;
+  cfg.camera_pitch_rad = 0.0;
+  ViewpointSampler with(cfg, &big_places, &clear), without(cfg, &big_places);
+  // A target by the south wall with a 1.26 m arc: the south sectors put the robot in the wall.
+  const ViewTarget t = ViewTarget::sphere(testing::placeId(500), {3.0, 0.6, 1.0}, 0.5);
+  const Eigen::Vector2d robot(3.0, -3.0);  // "south" of it, bearing -pi/2
+  const auto a = without.sample(t, robot, 0.0);
+  const auto b = with.sample(t, robot, 0.0);
+  ASSERT_TRUE(a && b);
+  EXPECT_FALSE(clear.isFree(a->viewpoint.pose.xy, 0.0));
+  EXPECT_TRUE(clear.isFree(b->viewpoint.pose.xy, 0.0));
+  EXPECT_GE(testing::horizontalClearance(b->viewpoint.pose.xy, false), 0.25 - 0.1);
+  EXPECT_FALSE(with.findSectors(t.id)->blacklisted.empty());
+}
+
+TEST_F(ViewpointFixture, DeterministicAndOrderIndependent) {
+  ViewpointConfig cfg;
+  const ViewTarget a = ViewTarget::sphere(testing::placeId(501), {2.0, 2.0, 1.0}, 0.3);
+  const ViewTarget b = ViewTarget::box(testing::placeId(502), {4.0, 1.5, 0.5}, {0.6, 0.4, 0.8});
+  EXPECT_NEAR(b.radius_m, 0.5 * std::sqrt(0.36 + 0.16 + 0.64), 1e-12);
+  const Eigen::Vector2d robot(1.0, 1.0);
+  ViewpointSampler s1(cfg, &places), s2(cfg, &places);
+  const auto a1 = s1.sample(a, robot, 0.0), b1 = s1.sample(b, robot, 0.0);
+  const auto b2 = s2.sample(b, robot, 0.0), a2 = s2.sample(a, robot, 0.0);
+  ASSERT_TRUE(a1 && b1 && a2 && b2);
+  EXPECT_EQ(a1->viewpoint.pose.xy, a2->viewpoint.pose.xy);
+  EXPECT_EQ(b1->viewpoint.pose.xy, b2->viewpoint.pose.xy);
+  cfg.seed = 2;
+  ViewpointSampler s3(cfg, &places);
+  EXPECT_NE(s3.sample(a, robot, 0.0)->viewpoint.pose.xy, a1->viewpoint.pose.xy);
+}
+
+TEST(ViewpointSampler, BadConfigNamesTheKey) {
+  PlaceGraphPaths places{PlaceGraphConfig{}};
+  ViewpointConfig cfg;
+  cfg.num_sectors = 0;
+  try {
+    ViewpointSampler s(cfg, &places);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("viewpoints.num_sectors"), std::string::npos);
+  }
+  EXPECT_THROW(ViewpointSampler(ViewpointConfig{}, nullptr), InputError);
+}
+
+}  // namespace
+}  // namespace dsgx::planner
