@@ -28,9 +28,4 @@ target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx
 find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 target_include_directories(dsgx_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(dsgx_planner PRIVATE ${DSGX_OMPL_LIBRARY})
-# OMPL stays inside planner/src (navigator's RRT-Connect wrapper). Debian's omplConfig also lists
-# Boost's -dev libraries, which libompl.so already links itself: link libompl alone.
-find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
-target_include_directories(dsgx_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(dsgx_planner PRIVATE ${DSGX_OMPL_LIBRARY})
 dsgx_target_warnings(dsgx_planner)
