@@ -1,6 +1,7 @@
 # The dsgx command-line tool.
 add_executable(dsgx
   cmd_config.cc
+  cmd_eval.cc
   cmd_explore.cc
   cmd_render.cc
   cmd_scene.cc
@@ -12,7 +13,7 @@ add_executable(dsgx
 )
 configure_file(${PROJECT_SOURCE_DIR}/cmake/build_dir.h.in
                ${CMAKE_BINARY_DIR}/generated/dsgx/build_dir.h @ONLY)
-target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools
+target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools dsgx::eval
                                    CLI11::CLI11 fmt::fmt
                                    OpenCV::imgcodecs)
 dsgx_target_warnings(dsgx)

@@ -37,5 +37,6 @@ void registerSpectralCommands(CLI::App& root, AppContext& ctx);
 void registerExploreCommand(CLI::App& root, AppContext& ctx);
 void registerTestCommand(CLI::App& root, AppContext& ctx);
 void registerRenderCommand(CLI::App& root, AppContext& ctx);
+void registerEvalCommand(CLI::App& root, AppContext& ctx);
 
 }  // namespace dsgx::app

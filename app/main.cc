@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app::registerSpectralCommands(root, ctx);
   app::registerRenderCommand(root, ctx);
   app::registerExploreCommand(root, ctx);
+  app::registerEvalCommand(root, ctx);
   app::registerTestCommand(root, ctx);
 
   try {

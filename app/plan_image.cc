@@ -5,34 +5,67 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "dsgx/core/io.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/mesh/labels.h"
 
 namespace dsgx::app {
 namespace {
 
 cv::Scalar bgr(const std::array<std::uint8_t, 3>& rgb) { return {double(rgb[2]), double(rgb[1]), double(rgb[0])}; }
 
-}  // namespace
+cv::Scalar classColour(const std::string& name) {
+  return bgr(mesh::classColor(mesh::findClass(name).value_or(mesh::otherClass())));
+}
 
-void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
-                    double pixels_per_m, const PlanOverlay* overlay) {
-  const Eigen::AlignedBox3f b = scene.bounds();
-  const double margin = 0.5;
-  const Eigen::Vector2d lo = b.min().head<2>().cast<double>() - Eigen::Vector2d::Constant(margin);
-  const Eigen::Vector2d hi = b.max().head<2>().cast<double>() + Eigen::Vector2d::Constant(margin);
-  const double max_side_px = 4000.0;
-  const double scale = std::min(pixels_per_m, max_side_px / std::max(hi.x() - lo.x(), hi.y() - lo.y()));
-  const int w = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) * scale)));
-  const int h = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) * scale)));
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](const Eigen::Vector2d& p) {
-    return cv::Point(static_cast<int>(std::lround((p.x() - lo.x()) * scale)),
-                     static_cast<int>(std::lround((hi.y() - p.y()) * scale)));  // y up
-  };
-  const auto& gt = scene.ground_truth;
-  // Footprint cells.
-  const auto& fp = gt.footprint;
+// A distinct colour per room index (hues spaced by the golden angle).
+cv::Scalar roomColour(int index) {
+  if (index < 0) return {150, 150, 150};
+  const double h = std::fmod(index * 137.508, 360.0) / 60.0;
+  const double x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
+  const double s = 0.75, v = 0.85;
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(h)) {
+    case 0: r = 1, g = x; break;
+    case 1: r = x, g = 1; break;
+    case 2: g = 1, b = x; break;
+    case 3: g = x, b = 1; break;
+    case 4: r = x, b = 1; break;
+    default: r = 1, b = x; break;
+  }
+  auto c = [&](double u) { return 255.0 * v * (1.0 - s + s * u); };
+  return {c(b), c(g), c(r)};
+}
+
+// World metres -> pixels, y up.
+struct Projection {
+  Eigen::Vector2d lo, hi;
+  double scale = 1.0;
+  cv::Point operator()(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::lround((p.x() - lo.x()) * scale)),
+            static_cast<int>(std::lround((hi.y() - p.y()) * scale))};
+  }
+};
+
+// The four floor corners of an oriented box (its two most horizontal axes).
+std::vector<cv::Point> boxFootprint(const Projection& px, const Eigen::Vector3d& center,
+                                    const Eigen::Vector3d& e, const Eigen::Matrix3d& rotation) {
+  int zaxis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(rotation(2, k)) > std::abs(rotation(2, zaxis))) zaxis = k;
+  const int a0 = (zaxis + 1) % 3, a1 = (zaxis + 2) % 3;
+  const double signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  std::vector<cv::Point> corners;
+  for (const auto& s : signs) {
+    const Eigen::Vector3d p = center + rotation.col(a0) * (s[0] * e[a0]) + rotation.col(a1) * (s[1] * e[a1]);
+    corners.push_back(px(p.head<2>()));
+  }
+  return corners;
+}
+
+void drawFootprint(cv::Mat& img, const Projection& px, const mesh::NavigableFootprint& fp) {
   for (int y = 0; y < fp.height; ++y)
     for (int x = 0; x < fp.width; ++x) {
       if (!fp.cells[static_cast<std::size_t>(y) * fp.width + x]) continue;
@@ -41,7 +74,10 @@ void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
       cv::rectangle(img, px({c0.x(), c1.y()}), px({c1.x(), c0.y()}), cv::Scalar(215, 240, 215),
                     cv::FILLED);
     }
-  // Walls and other geometry in the robot's band, as thin grey projections of their edges.
+}
+
+// Walls as thin grey projections of their triangle edges.
+void drawWalls(cv::Mat& img, const Projection& px, const mesh::Scene& scene) {
   const auto wall = mesh::findClass("wall");
   for (const auto& inst : scene.instances()) {
     if (!wall || inst.class_id != *wall) continue;
@@ -53,7 +89,9 @@ void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
                  cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
       }
   }
-  // Rooms: outline and label.
+}
+
+void drawGroundTruth(cv::Mat& img, const Projection& px, const mesh::GroundTruth& gt) {
   for (const auto& r : gt.rooms) {
     std::vector<cv::Point> poly;
     for (const auto& p : r.polygon) poly.push_back(px(p));
@@ -66,25 +104,9 @@ void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
     const std::string text = r.label.empty() ? r.name : r.label;
     cv::putText(img, text, px(c), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
   }
-  // Objects: oriented boxes projected to the floor.
-  for (const auto& o : gt.objects) {
-    const auto id = mesh::findClass(o.class_name);
-    const cv::Scalar colour = bgr(mesh::classColor(id.value_or(mesh::otherClass())));
-    std::vector<cv::Point> corners;
-    const Eigen::Vector3d& e = o.box.half_extents_m;
-    const Eigen::Vector3d signs[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    // Project the box's two most horizontal axes.
-    int zaxis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::abs(o.box.rotation(2, k)) > std::abs(o.box.rotation(2, zaxis))) zaxis = k;
-    const int a0 = (zaxis + 1) % 3, a1 = (zaxis + 2) % 3;
-    for (const auto& s : signs) {
-      const Eigen::Vector3d p = o.box.center + o.box.rotation.col(a0) * (s.x() * e[a0]) +
-                                o.box.rotation.col(a1) * (s.y() * e[a1]);
-      corners.push_back(px(p.head<2>()));
-    }
-    cv::polylines(img, corners, true, colour, 2, cv::LINE_AA);
-  }
+  for (const auto& o : gt.objects)
+    cv::polylines(img, boxFootprint(px, o.box.center, o.box.half_extents_m, o.box.rotation), true,
+                  classColour(o.class_name), 2, cv::LINE_AA);
   for (const auto& a : gt.adjacency)
     cv::circle(img, px(a.position), 4, a.passable ? cv::Scalar(0, 160, 0) : cv::Scalar(0, 0, 200),
                cv::FILLED, cv::LINE_AA);
@@ -94,18 +116,158 @@ void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
     cv::circle(img, px(s), 6, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
     cv::arrowedLine(img, px(s), px(s + 0.6 * d), cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
   }
-  if (overlay) {
-    for (std::size_t i = 0; i < overlay->mesh_vertices.size(); ++i) {
-      const std::uint16_t c = i < overlay->mesh_classes.size() ? overlay->mesh_classes[i] : 0xFFFF;
-      const cv::Scalar colour = c == 0xFFFF ? cv::Scalar(60, 60, 60) : bgr(mesh::classColor(mesh::ClassId{c}));
-      const cv::Point p = px(overlay->mesh_vertices[i].head<2>().cast<double>());
-      if (p.x >= 0 && p.y >= 0 && p.x < w && p.y < h) img.at<cv::Vec3b>(p) = cv::Vec3b(
-          static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]), static_cast<uchar>(colour[2]));
-    }
-    std::vector<cv::Point> line;
-    for (const auto& p : overlay->trajectory) line.push_back(px(p));
-    if (line.size() > 1) cv::polylines(img, line, false, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+}
+
+void drawMeshDots(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  for (std::size_t i = 0; i < o.mesh_vertices.size(); ++i) {
+    const std::uint16_t c = i < o.mesh_classes.size() ? o.mesh_classes[i] : 0xFFFF;
+    const cv::Scalar colour = c >= mesh::classCount() ? cv::Scalar(60, 60, 60) : bgr(mesh::classColor(mesh::ClassId{c}));
+    const cv::Point p = px(o.mesh_vertices[i].head<2>().cast<double>());
+    if (p.x >= 0 && p.y >= 0 && p.x < img.cols && p.y < img.rows)
+      img.at<cv::Vec3b>(p) = cv::Vec3b(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]),
+                                       static_cast<uchar>(colour[2]));
   }
+}
+
+// Places as light discs (radius = distance, blended at 25 %) with their edges.
+void drawPlaces(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  if (o.places.empty()) return;
+  cv::Mat discs = img.clone();
+  for (const auto& p : o.places)
+    cv::circle(discs, px(p.position.head<2>()), std::max(1, static_cast<int>(p.radius_m * px.scale)),
+               roomColour(p.room), cv::FILLED, cv::LINE_AA);
+  cv::addWeighted(discs, 0.25, img, 0.75, 0.0, img);
+  for (const auto& [a, b] : o.place_edges)
+    if (a < o.places.size() && b < o.places.size())
+      cv::line(img, px(o.places[a].position.head<2>()), px(o.places[b].position.head<2>()),
+               cv::Scalar(120, 120, 120), 1, cv::LINE_AA);
+  for (const auto& p : o.places)
+    cv::circle(img, px(p.position.head<2>()), 2, roomColour(p.room), cv::FILLED, cv::LINE_AA);
+}
+
+void drawPath(cv::Mat& img, const Projection& px, const std::vector<Eigen::Vector2d>& path,
+              const cv::Scalar& colour, int thickness) {
+  std::vector<cv::Point> line;
+  for (const auto& p : path) line.push_back(px(p));
+  if (line.size() > 1) cv::polylines(img, line, false, colour, thickness, cv::LINE_AA);
+}
+
+void drawPlanner(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  drawPath(img, px, o.tour, cv::Scalar(200, 0, 200), 1);
+  for (const auto& v : o.viewpoints) {
+    const Eigen::Vector2d d(std::cos(v.yaw_rad), std::sin(v.yaw_rad));
+    cv::circle(img, px(v.position), 4, cv::Scalar(200, 0, 200), cv::FILLED, cv::LINE_AA);
+    cv::arrowedLine(img, px(v.position), px(v.position + 0.4 * d), cv::Scalar(200, 0, 200), 1, cv::LINE_AA);
+  }
+}
+
+void drawRooms(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  for (const auto& [a, b] : o.room_edges)
+    if (a < o.rooms.size() && b < o.rooms.size())
+      cv::line(img, px(o.rooms[a].position.head<2>()), px(o.rooms[b].position.head<2>()),
+               cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
+  for (std::size_t i = 0; i < o.rooms.size(); ++i) {
+    const cv::Point c = px(o.rooms[i].position.head<2>());
+    cv::circle(img, c, 7, roomColour(static_cast<int>(i)), cv::FILLED, cv::LINE_AA);
+    cv::circle(img, c, 7, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, o.rooms[i].label, c + cv::Point(9, 4), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+}
+
+void drawOverlay(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  drawMeshDots(img, px, o);
+  drawPlaces(img, px, o);
+  for (const auto& b : o.objects)
+    cv::polylines(img, boxFootprint(px, b.center, b.half_extents_m, b.rotation), true,
+                  classColour(b.class_name), 1, cv::LINE_AA);
+  drawPath(img, px, o.trajectory, cv::Scalar(0, 0, 0), 2);
+  drawPlanner(img, px, o);
+  drawRooms(img, px, o);
+}
+
+PlanObject objectBox(const dsg::ObjectNodeAttributes& a) {
+  PlanObject b;
+  b.class_name = a.name;
+  b.center = a.position;
+  b.half_extents_m = Eigen::Vector3d::Constant(0.1);
+  if (a.bounding_box.type != dsg::BoundingBox::Type::kInvalid) {
+    b.center = a.bounding_box.center;
+    b.half_extents_m = 0.5 * a.bounding_box.dimensions;
+    b.rotation = a.bounding_box.rotation.toRotationMatrix();
+    return b;
+  }
+  const auto it = a.metadata.find(dsg::layout::keys::kAabb);
+  if (it != a.metadata.end() && it->is_object() && it->contains("min") && it->contains("max") &&
+      (*it)["min"].size() == 3 && (*it)["max"].size() == 3) {
+    Eigen::Vector3d lo, hi;
+    for (int k = 0; k < 3; ++k) lo[k] = (*it)["min"][k].get<double>(), hi[k] = (*it)["max"][k].get<double>();
+    b.center = 0.5 * (lo + hi);
+    b.half_extents_m = 0.5 * (hi - lo);
+  }
+  return b;
+}
+
+}  // namespace
+
+PlanOverlay overlayFromDsg(const dsg::SceneGraph& graph) {
+  PlanOverlay o;
+  if (const auto& m = graph.mesh()) {
+    for (std::size_t i = 0; i < m->points.size(); ++i) {
+      o.mesh_vertices.push_back(m->points[i].cast<float>());
+      o.mesh_classes.push_back(i < m->labels.size() && m->labels[i] < mesh::classCount()
+                                   ? static_cast<std::uint16_t>(m->labels[i]) : std::uint16_t{0xFFFF});
+    }
+  }
+  std::map<dsg::NodeId, std::size_t> room_index, place_index;
+  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kRoomLayer)) {
+    const dsg::Node& n = graph.getNode(id);
+    const auto* s = n.as<dsg::SemanticNodeAttributes>();
+    room_index[id] = o.rooms.size();
+    o.rooms.push_back({n.attributes().position, s ? s->name : std::string()});
+  }
+  for (const auto& e : graph.intraLayerEdges(dsg::layout::kRoomLayer))
+    o.room_edges.emplace_back(room_index.at(e.lo), room_index.at(e.hi));
+  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer)) {
+    const dsg::Node& n = graph.getNode(id);
+    const auto* p = n.as<dsg::PlaceNodeAttributes>();
+    PlanPlace pp{n.attributes().position, p ? p->distance : 0.0, -1};
+    if (const auto parent = n.parent(); parent && room_index.count(*parent))
+      pp.room = static_cast<int>(room_index.at(*parent));
+    place_index[id] = o.places.size();
+    o.places.push_back(pp);
+  }
+  for (const auto& e : graph.intraLayerEdges(dsg::layout::kPlaceLayer))
+    o.place_edges.emplace_back(place_index.at(e.lo), place_index.at(e.hi));
+  std::vector<std::pair<std::int64_t, Eigen::Vector2d>> keyframes;
+  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kObjectLayer)) {
+    const dsg::Node& n = graph.getNode(id);
+    if (const auto* a = n.as<dsg::ObjectNodeAttributes>()) o.objects.push_back(objectBox(*a));
+    if (const auto* a = n.as<dsg::AgentNodeAttributes>())
+      keyframes.emplace_back(a->timestamp_ns, a->position.head<2>());
+  }
+  std::stable_sort(keyframes.begin(), keyframes.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& k : keyframes) o.trajectory.push_back(k.second);
+  return o;
+}
+
+void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
+                    double pixels_per_m, const PlanOverlay* overlay) {
+  const Eigen::AlignedBox3f b = scene.bounds();
+  const double margin = 0.5;
+  Projection px;
+  px.lo = b.min().head<2>().cast<double>() - Eigen::Vector2d::Constant(margin);
+  px.hi = b.max().head<2>().cast<double>() + Eigen::Vector2d::Constant(margin);
+  const double max_side_px = 4000.0;
+  px.scale = std::min(pixels_per_m, max_side_px / std::max(px.hi.x() - px.lo.x(), px.hi.y() - px.lo.y()));
+  const int w = std::max(1, static_cast<int>(std::ceil((px.hi.x() - px.lo.x()) * px.scale)));
+  const int h = std::max(1, static_cast<int>(std::ceil((px.hi.y() - px.lo.y()) * px.scale)));
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  drawFootprint(img, px, scene.ground_truth.footprint);
+  drawWalls(img, px, scene);
+  drawGroundTruth(img, px, scene.ground_truth);
+  if (overlay) drawOverlay(img, px, *overlay);
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", img, bytes)) throw std::runtime_error(png.string() + ": PNG encoding failed");
   core::writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
