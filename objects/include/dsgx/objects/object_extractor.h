@@ -1,0 +1,123 @@
+#pragma once
+// The objects layer of the DSG (thesis Ch. 7; Hydra's object layer): objects are Euclidean
+// clusters of the labelled surface voxels of each object class (surface_voxels.h says which
+// voxels and why voxels), written as ObjectNodeAttributes nodes per dsgx_layout.h and attached
+// to their nearest place.
+//
+// Incremental (bounded work per frame): an update reclusters only
+//   D = the semantic blocks whose semantics or TSDF generation changed since the extractor last
+//       looked and whose box lies within active_radius_m of the sensor,
+//   E = D dilated by ceil(cluster_tolerance_m / block size) blocks (voxels near a change), and
+//   the blocks of the objects with a voxel in E (so an object is reclustered whole);
+// voxels there owned by other objects stay with them. Each new cluster is matched to the
+// objects it came from: most shared voxels first, then (no shared voxel) the nearest centroid
+// of the same class within match_centroid_tolerance_m; a match keeps the node id (re-
+// observation), a cluster that no object matches and whose box is contained in an object's
+// box joins it, any other becomes a new node, and a reclustered object that no cluster matches
+// lost its support and is removed. Objects whose boxes contain each other
+// (merge_containment_ratio) then merge into the smaller id. Objects never seen changing again
+// keep their nodes. Iteration is in sorted order throughout: the same frames give the same
+// graph.
+//
+// Node ids are 'O' symbols counting up from the first index free in the graph. The extractor
+// owns the 'O' nodes it made: it rewrites their attributes on each change (keeping metadata
+// keys of other modules) and re-adds one removed from the graph by someone else.
+//
+// Attachment: every object touched by an update, every unattached one and every one whose
+// centroid lies within active_radius_m of the sensor gets its nearest place as parent
+// (place_attachment.h); with no place in the graph objects stay unattached.
+//
+// Timers (when `timings` is set): "objects/update" per call, with "objects/cluster",
+// "objects/boxes" (CGAL searches and refits) and "objects/attach" inside it.
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/core/timing.h"
+#include "dsgx/dsg/scene_graph.h"
+#include "dsgx/objects/object_attributes.h"
+#include "dsgx/objects/objects_config.h"
+#include "dsgx/places/voxel_map.h"
+
+namespace dsgx::objects {
+
+// What one update did.
+struct ObjectUpdateStats {
+  std::size_t dirty_blocks = 0;    // |D|
+  std::size_t region_blocks = 0;   // blocks whose voxels were reclustered
+  std::size_t surface_voxels = 0;  // candidate voxels clustered
+  std::size_t clusters = 0;        // clusters large enough (and small enough) to be objects
+  std::size_t added = 0;
+  std::size_t updated = 0;  // existing nodes rewritten
+  std::size_t removed = 0;  // support vanished
+  std::size_t merged = 0;   // nodes merged into another
+  std::size_t obb_searches = 0;  // CGAL box searches (the costly part)
+  std::size_t attached = 0;      // objects given (or confirmed) a parent place
+};
+
+// The extractor's record of one object node.
+struct TrackedObject {
+  dsg::NodeId id = 0;
+  ObjectSummary summary;
+  std::vector<places::GlobalIndex> voxels;  // member voxels, sorted
+  std::size_t voxels_at_obb_search = 0;     // voxel count when the OBB axes were searched
+};
+
+class ObjectExtractor {
+ public:
+  // Throws InputError naming the key ("objects.cluster_tolerance_m", ...) on a bad config.
+  explicit ObjectExtractor(const ObjectsConfig& config = {});
+
+  // Incremental update after the map integrated frames seen from `sensor_m` (see above).
+  // Throws InputError when `map` has another grid than the one of the first update.
+  ObjectUpdateStats update(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                           const Eigen::Vector3d& sensor_m, core::Timings* timings = nullptr);
+  // Reclusters every block of the map whatever the sensor position (a batch extraction), and
+  // attaches every object.
+  ObjectUpdateStats updateAll(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                              core::Timings* timings = nullptr);
+  // Re-attaches every object to its nearest place; returns how many have a parent.
+  std::size_t attachAll(dsg::SceneGraph& graph) const;
+
+  const ObjectsConfig& config() const { return config_; }
+  // Objects by node id (sorted).
+  const std::map<dsg::NodeId, TrackedObject>& objects() const { return objects_; }
+  // nullptr when `id` is not an object of this extractor.
+  const TrackedObject* findObject(dsg::NodeId id) const;
+
+ private:
+  struct Pending;
+  ObjectUpdateStats recluster(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                              const std::vector<places::BlockIndex>& dirty, core::Timings* timings);
+  void checkGrid(const places::VoxelMap& map);
+  std::vector<places::BlockIndex> dirtyBlocks(const places::VoxelMap& map,
+                                              const Eigen::Vector3d* sensor_m) const;
+  void markSeen(const places::VoxelMap& map, const std::vector<places::BlockIndex>& blocks);
+  double maxExtentM(std::uint16_t class_id) const;
+  void commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
+              ObjectUpdateStats& stats, core::Timings* timings);
+  void forget(dsg::NodeId id);
+  void remember(TrackedObject object);
+  void writeNode(dsg::SceneGraph& graph, const TrackedObject& object) const;
+  dsg::NodeId newId(const dsg::SceneGraph& graph);
+
+  ObjectsConfig config_;
+  std::map<dsg::NodeId, TrackedObject> objects_;
+  std::unordered_map<places::GlobalIndex, dsg::NodeId, places::GlobalIndexHash> owner_;
+  std::map<places::BlockIndex, std::set<dsg::NodeId>> block_objects_;
+  // (semantics generation, TSDF generation) of each block when last reclustered.
+  std::unordered_map<places::BlockIndex, std::pair<std::uint64_t, std::uint64_t>,
+                     places::BlockIndexHash>
+      seen_;
+  std::uint64_t next_index_ = 0;
+  bool has_grid_ = false;
+  places::GridGeometry grid_;
+};
+
+}  // namespace dsgx::objects

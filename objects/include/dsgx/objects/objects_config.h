@@ -1,0 +1,95 @@
+#pragma once
+// Configuration of the objects layer (ObjectExtractor), with units in the field names.
+// Validated by the ObjectExtractor constructor under the key prefix "objects".
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dsgx/core/config.h"
+
+namespace dsgx::objects {
+
+struct ObjectsConfig {
+  // --- Which voxels are object surface -------------------------------------------------
+  // A voxel is object surface when its TSDF weight is > 0 and |distance| < band * voxel size,
+  // its class distribution has fused at least `min_observations` labels, its MAP class is not
+  // structure (wall, floor, ceiling, door, window, stairs) nor in `ignored_classes`, and the
+  // MAP class has posterior probability >= min_class_probability.
+  double surface_band_voxels = 1.0;
+  int min_observations = 2;
+  double min_class_probability = 0.5;
+  std::vector<std::string> ignored_classes;  // class names, beyond the structure classes
+
+  // --- Euclidean clustering (per class, over voxel centres) ----------------------------
+  // Two surface voxels of one class are in one cluster when a chain of voxels of that class
+  // with consecutive centres at most cluster_tolerance_m apart joins them. 0.18 m links the
+  // 26-neighbourhood of 0.10 m voxels (diagonal 0.173 m) but not voxels two apart.
+  double cluster_tolerance_m = 0.18;
+  int min_points = 8;          // clusters with fewer voxels are no objects
+  double max_extent_m = 6.0;   // clusters whose largest AABB edge exceeds this are no objects
+  std::map<std::string, double> max_extent_per_class_m;  // overrides of max_extent_m per class
+
+  // --- Incremental update ---------------------------------------------------------------
+  // Only changed map blocks within this distance of the sensor (block box to sensor) are
+  // reclustered in an update, with the blocks around them and the objects they touch.
+  double active_radius_m = 6.0;
+  // A cluster that shares no voxel with an object of its class still re-observes it when the
+  // centroids are at most this far apart.
+  double match_centroid_tolerance_m = 0.3;
+  // The CGAL box search runs again when the voxel count changed by more than this fraction
+  // since the last search; otherwise the extents are refitted along the previous axes.
+  double obb_refit_fraction = 0.2;
+
+  // --- Merging --------------------------------------------------------------------------
+  // Two objects merge when the intersection of their axis-aligned boxes holds at least this
+  // fraction of the smaller box's volume ("boxes contain each other").
+  double merge_containment_ratio = 0.8;
+  bool merge_across_classes = false;  // when false only objects of one class merge
+
+  // --- Attributes -----------------------------------------------------------------------
+  // Classes whose mean probability is below this are folded into "other" in the
+  // class_probabilities metadata.
+  double min_listed_probability = 0.01;
+
+  // --- Attachment to places -------------------------------------------------------------
+  bool attach_to_places = true;
+  double attach_max_distance_m = 5.0;  // farther places are not parents
+
+  template <class V>
+  void declare(V& v) {
+    using config::Range;
+    v.field("surface_band_voxels", surface_band_voxels,
+            "voxels with |tsdf| below this many voxel sizes are surface", Range{0.1, 10.0});
+    v.field("min_observations", min_observations, "labels fused into a voxel before it counts",
+            Range{1, 65535});
+    v.field("min_class_probability", min_class_probability,
+            "posterior of a voxel's MAP class before it counts", Range{0.0, 1.0});
+    v.field("ignored_classes", ignored_classes, "classes that are never objects (besides structure)");
+    v.field("cluster_tolerance_m", cluster_tolerance_m, "Euclidean clustering distance",
+            Range{1e-3, 10.0});
+    v.field("min_points", min_points, "smallest cluster, voxels", Range{1, 1e9});
+    v.field("max_extent_m", max_extent_m, "largest AABB edge of an object", Range{1e-3, 1e4});
+    v.field("max_extent_per_class_m", max_extent_per_class_m, "max_extent_m per class name",
+            Range{1e-3, 1e4});
+    v.field("active_radius_m", active_radius_m, "reclustered blocks lie this close to the sensor",
+            Range{0.1, 1e4});
+    v.field("match_centroid_tolerance_m", match_centroid_tolerance_m,
+            "centroid distance of a re-observation without shared voxels", Range{0.0, 100.0});
+    v.field("obb_refit_fraction", obb_refit_fraction,
+            "relative voxel-count change that triggers a new CGAL box search", Range{0.0, 100.0});
+    v.field("merge_containment_ratio", merge_containment_ratio,
+            "share of the smaller box inside the other for a merge", Range{0.0, 1.0});
+    v.field("merge_across_classes", merge_across_classes, "objects of different classes may merge");
+    v.field("min_listed_probability", min_listed_probability,
+            "classes below this mean probability are folded into 'other'", Range{0.0, 1.0});
+    v.field("attach_to_places", attach_to_places, "give each object its nearest place as parent");
+    v.field("attach_max_distance_m", attach_max_distance_m, "farthest parent place",
+            Range{0.0, 1e4});
+  }
+};
+
+// validateConfig plus the class names (ignored_classes, max_extent_per_class_m keys) and the
+// rule max_extent_m > cluster_tolerance_m; throws InputError naming the key.
+void validateObjectsConfig(const ObjectsConfig& config, const std::string& prefix = "objects");
+
+}  // namespace dsgx::objects

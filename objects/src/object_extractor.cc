@@ -1,0 +1,430 @@
+#include "dsgx/objects/object_extractor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <tuple>
+
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/mesh/labels.h"
+#include "dsgx/objects/euclidean_clustering.h"
+#include "dsgx/objects/place_attachment.h"
+#include "dsgx/objects/surface_voxels.h"
+
+namespace dsgx::objects {
+
+using places::BlockIndex;
+using places::GlobalIndex;
+using Voxels = std::vector<GlobalIndex>;
+
+// The outcome of one recluster before it is written: the new member sets of the objects it
+// touched (existing or new ids) and the objects it ends.
+struct ObjectExtractor::Pending {
+  std::map<dsg::NodeId, Voxels> voxels;
+  std::map<dsg::NodeId, std::uint16_t> classes;
+  std::set<dsg::NodeId> created;
+  std::set<dsg::NodeId> removed;  // support vanished
+  std::set<dsg::NodeId> merged;   // merged into another object
+  std::unordered_map<GlobalIndex, SurfaceVoxel, places::GlobalIndexHash> surface;
+};
+
+namespace {
+
+// Share of the smaller box's volume inside the other box.
+double containment(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Eigen::AlignedBox3d i = a.intersection(b);
+  if (i.isEmpty()) return 0.0;
+  const double smaller = std::min(a.volume(), b.volume());
+  return smaller > 0 ? i.volume() / smaller : 0.0;
+}
+
+// Distance from a point to a block's box [m].
+double distanceToBlock(const places::GridGeometry& g, const BlockIndex& b, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d lo = b.vec().cast<double>() * g.blockSizeM();
+  const Eigen::Vector3d hi = lo + Eigen::Vector3d::Constant(g.blockSizeM());
+  return (p.cwiseMax(lo).cwiseMin(hi) - p).norm();
+}
+
+Voxels unite(const Voxels& a, const Voxels& b) {
+  Voxels out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+std::pair<std::uint64_t, std::uint64_t> generations(const places::VoxelMap& map, const BlockIndex& b) {
+  const auto* s = map.semantics().findBlock(b);
+  const auto* t = map.tsdf().findBlock(b);
+  return {s ? s->generation : 0, t ? t->generation : 0};
+}
+
+}  // namespace
+
+ObjectExtractor::ObjectExtractor(const ObjectsConfig& config) : config_(config) {
+  validateObjectsConfig(config_, "objects");
+}
+
+const TrackedObject* ObjectExtractor::findObject(dsg::NodeId id) const {
+  const auto it = objects_.find(id);
+  return it == objects_.end() ? nullptr : &it->second;
+}
+
+void ObjectExtractor::checkGrid(const places::VoxelMap& map) {
+  const places::GridGeometry& g = map.geometry();
+  if (!has_grid_) {
+    grid_ = g;
+    has_grid_ = true;
+    return;
+  }
+  if (g.voxel_size_m != grid_.voxel_size_m || g.voxels_per_side != grid_.voxels_per_side)
+    throw InputError("objects: the voxel map's grid (voxel " + std::to_string(g.voxel_size_m) +
+                     " m, " + std::to_string(g.voxels_per_side) +
+                     " per block side) differs from the one this extractor was fed first");
+}
+
+double ObjectExtractor::maxExtentM(std::uint16_t class_id) const {
+  const auto it = config_.max_extent_per_class_m.find(
+      std::string(mesh::className(mesh::ClassId{class_id})));
+  return it == config_.max_extent_per_class_m.end() ? config_.max_extent_m : it->second;
+}
+
+std::vector<BlockIndex> ObjectExtractor::dirtyBlocks(const places::VoxelMap& map,
+                                                     const Eigen::Vector3d* sensor_m) const {
+  std::vector<BlockIndex> out;
+  for (const BlockIndex& b : map.semantics().sortedBlockIndices()) {
+    if (sensor_m && distanceToBlock(map.geometry(), b, *sensor_m) > config_.active_radius_m) continue;
+    const auto it = seen_.find(b);
+    if (!sensor_m || it == seen_.end() || it->second != generations(map, b)) out.push_back(b);
+  }
+  return out;
+}
+
+void ObjectExtractor::markSeen(const places::VoxelMap& map, const std::vector<BlockIndex>& blocks) {
+  for (const BlockIndex& b : blocks) seen_[b] = generations(map, b);
+}
+
+ObjectUpdateStats ObjectExtractor::update(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                                          const Eigen::Vector3d& sensor_m, core::Timings* timings) {
+  core::ScopedTimer timer(timings, "objects/update");
+  checkGrid(map);
+  const auto dirty = dirtyBlocks(map, &sensor_m);
+  ObjectUpdateStats stats = recluster(map, graph, dirty, timings);
+  if (config_.attach_to_places) {
+    core::ScopedTimer attach_timer(timings, "objects/attach");
+    for (const auto& [id, object] : objects_) {
+      const dsg::Node* node = graph.findNode(id);
+      if (!node) continue;
+      const bool near = (object.summary.centroid() - sensor_m).norm() <= config_.active_radius_m;
+      if (near || !node->parent())
+        stats.attached += attachToNearestPlace(graph, id, config_.attach_max_distance_m) ? 1 : 0;
+    }
+  }
+  return stats;
+}
+
+ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                                             core::Timings* timings) {
+  core::ScopedTimer timer(timings, "objects/update");
+  checkGrid(map);
+  ObjectUpdateStats stats = recluster(map, graph, dirtyBlocks(map, nullptr), timings);
+  if (config_.attach_to_places) {
+    core::ScopedTimer attach_timer(timings, "objects/attach");
+    stats.attached = attachAll(graph);
+  }
+  return stats;
+}
+
+std::size_t ObjectExtractor::attachAll(dsg::SceneGraph& graph) const {
+  std::size_t n = 0;
+  for (const auto& [id, object] : objects_)
+    if (graph.hasNode(id)) n += attachToNearestPlace(graph, id, config_.attach_max_distance_m) ? 1 : 0;
+  return n;
+}
+
+ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                                             const std::vector<BlockIndex>& dirty,
+                                             core::Timings* timings) {
+  ObjectUpdateStats stats;
+  stats.dirty_blocks = dirty.size();
+  if (dirty.empty()) return stats;
+  Pending pending;
+  const places::GridGeometry& g = map.geometry();
+  const SurfaceFilter filter(config_, map);
+
+  // Region: dirty blocks, dilated, plus the blocks of the objects they touch.
+  std::set<BlockIndex> near_change;
+  const int k = static_cast<int>(std::ceil(config_.cluster_tolerance_m / g.blockSizeM()));
+  for (const BlockIndex& b : dirty)
+    for (int x = -k; x <= k; ++x)
+      for (int y = -k; y <= k; ++y)
+        for (int z = -k; z <= k; ++z) {
+          const BlockIndex n = b + BlockIndex(x, y, z);
+          if (map.semantics().findBlock(n)) near_change.insert(n);
+        }
+  std::set<dsg::NodeId> involved;
+  for (const BlockIndex& b : near_change) {
+    const auto it = block_objects_.find(b);
+    if (it != block_objects_.end()) involved.insert(it->second.begin(), it->second.end());
+  }
+  std::set<BlockIndex> region = near_change;
+  for (const dsg::NodeId id : involved)
+    for (const GlobalIndex& v : objects_.at(id).voxels) region.insert(g.blockOf(v));
+  stats.region_blocks = region.size();
+
+  std::vector<std::vector<std::vector<GlobalIndex>>> clusters_by_class;
+  std::vector<std::uint16_t> class_of_group;
+  {
+    core::ScopedTimer cluster_timer(timings, "objects/cluster");
+    std::vector<SurfaceVoxel> surface;
+    for (const BlockIndex& b : region) filter.collect(map, b, surface);
+    std::map<std::uint16_t, Voxels> by_class;
+    for (const SurfaceVoxel& s : surface) {
+      const auto it = owner_.find(s.index);
+      if (it != owner_.end() && !involved.count(it->second)) continue;  // another object's
+      by_class[s.class_id].push_back(s.index);
+      pending.surface.emplace(s.index, s);
+      ++stats.surface_voxels;
+    }
+    for (const auto& [cls, voxels] : by_class) {
+      auto clusters = euclideanClusters(voxels, config_.cluster_tolerance_m, g.voxel_size_m);
+      std::erase_if(clusters, [&](const Voxels& c) {
+        return c.size() < static_cast<std::size_t>(config_.min_points) ||
+               voxelCubesAabb(c, g).sizes().maxCoeff() > maxExtentM(cls);
+      });
+      stats.clusters += clusters.size();
+      clusters_by_class.push_back(std::move(clusters));
+      class_of_group.push_back(cls);
+    }
+  }
+
+  // Matching: most shared voxels first (ties: smaller id, then earlier cluster).
+  struct Candidate {
+    std::size_t shared;
+    dsg::NodeId id;
+    std::size_t group, cluster;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t gi = 0; gi < clusters_by_class.size(); ++gi)
+    for (std::size_t ci = 0; ci < clusters_by_class[gi].size(); ++ci) {
+      std::map<dsg::NodeId, std::size_t> votes;
+      for (const GlobalIndex& v : clusters_by_class[gi][ci]) {
+        const auto it = owner_.find(v);
+        if (it != owner_.end() && objects_.at(it->second).summary.class_id == class_of_group[gi])
+          ++votes[it->second];
+      }
+      for (const auto& [id, n] : votes) candidates.push_back({n, id, gi, ci});
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(b.shared, a.id, a.group, a.cluster) < std::tie(a.shared, b.id, b.group, b.cluster);
+  });
+  std::set<std::pair<std::size_t, std::size_t>> assigned;
+  for (const Candidate& c : candidates) {
+    if (pending.voxels.count(c.id) || assigned.count({c.group, c.cluster})) continue;
+    pending.voxels[c.id] = clusters_by_class[c.group][c.cluster];
+    pending.classes[c.id] = class_of_group[c.group];
+    assigned.insert({c.group, c.cluster});
+  }
+
+  // Unmatched clusters: nearest unmatched involved centroid, then containment, then new.
+  for (std::size_t gi = 0; gi < clusters_by_class.size(); ++gi)
+    for (std::size_t ci = 0; ci < clusters_by_class[gi].size(); ++ci) {
+      if (assigned.count({gi, ci})) continue;
+      const Voxels& cluster = clusters_by_class[gi][ci];
+      const std::uint16_t cls = class_of_group[gi];
+      const Eigen::AlignedBox3d box = voxelCubesAabb(cluster, g);
+      std::optional<dsg::NodeId> match;
+      double best = config_.match_centroid_tolerance_m;
+      for (const dsg::NodeId id : involved) {
+        const TrackedObject& o = objects_.at(id);
+        const double d = (o.summary.centroid() - box.center()).norm();
+        if (!pending.voxels.count(id) && o.summary.class_id == cls && d <= best) best = d, match = id;
+      }
+      if (match) {
+        pending.voxels[*match] = cluster;
+        pending.classes[*match] = cls;
+        continue;
+      }
+      for (const auto& [id, voxels] : pending.voxels)
+        if ((config_.merge_across_classes || pending.classes.at(id) == cls) &&
+            containment(voxelCubesAabb(voxels, g), box) >= config_.merge_containment_ratio) {
+          match = id;
+          break;
+        }
+      if (!match)
+        for (const auto& [id, o] : objects_)
+          if (!involved.count(id) &&
+              (config_.merge_across_classes || o.summary.class_id == cls) &&
+              containment(o.summary.aabb, box) >= config_.merge_containment_ratio) {
+            match = id;
+            break;
+          }
+      if (match) {
+        Voxels& target = pending.voxels[*match];
+        if (target.empty()) {
+          target = objects_.at(*match).voxels;
+          pending.classes[*match] = objects_.at(*match).summary.class_id;
+        }
+        target = unite(target, cluster);
+        continue;
+      }
+      const dsg::NodeId id = newId(graph);
+      pending.voxels[id] = cluster;
+      pending.classes[id] = cls;
+      pending.created.insert(id);
+    }
+  for (const dsg::NodeId id : involved)
+    if (!pending.voxels.count(id)) pending.removed.insert(id);
+
+  // Merges: objects whose boxes contain each other join the smaller id, until none is left.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto& [id, voxels] : pending.voxels) {
+      const Eigen::AlignedBox3d box = voxelCubesAabb(voxels, g);
+      const std::uint16_t cls = pending.classes.at(id);
+      std::optional<dsg::NodeId> other;
+      for (const auto& [oid, ovoxels] : pending.voxels)
+        if (oid != id && (config_.merge_across_classes || pending.classes.at(oid) == cls) &&
+            containment(voxelCubesAabb(ovoxels, g), box) >= config_.merge_containment_ratio) {
+          other = oid;
+          break;
+        }
+      if (!other)
+        for (const auto& [oid, o] : objects_)
+          if (oid != id && !pending.voxels.count(oid) && !pending.removed.count(oid) &&
+              !pending.merged.count(oid) &&
+              (config_.merge_across_classes || o.summary.class_id == cls) &&
+              containment(o.summary.aabb, box) >= config_.merge_containment_ratio) {
+            other = oid;
+            break;
+          }
+      if (!other) continue;
+      const dsg::NodeId keep = std::min(id, *other), drop = std::max(id, *other);
+      const Voxels drop_voxels =
+          pending.voxels.count(drop) ? pending.voxels.at(drop) : objects_.at(drop).voxels;
+      Voxels& keep_voxels = pending.voxels[keep];
+      if (keep_voxels.empty()) {
+        keep_voxels = objects_.at(keep).voxels;
+        pending.classes[keep] = objects_.at(keep).summary.class_id;
+      }
+      keep_voxels = unite(keep_voxels, drop_voxels);
+      pending.voxels.erase(drop);
+      pending.classes.erase(drop);
+      if (pending.created.erase(drop) == 0) pending.merged.insert(drop);
+      changed = true;
+      break;
+    }
+  }
+  commit(map, graph, pending, stats, timings);
+  markSeen(map, dirty);
+  return stats;
+}
+
+void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
+                             ObjectUpdateStats& stats, core::Timings* timings) {
+  const places::GridGeometry& g = map.geometry();
+  for (const dsg::NodeId id : pending.removed) {
+    forget(id);
+    graph.removeNode(id);
+    ++stats.removed;
+  }
+  for (const dsg::NodeId id : pending.merged) {
+    forget(id);
+    graph.removeNode(id);
+    ++stats.merged;
+  }
+  core::ScopedTimer boxes_timer(timings, "objects/boxes");
+  for (auto& [id, voxels] : pending.voxels) {
+    TrackedObject object;
+    object.id = id;
+    const auto old = objects_.find(id);
+    const bool existed = old != objects_.end();
+    // Member data: this recluster's candidates, the map for voxels that came with a merge.
+    std::vector<SurfaceVoxel> members;
+    members.reserve(voxels.size());
+    for (const GlobalIndex& v : voxels) {
+      const auto it = pending.surface.find(v);
+      if (it != pending.surface.end()) {
+        members.push_back(it->second);
+      } else if (const auto* s = map.semantics().findVoxel(v)) {
+        members.push_back({v, map.semanticModel().mapClass(*s), *s});
+      }
+    }
+    ObjectSummary& s = object.summary;
+    s.class_id = pending.classes.at(id);
+    s.aabb = voxelCubesAabb(voxels, g);
+    s.num_points = voxels.size();
+    s.class_probabilities =
+        meanClassProbabilities(members, map.semanticModel(), config_.min_listed_probability);
+    const bool same_set = existed && old->second.voxels == voxels;
+    const double n0 = existed ? static_cast<double>(old->second.voxels_at_obb_search) : 0.0;
+    if (same_set) {
+      s.obb = old->second.summary.obb;
+      object.voxels_at_obb_search = old->second.voxels_at_obb_search;
+    } else if (existed && std::abs(static_cast<double>(voxels.size()) - n0) <= config_.obb_refit_fraction * n0) {
+      s.obb = fitCubesAlong(voxels, g, old->second.summary.obb.rotation);
+      object.voxels_at_obb_search = old->second.voxels_at_obb_search;
+    } else {
+      s.obb = orientedVoxelBox(voxels, g);
+      object.voxels_at_obb_search = voxels.size();
+      ++stats.obb_searches;
+    }
+    object.voxels = std::move(voxels);
+    if (existed) forget(id);
+    ++(pending.created.count(id) ? stats.added : stats.updated);
+    writeNode(graph, object);
+    remember(std::move(object));
+  }
+}
+
+void ObjectExtractor::forget(dsg::NodeId id) {
+  const auto it = objects_.find(id);
+  if (it == objects_.end()) return;
+  for (const GlobalIndex& v : it->second.voxels) {
+    const auto o = owner_.find(v);
+    if (o != owner_.end() && o->second == id) owner_.erase(o);
+    const auto b = block_objects_.find(grid_.blockOf(v));
+    if (b != block_objects_.end()) {
+      b->second.erase(id);
+      if (b->second.empty()) block_objects_.erase(b);
+    }
+  }
+  objects_.erase(it);
+}
+
+void ObjectExtractor::remember(TrackedObject object) {
+  const dsg::NodeId id = object.id;
+  for (const GlobalIndex& v : object.voxels) {
+    owner_[v] = id;
+    block_objects_[grid_.blockOf(v)].insert(id);
+  }
+  objects_[id] = std::move(object);
+}
+
+void ObjectExtractor::writeNode(dsg::SceneGraph& graph, const TrackedObject& object) const {
+  dsg::ObjectNodeAttributes attrs = makeObjectAttributes(object.summary);
+  if (dsg::Node* node = graph.findNode(object.id)) {
+    if (auto* existing = node->as<dsg::ObjectNodeAttributes>()) {
+      // Keep what other modules wrote (planner utility, ...), replace dsgx's object keys.
+      nlohmann::json metadata = existing->metadata;
+      for (const auto& [key, value] : attrs.metadata.items()) metadata[key] = value;
+      attrs.metadata = std::move(metadata);
+      attrs.last_update_time_ns = existing->last_update_time_ns;
+      *existing = std::move(attrs);
+      return;
+    }
+    graph.removeNode(object.id);
+  }
+  graph.addNode(dsg::layout::kObjectLayer, object.id, std::move(attrs));
+}
+
+dsg::NodeId ObjectExtractor::newId(const dsg::SceneGraph& graph) {
+  for (;;) {
+    const dsg::NodeId id = dsg::NodeSymbol(dsg::layout::kObjectPrefix, next_index_++);
+    if (!graph.hasNode(id) && !objects_.count(id)) return id;
+  }
+}
+
+}  // namespace dsgx::objects

@@ -1,0 +1,433 @@
+// The oracle "object clustering on a scene with known objects": analytic box rooms
+// with furniture boxes of known positions and classes, ray-cast exactly into frames, fused into
+// the voxel map, then extracted. The reference for each object is its visible surface: the
+// points of its pixels in the frames that were integrated.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "../places/map_test_util.h"
+#include "../places/synthetic_frames.h"
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsg_io.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/mesh/labels.h"
+#include "dsgx/objects/object_extractor.h"
+
+namespace dsgx::objects {
+namespace {
+
+using places::testing::SyntheticScene;
+using Cls = std::uint16_t;
+
+Cls cls(const char* name) { return mesh::classFromName(name).value; }
+
+struct KnownObject {
+  std::uint32_t instance;
+  Cls class_id;
+};
+
+// The map after integrating `poses`, the visible points of each instance (every 3rd pixel),
+// and the graph the extractor built with one incremental update per frame.
+struct Mapped {
+  places::VoxelMap map;
+  std::map<std::uint32_t, std::vector<Eigen::Vector3d>> visible;
+  dsg::SceneGraph graph;
+  std::vector<ObjectUpdateStats> stats;
+};
+
+void integrate(const SyntheticScene& scene, const std::vector<Eigen::Isometry3d>& poses, Mapped& run,
+               ObjectExtractor* extractor) {
+  const auto k = places::testing::intrinsics(240, 180);
+  for (const auto& T : poses) {
+    const render::Frame f = scene.render(k, T);
+    run.map.integrate(f);
+    for (int v = 0; v < k.height; v += 3)
+      for (int u = 0; u < k.width; u += 3) {
+        const std::size_t i = static_cast<std::size_t>(v) * k.width + u;
+        if (f.depth_m[i] <= 0 || f.depth_m[i] > run.map.config().max_integration_range_m) continue;
+        if (f.instance_id[i] < 10) continue;  // the room
+        run.visible[f.instance_id[i]].push_back(T * (k.rayDirection(u, v) * f.depth_m[i]));
+      }
+    if (extractor) run.stats.push_back(extractor->update(run.map, run.graph, T.translation()));
+  }
+}
+
+std::vector<Eigen::Isometry3d> aroundRoom(const Eigen::Vector3d& centre) {
+  return places::testing::lookAround(centre, 10, {25.0, 50.0});
+}
+
+// A 6 x 5 x 2.6 m room with two chairs, a table and a sofa.
+SyntheticScene furnishedRoom() {
+  SyntheticScene s;
+  s.addRoom({0, 0, 0}, {6, 5, 2.6});
+  s.addBox({1.0, 0.8, 0}, {1.45, 1.25, 0.9}, cls("chair"), 10);
+  s.addBox({4.4, 0.8, 0}, {4.85, 1.25, 0.9}, cls("chair"), 11);
+  s.addBox({2.4, 3.4, 0}, {3.6, 4.2, 0.75}, cls("table"), 12);
+  s.addBox({0.4, 2.0, 0}, {1.3, 3.8, 0.8}, cls("sofa"), 13);
+  return s;
+}
+const dsg::WriteOptions kNoStamp = [] {
+  dsg::WriteOptions o;
+  o.stamp_dsgx = false;
+  return o;
+}();
+
+const std::vector<KnownObject> kFurniture = {
+    {10, cls("chair")}, {11, cls("chair")}, {12, cls("table")}, {13, cls("sofa")}};
+
+std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& g) {
+  std::vector<dsg::NodeId> out;
+  for (dsg::NodeId id : g.nodeIds(dsg::layout::kObjectLayer))
+    if (dsg::layout::isObject(id)) out.push_back(id);
+  return out;
+}
+
+const dsg::ObjectNodeAttributes& attrs(const dsg::SceneGraph& g, dsg::NodeId id) {
+  return *g.getNode(id).as<dsg::ObjectNodeAttributes>();
+}
+
+Eigen::AlignedBox3d boxOf(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::AlignedBox3d b;
+  for (const auto& p : pts) b.extend(p);
+  return b;
+}
+
+bool insideObb(const dsg::BoundingBox& b, const Eigen::Vector3d& p, double margin) {
+  const Eigen::Vector3d local = b.rotation.conjugate() * (p - b.center);
+  return (local.cwiseAbs() - b.dimensions / 2).maxCoeff() <= margin;
+}
+
+// The object node of class `c` whose centroid is nearest to `p`.
+std::optional<dsg::NodeId> nearestObject(const dsg::SceneGraph& g, Cls c, const Eigen::Vector3d& p) {
+  std::optional<dsg::NodeId> best;
+  double d = 1e9;
+  for (dsg::NodeId id : objectIds(g)) {
+    const auto& a = attrs(g, id);
+    if (a.semantic_label == c && (a.position - p).norm() < d) d = (a.position - p).norm(), best = id;
+  }
+  return best;
+}
+
+TEST(ObjectExtractor, OneObjectPerKnownObjectWithClassCentroidAndBox) {
+  const SyntheticScene scene = furnishedRoom();
+  Mapped run;
+  ObjectExtractor extractor;
+  integrate(scene, aroundRoom({3.0, 2.4, 1.3}), run, &extractor);
+  const auto ids = objectIds(run.graph);
+  for (dsg::NodeId id : ids) {
+    const auto& a = attrs(run.graph, id);
+    std::printf("%s %s at (%.2f %.2f %.2f) dims (%.2f %.2f %.2f)\n", dsg::symbolName(id).c_str(), a.name.c_str(),
+                a.position.x(), a.position.y(), a.position.z(), a.bounding_box.dimensions.x(),
+                a.bounding_box.dimensions.y(), a.bounding_box.dimensions.z());
+  }
+  ASSERT_EQ(ids.size(), kFurniture.size());
+  std::set<dsg::NodeId> matched;
+  for (const KnownObject& o : kFurniture) {
+    const auto& pts = run.visible.at(o.instance);
+    const Eigen::Vector3d centre = boxOf(pts).center();
+    const auto id = nearestObject(run.graph, o.class_id, centre);
+    ASSERT_TRUE(id) << "instance " << o.instance;
+    matched.insert(*id);
+    const auto& a = attrs(run.graph, *id);
+    // Bound: the cluster's box is the box of its voxel cubes. Each visible surface point lies in
+    // a surface voxel (|tsdf| < 1 voxel holds for the cube a point lies in: <= sqrt(3)/2 voxel),
+    // and the selected voxels reach at most 1 voxel off the surface plus half a cube, so each
+    // face of the box lies within [0, 1.5] voxels outside the visible part's: the centre is off
+    // by <= 0.75 voxel per axis, 0.13 m in norm at 0.10 m voxels.
+    const double error = (a.position - centre).norm();
+    EXPECT_LE(error, 0.13) << a.name;
+    EXPECT_EQ(a.name, mesh::className(mesh::ClassId{o.class_id}));
+    EXPECT_EQ(a.bounding_box.type, dsg::BoundingBox::Type::kObb);
+    // The OBB encloses every voxel cube, hence every visible point that lies in a surface
+    // voxel of the object: all but the few whose voxel took another label at a contact.
+    std::size_t inside = 0;
+    for (const auto& p : pts) inside += insideObb(a.bounding_box, p, 1e-3) ? 1 : 0;
+    EXPECT_GE(static_cast<double>(inside), 0.98 * static_cast<double>(pts.size())) << a.name;
+    double worst = 0.0;  // farthest a visible point lies outside the box [m]
+    for (const auto& p : pts) {
+      const Eigen::Vector3d local = a.bounding_box.rotation.conjugate() * (p - a.bounding_box.center);
+      worst = std::max(worst, (local.cwiseAbs() - a.bounding_box.dimensions / 2).maxCoeff());
+    }
+    EXPECT_LE(worst, 0.1) << a.name;
+    std::printf("%s: centroid error %.3f m, %.4f of %zu visible points inside the OBB, worst %.3f m out\n",
+                a.name.c_str(), error, static_cast<double>(inside) / static_cast<double>(pts.size()),
+                pts.size(), worst);
+    EXPECT_NEAR(a.orientation.norm(), 1.0, 1e-9);
+    // Metadata per dsgx_layout.h.
+    namespace keys = dsg::layout::keys;
+    const auto& probs = a.metadata.at(keys::kClassProbabilities);
+    double sum = 0.0, best = 0.0;
+    std::string best_name;
+    for (const auto& [name, p] : probs.items()) {
+      sum += p.get<double>();
+      if (p.get<double>() > best) best = p.get<double>(), best_name = name;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    EXPECT_EQ(best_name, a.name);
+    const auto& aabb = a.metadata.at(keys::kAabb);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(0.5 * (aabb["min"][i].get<double>() + aabb["max"][i].get<double>()), a.position[i], 1e-9);
+    EXPECT_GE(a.metadata.at(keys::kNumPoints).get<int>(), 8);
+    const auto rgb = mesh::classColor(mesh::ClassId{o.class_id});
+    EXPECT_EQ(a.color, (dsg::Color{rgb[0], rgb[1], rgb[2], 255}));
+  }
+  EXPECT_EQ(matched.size(), kFurniture.size());
+  for (dsg::NodeId id : ids) EXPECT_FALSE(mesh::isStructure(mesh::ClassId{static_cast<Cls>(attrs(run.graph, id).semantic_label)}));
+}
+
+TEST(ObjectExtractor, StructureIsNeverAnObject) {
+  SyntheticScene scene;
+  scene.addRoom({0, 0, 0}, {5, 4, 2.6});
+  scene.addBox({1.0, 1.0, 0}, {2.0, 2.0, 1.0}, cls("wall"), 10);     // a wall pillar
+  scene.addBox({3.0, 1.0, 0}, {3.2, 3.0, 2.0}, cls("door"), 11);
+  Mapped run;
+  ObjectExtractor extractor;
+  integrate(scene, aroundRoom({2.5, 2.8, 1.3}), run, &extractor);
+  EXPECT_TRUE(objectIds(run.graph).empty());
+  EXPECT_GT(run.map.semantics().blockCount(), 0u);
+}
+
+// Two chairs side by side, `gap_m` apart.
+std::size_t chairsFound(double gap_m) {
+  SyntheticScene scene;
+  scene.addRoom({0, 0, 0}, {5, 4, 2.6});
+  scene.addBox({1.5, 2.8, 0}, {1.95, 3.25, 0.9}, cls("chair"), 10);
+  scene.addBox({1.95 + gap_m, 2.8, 0}, {2.4 + gap_m, 3.25, 0.9}, cls("chair"), 11);
+  Mapped run;
+  ObjectExtractor extractor;
+  integrate(scene, aroundRoom({2.2, 1.2, 1.3}), run, &extractor);
+  return objectIds(run.graph).size();
+}
+
+TEST(ObjectExtractor, ToleranceSeparatesBoxesHalfAMetreApartAndJoinsTouchingOnes) {
+  // 0.5 m apart: the surface voxels of the two boxes are >= 0.3 m apart, beyond 0.18 m.
+  EXPECT_EQ(chairsFound(0.5), 2u);
+  // 5 cm apart: the gap is narrower than a voxel, the faces' voxels touch.
+  EXPECT_EQ(chairsFound(0.05), 1u);
+}
+
+TEST(ObjectExtractor, ReobservationKeepsNodeIds) {
+  const SyntheticScene scene = furnishedRoom();
+  const auto poses = aroundRoom({3.0, 2.4, 1.3});
+  Mapped run;
+  ObjectExtractor extractor;
+  // First half of the turn, then the whole turn again from another point.
+  integrate(scene, {poses.begin(), poses.begin() + 5}, run, &extractor);
+  std::map<dsg::NodeId, std::pair<Cls, Eigen::Vector3d>> first;
+  for (dsg::NodeId id : objectIds(run.graph))
+    first[id] = {static_cast<Cls>(attrs(run.graph, id).semantic_label), attrs(run.graph, id).position};
+  ASSERT_FALSE(first.empty());
+  integrate(scene, poses, run, &extractor);
+  integrate(scene, aroundRoom({3.3, 2.0, 1.2}), run, &extractor);
+  const auto ids = objectIds(run.graph);
+  EXPECT_EQ(ids.size(), kFurniture.size());
+  for (const auto& [id, seen] : first) {
+    ASSERT_TRUE(run.graph.hasNode(id)) << dsg::symbolName(id);
+    EXPECT_EQ(attrs(run.graph, id).semantic_label, seen.first);
+    EXPECT_LT((attrs(run.graph, id).position - seen.second).norm(), 1.0);
+  }
+  // Looking again at what is mapped changes nothing: same ids, no node added or removed.
+  const auto before = dsg::dumpDsg(run.graph, kNoStamp);
+  ObjectUpdateStats last;
+  for (const auto& T : poses) last = extractor.update(run.map, run.graph, T.translation());
+  EXPECT_EQ(last.dirty_blocks, 0u);
+  EXPECT_EQ(dsg::dumpDsg(run.graph, kNoStamp), before);
+}
+
+TEST(ObjectExtractor, DeterministicAndEqualToBatch) {
+  const SyntheticScene scene = furnishedRoom();
+  const auto poses = aroundRoom({3.0, 2.4, 1.3});
+  Mapped a, b;
+  ObjectExtractor ea, eb;
+  integrate(scene, poses, a, &ea);
+  integrate(scene, poses, b, &eb);
+  EXPECT_EQ(dsg::dumpDsg(a.graph, kNoStamp), dsg::dumpDsg(b.graph, kNoStamp));
+  // A batch extraction of the final map finds the same member voxels as the incremental one.
+  dsg::SceneGraph batch_graph;
+  ObjectExtractor batch;
+  batch.updateAll(a.map, batch_graph);
+  std::vector<std::vector<places::GlobalIndex>> inc, bat;
+  for (const auto& [id, o] : ea.objects()) inc.push_back(o.voxels);
+  for (const auto& [id, o] : batch.objects()) bat.push_back(o.voxels);
+  std::sort(inc.begin(), inc.end());
+  std::sort(bat.begin(), bat.end());
+  EXPECT_EQ(inc, bat);
+}
+
+TEST(ObjectExtractor, RemovesObjectsWhoseSupportVanished) {
+  const SyntheticScene scene = furnishedRoom();
+  Mapped run;
+  ObjectExtractor extractor;
+  integrate(scene, aroundRoom({3.0, 2.4, 1.3}), run, &extractor);
+  const auto chair = nearestObject(run.graph, cls("chair"), {1.2, 1.0, 0.45});
+  ASSERT_TRUE(chair);
+  const std::size_t before = objectIds(run.graph).size();
+  // The chair's voxels are no longer surface (as after the chair was carried away and the
+  // TSDF saw free space there).
+  auto& tsdf = run.map.tsdf();
+  for (const auto& v : extractor.findObject(*chair)->voxels) {
+    tsdf.findVoxel(v)->weight = 0.0f;
+    ++tsdf.findBlock(run.map.geometry().blockOf(v))->generation;
+  }
+  const auto stats = extractor.update(run.map, run.graph, {3.0, 2.4, 1.3});
+  EXPECT_EQ(stats.removed, 1u);
+  EXPECT_FALSE(run.graph.hasNode(*chair));
+  EXPECT_EQ(extractor.findObject(*chair), nullptr);
+  EXPECT_EQ(objectIds(run.graph).size(), before - 1);
+}
+
+// Writes an object-surface voxel by hand: TSDF on the surface, `n` fused labels of `c`.
+void paint(places::VoxelMap& map, const places::GlobalIndex& g, Cls c, int n = 3) {
+  auto& t = map.tsdf().allocateVoxel(g);
+  t.distance_m = 0.0f;
+  t.weight = 1.0f;
+  auto& s = map.semantics().allocateVoxel(g);
+  for (int i = 0; i < n; ++i) map.semanticModel().update(s, c);
+  ++map.tsdf().findBlock(map.geometry().blockOf(g))->generation;
+  ++map.semantics().findBlock(map.geometry().blockOf(g))->generation;
+}
+
+// The 12 edges of a cube of side 11 voxels at the origin, and a 3^3 cube at its centre.
+void paintFrame(places::VoxelMap& map, Cls c) {
+  for (int i = 0; i <= 10; ++i)
+    for (int a : {0, 10})
+      for (int b : {0, 10}) {
+        paint(map, {i, a, b}, c);
+        paint(map, {a, i, b}, c);
+        paint(map, {a, b, i}, c);
+      }
+}
+void paintCore(places::VoxelMap& map, Cls c) {
+  for (int x = 4; x <= 6; ++x)
+    for (int y = 4; y <= 6; ++y)
+      for (int z = 4; z <= 6; ++z) paint(map, {x, y, z}, c);
+}
+
+TEST(ObjectExtractor, ObjectsWhoseBoxesContainEachOtherMerge) {
+  {  // Core first, frame later: the frame joins the core's node.
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor;
+    paintCore(map, cls("box"));
+    extractor.update(map, graph, {0.5, 0.5, 0.5});
+    ASSERT_EQ(objectIds(graph).size(), 1u);
+    const dsg::NodeId core = objectIds(graph)[0];
+    paintFrame(map, cls("box"));
+    extractor.update(map, graph, {0.5, 0.5, 0.5});
+    ASSERT_EQ(objectIds(graph), std::vector<dsg::NodeId>{core});
+    EXPECT_EQ(extractor.findObject(core)->voxels.size(), 27u + 12 * 9 + 8);
+  }
+  {  // Both at once (batch).
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor;
+    paintFrame(map, cls("box"));
+    paintCore(map, cls("box"));
+    extractor.updateAll(map, graph);
+    EXPECT_EQ(objectIds(graph).size(), 1u);
+  }
+  {  // Different classes do not merge.
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor;
+    paintFrame(map, cls("shelf"));
+    paintCore(map, cls("box"));
+    extractor.updateAll(map, graph);
+    EXPECT_EQ(objectIds(graph).size(), 2u);
+  }
+}
+
+TEST(ObjectExtractor, MinPointsAndMaxExtentFilterClusters) {
+  places::VoxelMap map;
+  paintCore(map, cls("box"));                                   // 27 voxels, 0.3 m
+  for (int i = 0; i < 40; ++i) paint(map, {20 + i, 20, 0}, cls("lamp"));  // 4 m long
+  {
+    dsg::SceneGraph graph;
+    ObjectsConfig cfg;
+    cfg.max_extent_per_class_m = {{"lamp", 2.0}};
+    ObjectExtractor e(cfg);
+    e.updateAll(map, graph);
+    ASSERT_EQ(objectIds(graph).size(), 1u);
+    EXPECT_EQ(attrs(graph, objectIds(graph)[0]).name, "box");
+  }
+  {
+    dsg::SceneGraph graph;
+    ObjectsConfig cfg;
+    cfg.min_points = 28;
+    ObjectExtractor e(cfg);
+    e.updateAll(map, graph);
+    ASSERT_EQ(objectIds(graph).size(), 1u);
+    EXPECT_EQ(attrs(graph, objectIds(graph)[0]).name, "lamp");
+  }
+}
+
+TEST(ObjectExtractor, IgnoredClassesAndBadConfig) {
+  const SyntheticScene scene = furnishedRoom();
+  ObjectsConfig cfg;
+  cfg.ignored_classes = {"chair"};
+  Mapped run;
+  ObjectExtractor extractor(cfg);
+  integrate(scene, aroundRoom({3.0, 2.4, 1.3}), run, &extractor);
+  EXPECT_EQ(objectIds(run.graph).size(), 2u);
+  for (dsg::NodeId id : objectIds(run.graph)) EXPECT_NE(attrs(run.graph, id).name, "chair");
+
+  auto message = [](const ObjectsConfig& c) {
+    try {
+      ObjectExtractor e(c);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ObjectsConfig bad;
+  bad.cluster_tolerance_m = 0.0;
+  EXPECT_NE(message(bad).find("objects.cluster_tolerance_m"), std::string::npos);
+  bad = {};
+  bad.ignored_classes = {"unicorn"};
+  EXPECT_NE(message(bad).find("objects.ignored_classes"), std::string::npos);
+  bad = {};
+  bad.max_extent_per_class_m = {{"unicorn", 1.0}};
+  EXPECT_NE(message(bad).find("objects.max_extent_per_class_m"), std::string::npos);
+  bad = {};
+  bad.max_extent_m = 0.1;
+  EXPECT_NE(message(bad).find("objects.max_extent_m"), std::string::npos);
+}
+
+TEST(ObjectExtractor, AttachesToNearestPlaceAndStaysUnattachedWithoutPlaces) {
+  const SyntheticScene scene = furnishedRoom();
+  Mapped run;
+  ObjectExtractor extractor;
+  integrate(scene, aroundRoom({3.0, 2.4, 1.3}), run, &extractor);
+  for (dsg::NodeId id : objectIds(run.graph)) EXPECT_FALSE(run.graph.parent(id)) << "no places yet";
+  // Places: one per corner region of the room, and one in the middle.
+  auto addPlace = [&](std::uint64_t i, const Eigen::Vector3d& p, double r) {
+    dsg::PlaceNodeAttributes a;
+    a.position = p;
+    a.distance = r;
+    run.graph.addNode(dsg::layout::kPlaceLayer, dsg::NodeSymbol('p', i), a);
+    return dsg::NodeId(dsg::NodeSymbol('p', i));
+  };
+  const auto p_chair1 = addPlace(0, {1.2, 1.8, 0.6}, 0.4);
+  const auto p_middle = addPlace(1, {3.0, 2.4, 0.6}, 0.8);
+  const auto p_table = addPlace(2, {3.0, 2.9, 0.6}, 0.4);
+  extractor.update(run.map, run.graph, {3.0, 2.4, 1.3});
+  const auto chair1 = *nearestObject(run.graph, cls("chair"), {1.2, 1.0, 0.45});
+  const auto chair2 = *nearestObject(run.graph, cls("chair"), {4.6, 1.0, 0.45});
+  const auto table = *nearestObject(run.graph, cls("table"), {3.0, 3.8, 0.4});
+  EXPECT_EQ(run.graph.parent(chair1), p_chair1);
+  EXPECT_EQ(run.graph.parent(chair2), p_middle);
+  EXPECT_EQ(run.graph.parent(table), p_table);
+  // A nearer place replaces the parent (one parent per node).
+  const auto p_chair2 = addPlace(3, {4.6, 1.8, 0.6}, 0.4);
+  EXPECT_EQ(extractor.attachAll(run.graph), objectIds(run.graph).size());
+  EXPECT_EQ(run.graph.parent(chair2), p_chair2);
+  EXPECT_EQ(run.graph.children(p_middle).size(), 0u);
+}
+
+}  // namespace
+}  // namespace dsgx::objects
