@@ -140,6 +140,11 @@ void BlockGraphMatrix::solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x
   chol_->solve(b.data(), x.data());
 }
 
+std::vector<std::pair<int, double>> BlockGraphMatrix::unitForwardSolve(Eigen::Index reduced_index) {
+  if (!factorized()) throw PoseGraphError("unitForwardSolve needs a factorised matrix");
+  return chol_->unitForwardSolve(static_cast<int>(reduced_index));
+}
+
 double BlockGraphMatrix::pseudoInverseTrace() {
   if (!factorized()) return std::numeric_limits<double>::quiet_NaN();
   double t = chol_->inverseTrace();

@@ -1,5 +1,6 @@
 #include "dsgx/spectral/low_rank_dopt.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -21,6 +22,19 @@ struct Incidence {
   std::vector<std::pair<std::size_t, double>> added;     // (new node − n, sign)
 };
 
+// Dot product of two sparse vectors with ascending indices.
+double sparseDot(const std::vector<std::pair<int, double>>& a,
+                 const std::vector<std::pair<int, double>>& b) {
+  double sum = 0.0;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i].first < b[j].first) ++i;
+    else if (b[j].first < a[i].first) ++j;
+    else sum += a[i++].second * b[j++].second;
+  }
+  return sum;
+}
+
 }  // namespace
 
 double DOptUpdate::d_opt() const { return std::exp(log_d_opt); }
@@ -37,7 +51,7 @@ DOptEvaluator::DOptEvaluator(std::size_t num_nodes, EdgeEnds ends,
   if (n_ == 0) throw PoseGraphError("D-opt of an empty graph");
   if (weights.size() != ends.size()) throw PoseGraphError("one weight per edge is required");
   if (n_ < 2) return;
-  laplacian_.emplace(n_, 1, std::move(ends), SparseCholesky::Mode::kAuto);
+  laplacian_.emplace(n_, 1, std::move(ends), SparseCholesky::Mode::kSimplicial);
   laplacian_->setWeights(weights);
   if (!laplacian_->factorize())
     throw PoseGraphError("the reduced Laplacian is not positive definite (disconnected graph?)");
@@ -50,14 +64,12 @@ DOptEvaluator DOptEvaluator::fromAgentGraph(const AgentGraph& graph) {
 
 double DOptEvaluator::dOpt() const { return std::exp(logDOpt()); }
 
-const Eigen::VectorXd& DOptEvaluator::column(std::size_t node, std::size_t& solves) {
+const DOptEvaluator::SparseVector& DOptEvaluator::column(std::size_t node, std::size_t& solves) {
   auto it = columns_.find(node);
   if (it != columns_.end()) return it->second;
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(laplacian_->reducedDim()), x;
-  e[static_cast<Eigen::Index>(node) - 1] = 1.0;
-  laplacian_->solveReduced(e, x);
   ++solves;
-  return columns_.emplace(node, std::move(x)).first->second;
+  return columns_.emplace(node, laplacian_->unitForwardSolve(static_cast<Eigen::Index>(node) - 1))
+      .first->second;
 }
 
 DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges) {
@@ -78,15 +90,26 @@ DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<We
       else if (node > 0) inc[j].existing.emplace_back(node, sign);
     }
   }
-  // G = U_Eᵀ L_r⁻¹ U_E from cached columns of L_r⁻¹.
+  // G = U_Eᵀ L_r⁻¹ U_E = (L⁻¹ P U_E)ᵀ (L⁻¹ P U_E) from the cached sparse z_u.
+  std::vector<std::size_t> touched;
+  for (const Incidence& i : inc)
+    for (const auto& [x, sx] : i.existing) touched.push_back(x);
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  const Eigen::Index t = static_cast<Eigen::Index>(touched.size());
+  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(t, t);  // (L_r⁻¹) among touched nodes
+  for (Eigen::Index a = 0; a < t; ++a)
+    for (Eigen::Index b = 0; b <= a; ++b)
+      inv(a, b) = inv(b, a) = sparseDot(column(touched[a], out.new_solves),
+                                        column(touched[b], out.new_solves));
+  auto slot = [&](std::size_t x) {
+    return std::lower_bound(touched.begin(), touched.end(), x) - touched.begin();
+  };
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m, m);
   for (Eigen::Index l = 0; l < m; ++l)
-    for (const auto& [y, sy] : inc[l].existing) {
-      const Eigen::VectorXd& col = column(y, out.new_solves);
+    for (const auto& [y, sy] : inc[l].existing)
       for (Eigen::Index j = 0; j <= l; ++j)
-        for (const auto& [x, sx] : inc[j].existing)
-          g(j, l) += sx * sy * col[static_cast<Eigen::Index>(x) - 1];
-    }
+        for (const auto& [x, sx] : inc[j].existing) g(j, l) += sx * sy * inv(slot(x), slot(y));
   const Eigen::MatrixXd g_full = g.selfadjointView<Eigen::Upper>();
   Eigen::VectorXd w_half(m);
   for (Eigen::Index j = 0; j < m; ++j) w_half[j] = std::sqrt(edges[j].weight);

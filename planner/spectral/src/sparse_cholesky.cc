@@ -59,6 +59,7 @@ bool SparseCholesky::factorize(const std::vector<double>& values) {
   const int status = cholmod_factorize(impl_->a, impl_->factor, &c);
   ok_ = status != 0 && c.status == CHOLMOD_OK &&
         impl_->factor->minor == static_cast<std::size_t>(n_);
+  pivot_of_.clear();
   return ok_;
 }
 
@@ -132,6 +133,41 @@ std::size_t SparseCholesky::factorNonZeros() const {
   if (!impl_->factor) return 0;
   const cholmod_factor* f = impl_->factor;
   return f->is_super ? f->xsize : f->nzmax;
+}
+
+std::vector<std::pair<int, double>> SparseCholesky::unitForwardSolve(int k) {
+  const cholmod_factor* f = impl_->factor;
+  if (!ok_ || f->is_super || !f->is_ll)
+    throw PoseGraphError("unitForwardSolve needs a simplicial LL' factor");
+  if (k < 0 || k >= n_) throw PoseGraphError("unitForwardSolve: index out of range");
+  const int* perm = static_cast<const int*>(f->Perm);
+  if (pivot_of_.empty()) {
+    pivot_of_.resize(n_);
+    for (int j = 0; j < n_; ++j) pivot_of_[perm ? perm[j] : j] = j;
+  }
+  const int* p = static_cast<const int*>(f->p);
+  const int* nz = static_cast<const int*>(f->nz);
+  const int* ri = static_cast<const int*>(f->i);
+  const double* lx = static_cast<const double*>(f->x);
+  // Column-oriented forward substitution along the path j → parent(j) → ... (the diagonal is
+  // the first entry of each simplicial column; parent = smallest off-diagonal row). Every row
+  // a column updates is an ancestor, i.e. on the path; work_ is zero again on return.
+  if (work_.size() != static_cast<std::size_t>(n_)) work_.assign(n_, 0.0);
+  std::vector<std::pair<int, double>> z;
+  int j = pivot_of_[k];
+  work_[j] = 1.0;
+  while (j >= 0) {
+    const double zj = work_[j] / lx[p[j]];
+    work_[j] = 0.0;
+    z.emplace_back(j, zj);
+    int parent = -1;
+    for (int q = p[j] + 1; q < p[j] + nz[j]; ++q) {
+      work_[ri[q]] -= lx[q] * zj;
+      if (parent < 0 || ri[q] < parent) parent = ri[q];
+    }
+    j = parent;
+  }
+  return z;
 }
 
 }  // namespace dsgx::spectral

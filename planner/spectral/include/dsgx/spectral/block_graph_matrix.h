@@ -49,6 +49,8 @@ class BlockGraphMatrix {
   double logPseudoDet() const;   // b log n + log det M_r
   // x = M_r⁻¹ b (both reducedDim()); needs factorize().
   void solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // z = L⁻¹ P e_r of the factor of M_r (reduced index r), sparse; needs Mode::kSimplicial.
+  std::vector<std::pair<int, double>> unitForwardSolve(Eigen::Index reduced_index);
   // trace(M⁺) = trace(M_r⁻¹) − (1/n) Σ_c (1⊗e_c)ᵀ G (1⊗e_c); exact (block solves).
   double pseudoInverseTrace();
 

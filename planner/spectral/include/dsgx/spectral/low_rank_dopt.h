@@ -13,12 +13,15 @@
 //   G = U_Eᵀ L_r⁻¹ U_E (m'×m'),  H = I + W^½ G W^½,
 //   S = U_N K U_Nᵀ (k×k),        K = W^½ H⁻¹ W^½  (= W (I + G W)⁻¹, Woodbury),
 // exact up to rounding. G needs the entries of L_r⁻¹ between the existing nodes the new edges
-// touch: one solve L_r⁻¹ e_u per touched node, cached across candidates (every branch starts
-// at the robot's last keyframe). The Laplacian D estimate (eq. 4.37, normalisation of
+// touch: with the simplicial factor L_r = Pᵀ L Lᵀ P, (L_r⁻¹)_{uv} = z_uᵀ z_v, z_u = L⁻¹ P e_u,
+// a forward solve that is nonzero only on the elimination-tree path of u (pruned, sparse);
+// the z_u are cached across candidates (every branch starts at the robot's last keyframe and
+// nearby candidates close loops with the same keyframes). The Laplacian D estimate (eq. 4.37, normalisation of
 // criteria.h) is then D = exp((log n' + log det L'_r) / n'), n' = n + k.
 #include <cstddef>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -69,12 +72,13 @@ class DOptEvaluator {
   void clearCache() { columns_.clear(); }
 
  private:
-  const Eigen::VectorXd& column(std::size_t node, std::size_t& solves);  // L_r⁻¹ e_{node−1}
+  using SparseVector = std::vector<std::pair<int, double>>;  // (pivot, value), ascending
+  const SparseVector& column(std::size_t node, std::size_t& solves);  // L⁻¹ P e_{node−1}
 
   std::size_t n_;
   std::optional<BlockGraphMatrix> laplacian_;  // absent when n < 2
   double log_det_ = 0.0;
-  std::unordered_map<std::size_t, Eigen::VectorXd> columns_;
+  std::unordered_map<std::size_t, SparseVector> columns_;
 };
 
 // Baseline: log det L'_r of the augmented graph by building and factorising it from scratch

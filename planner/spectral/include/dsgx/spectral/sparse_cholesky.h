@@ -3,6 +3,7 @@
 // upper triangle of a fixed pattern: analyse the pattern once, then factorise any number of
 // value sets on it (the symbolic analysis and the fill-reducing ordering are reused).
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace dsgx::spectral {
@@ -32,12 +33,18 @@ class SparseCholesky {
   // uᵀ A⁻¹ u = ‖L⁻¹ P u‖².
   double inverseQuadraticForm(const double* u);
   std::size_t factorNonZeros() const;
+  // z = L⁻¹ P e_k for a unit right-hand side, pruned to the elimination-tree path of k's pivot
+  // (the only entries that can be nonzero): (pivot position, value) pairs, ascending. Then
+  // (A⁻¹)_{kl} = z_kᵀ z_l. Needs a simplicial factor (Mode::kSimplicial); throws otherwise.
+  std::vector<std::pair<int, double>> unitForwardSolve(int k);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_;
   std::vector<int> col_ptr_, row_idx_;
+  std::vector<int> pivot_of_;  // inverse fill-reducing permutation, built on first use
+  std::vector<double> work_;   // dense scratch of unitForwardSolve, all zero between calls
   bool ok_ = false;
 };
 
