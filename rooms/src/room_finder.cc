@@ -65,7 +65,7 @@ RoomUpdateStats RoomFinder::update(dsg::SceneGraph& graph) {
   writeRooms(graph, touched);
   {
     core::ScopedTimer label_timer(timings_, "rooms/label");
-    for (const auto& [room, places] : room_places_) labeler_.apply(graph, room);
+    labeler_.applyAll(graph, place_room_, roomIds());
   }
   writeBuilding(graph);
   stats.touched_rooms = touched.size();

@@ -59,15 +59,41 @@ RoomLabel RoomLabeler::labelRoom(const dsg::SceneGraph& graph, dsg::NodeId room)
   return labelFromObjects(objects);
 }
 
-RoomLabel RoomLabeler::apply(dsg::SceneGraph& graph, dsg::NodeId room) const {
+namespace {
+
+void writeLabel(dsg::SceneGraph& graph, dsg::NodeId room, const RoomLabel& label) {
   auto* attrs = graph.getNode(room).as<dsg::RoomNodeAttributes>();
   if (!attrs)
     throw NotFoundError("room labeler: " + dsg::symbolName(room) + " has no RoomNodeAttributes");
-  RoomLabel label = labelRoom(graph, room);
   attrs->name = label.label;
   attrs->metadata[dsg::layout::keys::kRoomLabel] = label.label;
   attrs->semantic_class_probabilities = label.probabilities;
+}
+
+}  // namespace
+
+RoomLabel RoomLabeler::apply(dsg::SceneGraph& graph, dsg::NodeId room) const {
+  graph.getNode(room);  // NotFoundError for a missing node
+  RoomLabel label = labelRoom(graph, room);
+  writeLabel(graph, room, label);
   return label;
+}
+
+void RoomLabeler::applyAll(dsg::SceneGraph& graph,
+                           const std::map<dsg::NodeId, dsg::NodeId>& place_room,
+                           const std::vector<dsg::NodeId>& rooms) const {
+  std::map<dsg::NodeId, std::vector<Eigen::VectorXd>> objects;
+  for (dsg::NodeId room : rooms) objects[room];
+  for (dsg::NodeId id : graph.nodeIds(dsg::layout::kObjectLayer)) {
+    if (!dsg::layout::isObject(id)) continue;
+    const dsg::Node& node = graph.getNode(id);
+    const auto* attrs = node.as<dsg::ObjectNodeAttributes>();
+    if (!attrs || !node.parent()) continue;
+    auto it = place_room.find(*node.parent());
+    if (it == place_room.end()) continue;
+    objects[it->second].push_back(objectClassDistribution(*attrs));
+  }
+  for (const auto& [room, probs] : objects) writeLabel(graph, room, labelFromObjects(probs));
 }
 
 }  // namespace dsgx::rooms

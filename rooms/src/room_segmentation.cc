@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
+#include <set>
 #include <numeric>
 #include <queue>
 #include <tuple>
@@ -202,6 +204,110 @@ std::vector<int> growSeeds(const PlaceGraph& places,
   return label;
 }
 
+namespace {
+
+// Widest-path bottleneck between seeds a and b through the places labelled a or b: add the
+// places by decreasing clearance until one set holds a place of each seed.
+double saddleBetween(const PlaceGraph& places, const std::vector<std::size_t>& members,
+                     const std::vector<int>& label, const std::vector<bool>& is_seed, int a,
+                     int b) {
+  std::vector<std::size_t> order = members;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return places.distances_m[x] > places.distances_m[y];
+  });
+  std::map<std::size_t, std::size_t> local;
+  for (std::size_t k = 0; k < order.size(); ++k) local[order[k]] = k;
+  DisjointSets sets(order.size());
+  std::vector<std::uint8_t> flags(order.size(), 0);  // bit 0: holds a seed of a, bit 1: of b
+  std::vector<bool> added(order.size(), false);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    added[k] = true;
+    if (is_seed[i]) flags[k] = label[i] == a ? 1 : 2;
+    std::size_t root = sets.find(k);
+    for (const auto& n : places.adjacency[i]) {
+      auto it = local.find(n.index);
+      if (it == local.end() || !added[it->second]) continue;
+      const std::size_t other = sets.find(it->second);
+      if (other == root) continue;
+      const std::uint8_t merged = flags[root] | flags[other];
+      root = sets.unite(root, other);
+      flags[root] = merged;
+    }
+    if (flags[root] == 3) return places.distances_m[i];
+  }
+  return -std::numeric_limits<double>::infinity();  // not joined within the two rooms
+}
+
+}  // namespace
+
+std::vector<SeedSaddle> seedSaddles(const PlaceGraph& places,
+                                    const std::vector<std::vector<std::size_t>>& seeds,
+                                    const std::vector<int>& label) {
+  std::vector<bool> is_seed(places.size(), false);
+  std::vector<double> peak(seeds.size(), -std::numeric_limits<double>::infinity());
+  for (std::size_t s = 0; s < seeds.size(); ++s)
+    for (std::size_t i : seeds[s]) {
+      is_seed[i] = true;
+      peak[s] = std::max(peak[s], places.distances_m[i]);
+    }
+  std::vector<std::vector<std::size_t>> members(seeds.size());
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    if (label[i] < 0) continue;
+    members[static_cast<std::size_t>(label[i])].push_back(i);
+    for (const auto& n : places.adjacency[i])
+      if (label[n.index] >= 0 && label[n.index] > label[i]) pairs.emplace(label[i], label[n.index]);
+  }
+  std::vector<SeedSaddle> out;
+  for (const auto& [a, b] : pairs) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    std::vector<std::size_t> both = members[ua];
+    both.insert(both.end(), members[ub].begin(), members[ub].end());
+    out.push_back({ua, ub, saddleBetween(places, both, label, is_seed, a, b), peak[ua], peak[ub]});
+  }
+  return out;
+}
+
+std::vector<std::vector<std::size_t>> mergeWeakSeeds(
+    const PlaceGraph& places, const std::vector<std::vector<std::size_t>>& seeds,
+    std::vector<int>& label, double min_persistence_m) {
+  std::vector<std::vector<std::size_t>> merged = seeds;
+  std::vector<bool> alive(seeds.size(), true);
+  while (min_persistence_m > 0.0) {
+    // Saddles of the current partition (dead seeds are empty and have no neighbours).
+    const std::vector<SeedSaddle> saddles = seedSaddles(places, merged, label);
+    const SeedSaddle* weakest = nullptr;
+    for (const auto& s : saddles)
+      if (s.persistence() < min_persistence_m &&
+          (!weakest || s.persistence() < weakest->persistence()))
+        weakest = &s;
+    if (!weakest) break;
+    const std::size_t keep = weakest->a, gone = weakest->b;  // a < b: keep the lower seed
+    merged[keep].insert(merged[keep].end(), merged[gone].begin(), merged[gone].end());
+    std::sort(merged[keep].begin(), merged[keep].end());
+    merged[gone].clear();
+    alive[gone] = false;
+    for (int& l : label)
+      if (l == static_cast<int>(gone)) l = static_cast<int>(keep);
+  }
+  // Renumber the surviving seeds by their smallest place index.
+  std::vector<std::size_t> survivors;
+  for (std::size_t s = 0; s < merged.size(); ++s)
+    if (alive[s]) survivors.push_back(s);
+  std::sort(survivors.begin(), survivors.end(),
+            [&](std::size_t x, std::size_t y) { return merged[x].front() < merged[y].front(); });
+  std::vector<int> renumber(merged.size(), -1);
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t s : survivors) {
+    renumber[s] = static_cast<int>(out.size());
+    out.push_back(std::move(merged[s]));
+  }
+  for (int& l : label)
+    if (l >= 0) l = renumber[static_cast<std::size_t>(l)];
+  return out;
+}
+
 Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) {
   Segmentation out;
   const auto min_size = static_cast<std::size_t>(config.min_room_places);
@@ -212,8 +318,9 @@ Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) 
     return out;
   }
   out.threshold_m = out.sweep[*chosen].threshold_m;
-  const auto seeds = componentsAbove(places, *out.threshold_m, min_size);
-  const std::vector<int> label = growSeeds(places, seeds);
+  auto seeds = componentsAbove(places, *out.threshold_m, min_size);
+  std::vector<int> label = growSeeds(places, seeds);
+  seeds = mergeWeakSeeds(places, seeds, label, config.min_persistence_m);
   out.rooms.resize(seeds.size());
   for (std::size_t i = 0; i < places.size(); ++i) {
     if (label[i] < 0)

@@ -45,6 +45,11 @@ class RoomLabeler {
   // labelRoom, written into the room's RoomNodeAttributes: name, metadata "label",
   // semantic_class_probabilities. Throws NotFoundError when `room` is not a room node.
   RoomLabel apply(dsg::SceneGraph& graph, dsg::NodeId room) const;
+  // Labels every room of `place_room` (place -> room) in one pass over the objects layer,
+  // O(objects + rooms) instead of visiting every place; rooms listed in `rooms` without
+  // objects get the prior. Writes as apply() does.
+  void applyAll(dsg::SceneGraph& graph, const std::map<dsg::NodeId, dsg::NodeId>& place_room,
+                const std::vector<dsg::NodeId>& rooms) const;
 
  private:
   ObjectRoomModel model_;

@@ -72,6 +72,29 @@ std::vector<std::vector<std::size_t>> componentsAbove(const PlaceGraph& places, 
 std::vector<int> growSeeds(const PlaceGraph& places,
                            const std::vector<std::vector<std::size_t>>& seeds);
 
+// Two grown rooms that share a place edge: the clearance of the widest path between their
+// seeds through their own places (the saddle) and each seed's highest clearance (peak).
+struct SeedSaddle {
+  std::size_t a = 0;
+  std::size_t b = 0;
+  double saddle_m = 0.0;
+  double peak_a_m = 0.0;
+  double peak_b_m = 0.0;
+  // How far the weaker room rises above the passage joining them.
+  double persistence() const { return std::min(peak_a_m, peak_b_m) - saddle_m; }
+};
+std::vector<SeedSaddle> seedSaddles(const PlaceGraph& places,
+                                    const std::vector<std::vector<std::size_t>>& seeds,
+                                    const std::vector<int>& label);
+
+// Merges adjacent seeds whose persistence is below min_persistence_m (weakest pair first,
+// peaks and saddles of merged seeds updated: the merged peak is the higher one, the saddle to
+// a third seed the wider one). Relabels `label`; returns the merged seeds, ordered by their
+// smallest place index.
+std::vector<std::vector<std::size_t>> mergeWeakSeeds(
+    const PlaceGraph& places, const std::vector<std::vector<std::size_t>>& seeds,
+    std::vector<int>& label, double min_persistence_m);
+
 // The whole segmentation.
 Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config);
 

@@ -26,6 +26,10 @@ struct RoomsConfig {
   //                     components), Hydra's "stable" choice.
   std::string plateau_rule = "most_components";
   int min_plateau_steps = 3;
+  // Furniture can split one room into two cores at the chosen threshold; a doorway instead
+  // joins cores that rise well above it. Adjacent rooms whose weaker core peaks less than
+  // this above the widest passage between them are merged [m] (0 = never merge).
+  double min_persistence_m = 0.22;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
@@ -52,6 +56,9 @@ struct RoomsConfig {
             OneOf{{"most_components", "longest_plateau"}});
     v.field("min_plateau_steps", min_plateau_steps,
             "consecutive thresholds a count must hold (most_components)", Range{1, 1000});
+    v.field("min_persistence_m", min_persistence_m,
+            "merge adjacent rooms whose weaker core rises less above their passage, m",
+            Range{0.0, 10.0});
     v.field("resegment_every_n_updates", resegment_every_n_updates,
             "full filtration every n updates (1 = every update)", Range{1, 1000000});
     v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",
