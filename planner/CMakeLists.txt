@@ -5,6 +5,11 @@ set(DSGX_PLANNER_CORE_SOURCES
 )
 # Utility of the DSG's entities (thesis eq. 7.17-7.31).
 set(DSGX_PLANNER_UTILITY_SOURCES
+  src/utility_config.cc
+  src/utility_evaluator.cc
+  src/utility_inputs.cc
+  src/utility_regions.cc
+  src/utility_terms.cc
 )
 # Viewpoints, TSP, paths (places graph, OMPL, footprint).
 set(DSGX_PLANNER_NAVIGATION_SOURCES
@@ -22,7 +27,7 @@ add_library(dsgx_planner
 )
 add_library(dsgx::planner ALIAS dsgx_planner)
 target_include_directories(dsgx_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh Eigen3::Eigen)
+target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh dsgx::rooms Eigen3::Eigen)
 # OMPL stays inside planner/src (navigator's RRT-Connect wrapper). Debian's omplConfig also lists
 # Boost's -dev libraries, which libompl.so already links itself: link libompl alone.
 find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)

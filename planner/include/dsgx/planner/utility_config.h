@@ -1,0 +1,93 @@
+#pragma once
+// Configuration of the weighted-entropy utility of the scene graph (thesis Section 7.3, eq.
+// 7.17-7.31; utility.h has the formulas). Entropies are in nats. Validated by the
+// UtilityEvaluator constructor (config key prefix "utility").
+#include <map>
+#include <string>
+
+#include "dsgx/core/config.h"
+
+namespace dsgx::planner {
+
+struct UtilityConfig {
+  // Weights of the weighted sum of eq. 7.8 / 7.12: geometric entropy of the places' and the
+  // objects' voxels of interest (w^{g_p}, w^{g_o}).
+  double w_geometric_places = 1.0;
+  double w_geometric_objects = 1.0;
+  // Per-class semantic weight w^{s,l} (eq. 7.25/7.26) for object and room classes; a class
+  // not listed in `semantic_class_weights` gets `semantic_default_weight`. E.g.
+  // {"fire_extinguisher": 10} biases exploration towards identifying fire extinguishers.
+  double semantic_default_weight = 1.0;
+  std::map<std::string, double> semantic_class_weights;
+  // Weight of the trajectory term (eq. 7.8): w_trajectory x the relative change of the pose
+  // graph's D-optimality a candidate path would cause. 0 until the spectral term is wired in.
+  double w_trajectory = 0.0;
+
+  // An object class is room-determining when max_r P(o|r) / min_r P(o|r) exceeds this ratio
+  // (eq. 7.21's split into o_1..o_H and o_{H+1}..o_J, which the thesis leaves open).
+  double room_determining_ratio = 5.0;
+  // Candidates are places and objects whose own utility exceeds this [nats].
+  double epsilon = 1.0;
+
+  // Voxels of interest: unobserved voxels (p = 0.5, entropy log 2) and observed voxels whose
+  // occupancy probability lies strictly between these two bounds (uncertain). Voxels below
+  // `free_probability_max` or above `occupied_probability_min` are settled: weight 0.
+  double free_probability_max = 0.35;
+  double occupied_probability_min = 0.65;
+
+  // Places: the sphere of influence has radius = the place's `distance` + this margin [m].
+  double sphere_margin_m = 0.0;
+  // Places: straight segments to every other place whose centre lies within this distance
+  // (potential undiscovered edges); 0 turns segments off [m].
+  double edge_max_length_m = 3.0;
+  // Places: a voxel lies on a segment when its centre is within this distance of it [m].
+  double edge_tube_radius_m = 0.05;
+
+  // Objects: voxels of interest are those in the shell of this thickness around the object's
+  // box (outside the box) [m].
+  double object_shell_m = 0.2;
+  // Objects: a size prior per class [m]: each edge of the object's box is grown (about its
+  // centre) to at least this length before the shell is added.
+  std::map<std::string, double> object_size_prior_m;
+
+  template <class V>
+  void declare(V& v) {
+    using config::Range;
+    v.field("w_geometric_places", w_geometric_places, "weight of the places' geometric entropy",
+            Range{0.0, 1e6});
+    v.field("w_geometric_objects", w_geometric_objects,
+            "weight of the objects' geometric entropy", Range{0.0, 1e6});
+    v.field("semantic_default_weight", semantic_default_weight,
+            "semantic weight of a class not in semantic_class_weights", Range{0.0, 1e6});
+    v.field("semantic_class_weights", semantic_class_weights,
+            "semantic weight per object or room class", Range{0.0, 1e6});
+    v.field("w_trajectory", w_trajectory,
+            "weight of a path's relative D-optimality change", Range{0.0, 1e6});
+    v.field("room_determining_ratio", room_determining_ratio,
+            "max_r P(o|r) / min_r P(o|r) above which a class determines the room",
+            Range{1.0, 1e12});
+    v.field("epsilon", epsilon, "least own utility of a candidate, nats", Range{0.0, 1e9});
+    v.field("free_probability_max", free_probability_max,
+            "occupancy probability below which an observed voxel is settled free",
+            Range{0.0, 0.5});
+    v.field("occupied_probability_min", occupied_probability_min,
+            "occupancy probability above which an observed voxel is settled occupied",
+            Range{0.5, 1.0});
+    v.field("sphere_margin_m", sphere_margin_m, "added to a place's radius", Range{-10.0, 10.0});
+    v.field("edge_max_length_m", edge_max_length_m,
+            "places closer than this get a potential-edge segment (0 = off)", Range{0.0, 100.0});
+    v.field("edge_tube_radius_m", edge_tube_radius_m, "half-width of a potential-edge segment",
+            Range{0.0, 10.0});
+    v.field("object_shell_m", object_shell_m, "thickness of the shell around an object's box",
+            Range{0.0, 10.0});
+    v.field("object_size_prior_m", object_size_prior_m, "least box edge per object class",
+            Range{0.0, 100.0});
+  }
+};
+
+// validateConfig plus the cross-field rules (all weights zero; unknown class names in
+// semantic_class_weights / object_size_prior_m are checked by the evaluator, which knows the
+// room classes). Throws InputError naming the key(s).
+void validateUtilityConfig(const UtilityConfig& config, const std::string& prefix = "utility");
+
+}  // namespace dsgx::planner

@@ -1,0 +1,24 @@
+#include "dsgx/planner/utility_config.h"
+
+#include "dsgx/core/error.h"
+
+namespace dsgx::planner {
+
+void validateUtilityConfig(const UtilityConfig& config, const std::string& prefix) {
+  config::validateConfig(config, prefix);
+  const auto key = [&](const char* name) { return prefix.empty() ? std::string(name) : prefix + "." + name; };
+  bool any_semantic = config.semantic_default_weight > 0.0;
+  for (const auto& [name, w] : config.semantic_class_weights) any_semantic = any_semantic || w > 0.0;
+  if (config.w_geometric_places <= 0.0 && config.w_geometric_objects <= 0.0 && !any_semantic)
+    throw InputError("config keys '" + key("w_geometric_places") + "', '" +
+                     key("w_geometric_objects") + "', '" + key("semantic_default_weight") +
+                     "' and '" + key("semantic_class_weights") +
+                     "': every utility weight is zero, so no entity can have utility");
+  if (!(config.free_probability_max < config.occupied_probability_min))
+    throw InputError("config key '" + key("free_probability_max") + "': " +
+                     std::to_string(config.free_probability_max) + " must be below '" +
+                     key("occupied_probability_min") + "' (" +
+                     std::to_string(config.occupied_probability_min) + ")");
+}
+
+}  // namespace dsgx::planner

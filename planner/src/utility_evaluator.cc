@@ -1,0 +1,229 @@
+#include <algorithm>
+#include <limits>
+
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/mesh/labels.h"
+#include "dsgx/planner/utility.h"
+#include "utility_inputs.h"
+#include "utility_regions.h"
+
+namespace dsgx::planner {
+
+namespace layout = dsg::layout;
+
+// A region's last evaluation and the block generations it saw.
+struct UtilityEvaluator::RegionCache {
+  static constexpr std::uint64_t kAbsent = std::numeric_limits<std::uint64_t>::max();
+  std::vector<double> key;
+  std::vector<places::BlockIndex> blocks;
+  std::vector<std::uint64_t> generations;  // per block; kAbsent = not allocated
+  detail::RegionEntropy result;
+};
+
+namespace {
+
+using Cache = UtilityEvaluator::RegionCache;
+
+std::uint64_t generationOf(const places::Layer<places::OccupancyVoxel>& layer,
+                           const places::BlockIndex& b) {
+  const auto* block = layer.findBlock(b);
+  return block ? block->generation : Cache::kAbsent;
+}
+
+bool upToDate(const Cache& cache, const detail::RegionInput& in,
+              const places::Layer<places::OccupancyVoxel>& layer) {
+  if (cache.key != in.key) return false;
+  for (std::size_t i = 0; i < cache.blocks.size(); ++i)
+    if (generationOf(layer, cache.blocks[i]) != cache.generations[i]) return false;
+  return true;
+}
+
+void recompute(Cache& cache, detail::RegionInput& in,
+               const places::Layer<places::OccupancyVoxel>& layer,
+               const detail::VoxelInterest& interest) {
+  cache.key = in.key;
+  cache.blocks = detail::regionBlocks(in.region, layer.geometry());
+  cache.generations.clear();
+  for (const auto& b : cache.blocks) cache.generations.push_back(generationOf(layer, b));
+  detail::markBlockedSegments(in.region, layer, interest);
+  cache.result = detail::regionEntropy(in.region, cache.blocks, layer, interest);
+}
+
+bool isKnownClass(const std::string& name, const rooms::ObjectRoomModel& model) {
+  const auto& rooms = model.roomClasses();
+  return mesh::findClass(name).has_value() ||
+         std::find(rooms.begin(), rooms.end(), name) != rooms.end();
+}
+
+void checkClassNames(const std::map<std::string, double>& map, const std::string& key,
+                     const rooms::ObjectRoomModel& model) {
+  for (const auto& [name, value] : map)
+    if (!isKnownClass(name, model))
+      throw InputError("config key '" + key + "." + name + "': '" + name +
+                       "' is neither a class of the label set nor a room class");
+}
+
+// The room of an object (its parent place's parent), or nullptr.
+const dsg::RoomNodeAttributes* roomOf(const dsg::SceneGraph& graph, const dsg::Node& object) {
+  const auto place = object.parent();
+  if (!place || !layout::isPlace(*place)) return nullptr;
+  const auto room = graph.getNode(*place).parent();
+  if (!room || !layout::isRoom(*room)) return nullptr;
+  return graph.getNode(*room).as<dsg::RoomNodeAttributes>();
+}
+
+}  // namespace
+
+UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoomModel model)
+    : config_(config),
+      model_(std::move(model)),
+      weights_(config.semantic_default_weight, config.semantic_class_weights) {
+  validateUtilityConfig(config_, "utility");
+  checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
+  checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
+}
+
+void UtilityEvaluator::reset() { regions_.clear(); }
+
+const EntityUtility* UtilityEvaluator::findEntity(dsg::NodeId id) const {
+  auto it = entities_.find(id);
+  return it == entities_.end() ? nullptr : &it->second;
+}
+
+const EntityUtility& UtilityEvaluator::getEntity(dsg::NodeId id) const {
+  const EntityUtility* e = findEntity(id);
+  if (!e) throw NotFoundError("utility: no value for node " + dsg::symbolName(id));
+  return *e;
+}
+
+double UtilityEvaluator::objectSemanticEntropy(const dsg::SceneGraph& graph,
+                                               const dsg::Node& object) const {
+  const std::map<std::string, double> q = detail::classProbabilities(object);
+  if (q.empty()) return 0.0;
+  const double generic = weightedEntropy(q, weights_);
+  const dsg::RoomNodeAttributes* room = roomOf(graph, object);
+  if (!room || room->semantic_class_probabilities.empty() ||
+      !model_.isRoomDetermining(detail::mostProbableClass(q), config_.room_determining_ratio))
+    return generic;
+  const auto& classes = model_.objectClasses();
+  Eigen::VectorXd probs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(classes.size()));
+  for (const auto& [name, p] : q)
+    if (auto o = model_.findObjectIndex(name)) probs[static_cast<Eigen::Index>(*o)] = p;
+  if (!(probs.sum() > 0.0)) return generic;
+  std::vector<double> room_probs(model_.roomClasses().size(), 0.0);
+  double unknown = 0.0;
+  for (const auto& [name, p] : room->semantic_class_probabilities) {
+    if (auto r = model_.findRoomIndex(name))
+      room_probs[*r] += p;
+    else
+      unknown += p;
+  }
+  return conditionalEntropy(probs, model_.matrix(), room_probs, unknown, classes, weights_);
+}
+
+UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
+                                            const places::VoxelMap& map, core::Timings* timings) {
+  core::ScopedTimer timer(timings, "planner/utility");
+  const auto& layer = map.occupancy();
+  const detail::VoxelInterest interest{config_.free_probability_max,
+                                       config_.occupied_probability_min};
+  const std::vector<dsg::NodeId> places = detail::placeIds(graph);
+  const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
+  std::vector<detail::RegionInput> inputs = detail::placeRegions(graph, places, config_);
+  for (dsg::NodeId id : objects) inputs.push_back(detail::objectRegion(graph.getNode(id), config_));
+
+  UtilityUpdateStats stats;
+  std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
+  for (detail::RegionInput& in : inputs) {
+    auto it = regions_.find(in.id);
+    std::shared_ptr<RegionCache> cache =
+        it != regions_.end() ? it->second : std::make_shared<RegionCache>();
+    ++stats.regions;
+    if (it == regions_.end() || !upToDate(*cache, in, layer)) {
+      recompute(*cache, in, layer, interest);
+      ++stats.regions_recomputed;
+      stats.voxels_visited += cache->result.visited;
+    }
+    kept[in.id] = std::move(cache);
+  }
+  regions_ = std::move(kept);
+  aggregate(graph, places, objects);
+  return stats;
+}
+
+void UtilityEvaluator::aggregate(const dsg::SceneGraph& graph,
+                                 const std::vector<dsg::NodeId>& places,
+                                 const std::vector<dsg::NodeId>& objects) {
+  entities_.clear();
+  total_ = 0.0;
+  const auto geometric = [&](dsg::NodeId id, double weight) {
+    EntityUtility e;
+    const detail::RegionEntropy& r = regions_.at(id)->result;
+    e.geometric_entropy = r.entropy;
+    e.num_voxels = r.num_voxels;
+    e.region_voxels = r.region_voxels;
+    e.own_utility = weight * r.entropy;
+    return e;
+  };
+  for (dsg::NodeId id : places) entities_[id] = geometric(id, config_.w_geometric_places);
+  for (dsg::NodeId id : objects) {
+    EntityUtility e = geometric(id, config_.w_geometric_objects);
+    e.semantic_entropy = objectSemanticEntropy(graph, graph.getNode(id));
+    e.own_utility += e.semantic_entropy;
+    entities_[id] = e;
+  }
+  const auto is_building = [](dsg::NodeId id) {
+    return dsg::NodeSymbol(id).prefix() == layout::kBuildingPrefix;
+  };
+  for (const auto& [id, node] : graph.nodes()) {
+    if (is_building(id)) entities_[id] = EntityUtility{};
+    if (!layout::isRoom(id)) continue;
+    if (const auto* room = node.as<dsg::RoomNodeAttributes>()) {
+      EntityUtility& e = entities_[id];
+      e.semantic_entropy = weightedEntropy(room->semantic_class_probabilities, weights_);
+      e.own_utility = e.semantic_entropy;
+    }
+  }
+  for (auto& [id, e] : entities_) {
+    e.utility = e.own_utility;
+    total_ += e.own_utility;
+  }
+  // Upwards, layer by layer: objects -> places -> rooms -> building.
+  const auto addToParent = [&](dsg::NodeId id, bool (*is_parent)(dsg::NodeId)) {
+    const auto parent = graph.getNode(id).parent();
+    if (parent && is_parent(*parent)) entities_[*parent].utility += entities_.at(id).utility;
+  };
+  for (dsg::NodeId id : objects) addToParent(id, &layout::isPlace);
+  for (dsg::NodeId id : places) addToParent(id, &layout::isRoom);
+  std::vector<dsg::NodeId> room_ids;
+  for (const auto& [id, e] : entities_)
+    if (layout::isRoom(id)) room_ids.push_back(id);
+  for (dsg::NodeId id : room_ids) addToParent(id, +is_building);
+}
+
+std::vector<Candidate> UtilityEvaluator::candidates(double epsilon) const {
+  std::vector<Candidate> out;
+  for (const auto& [id, e] : entities_)
+    if ((layout::isPlace(id) || layout::isObject(id)) && e.own_utility > epsilon)
+      out.push_back({id, e.own_utility});
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.utility != b.utility ? a.utility > b.utility : a.id < b.id;
+  });
+  return out;
+}
+
+void UtilityEvaluator::writeToGraph(dsg::SceneGraph& graph) const {
+  for (const auto& [id, e] : entities_) {
+    dsg::Node* node = graph.findNode(id);
+    if (!node) continue;
+    nlohmann::json& metadata = node->attributes().metadata;
+    metadata[layout::keys::kUtility] = e.utility;
+    metadata[layout::keys::kEntropy] = {{"geometric", e.geometric_entropy},
+                                        {"semantic", e.semantic_entropy},
+                                        {"own_utility", e.own_utility},
+                                        {"num_voxels", e.num_voxels}};
+  }
+}
+
+}  // namespace dsgx::planner

@@ -1,0 +1,150 @@
+#include "utility_inputs.h"
+
+#include <cmath>
+
+#include "dsgx/core/error.h"
+#include "dsgx/dsg/dsgx_layout.h"
+
+namespace dsgx::planner::detail {
+namespace {
+
+namespace layout = dsg::layout;
+
+void append(std::vector<double>& key, const Eigen::Vector3d& v) {
+  key.insert(key.end(), {v.x(), v.y(), v.z()});
+}
+
+Eigen::Vector3d vec3(const nlohmann::json& j, const dsg::Node& node, const char* what) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() ||
+      !j[2].is_number())
+    throw InputError("object " + node.symbol().str() + ": metadata '" + layout::keys::kAabb +
+                     "." + what + "' is not [x, y, z]");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// The object's box [lo, hi].
+std::pair<Eigen::Vector3d, Eigen::Vector3d> objectBox(const dsg::Node& node) {
+  const auto& attrs = *node.as<dsg::ObjectNodeAttributes>();
+  const auto it = attrs.metadata.find(layout::keys::kAabb);
+  if (it != attrs.metadata.end()) {
+    if (!it->is_object() || !it->contains("min") || !it->contains("max"))
+      throw InputError("object " + node.symbol().str() + ": metadata '" + layout::keys::kAabb +
+                       "' is not {\"min\": [x, y, z], \"max\": [x, y, z]}");
+    const Eigen::Vector3d lo = vec3((*it)["min"], node, "min");
+    const Eigen::Vector3d hi = vec3((*it)["max"], node, "max");
+    return {lo.cwiseMin(hi), lo.cwiseMax(hi)};
+  }
+  const dsg::BoundingBox& bb = attrs.bounding_box;
+  if (bb.type != dsg::BoundingBox::Type::kInvalid) {
+    // Axis-aligned bounds of the (possibly rotated) box.
+    const Eigen::Vector3d half =
+        bb.rotation.toRotationMatrix().cwiseAbs() * (0.5 * bb.dimensions.cwiseAbs());
+    return {bb.center - half, bb.center + half};
+  }
+  return {attrs.position, attrs.position};
+}
+
+}  // namespace
+
+std::vector<dsg::NodeId> placeIds(const dsg::SceneGraph& graph) {
+  std::vector<dsg::NodeId> out;
+  if (!graph.layerKeys().count(layout::kPlaceLayer)) return out;
+  for (dsg::NodeId id : graph.nodeIds(layout::kPlaceLayer)) {
+    if (!layout::isPlace(id)) continue;
+    if (!graph.getNode(id).as<dsg::PlaceNodeAttributes>())
+      throw InputError("place " + dsg::symbolName(id) + ": attributes are not PlaceNodeAttributes");
+    out.push_back(id);
+  }
+  return out;
+}
+
+std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& graph) {
+  std::vector<dsg::NodeId> out;
+  if (!graph.layerKeys().count(layout::kObjectLayer)) return out;
+  for (dsg::NodeId id : graph.nodeIds(layout::kObjectLayer)) {
+    if (!layout::isObject(id)) continue;
+    if (!graph.getNode(id).as<dsg::ObjectNodeAttributes>())
+      throw InputError("object " + dsg::symbolName(id) +
+                       ": attributes are not ObjectNodeAttributes");
+    out.push_back(id);
+  }
+  return out;
+}
+
+std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
+                                      const std::vector<dsg::NodeId>& places,
+                                      const UtilityConfig& config) {
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<double> radius;
+  for (dsg::NodeId id : places) {
+    const auto& attrs = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+    centre.push_back(attrs.position);
+    radius.push_back(attrs.distance + config.sphere_margin_m);
+  }
+  const double max2 = config.edge_max_length_m * config.edge_max_length_m;
+  std::vector<RegionInput> out(places.size());
+  for (std::size_t k = 0; k < places.size(); ++k) {
+    RegionInput& in = out[k];
+    in.id = places[k];
+    if (radius[k] >= 0.0) in.region.spheres.push_back({centre[k], radius[k]});
+    append(in.key, centre[k]);
+    in.key.push_back(radius[k]);
+    if (config.edge_max_length_m <= 0.0) continue;
+    for (std::size_t l = 0; l < places.size(); ++l) {
+      if (l == k || (centre[l] - centre[k]).squaredNorm() > max2) continue;
+      in.region.segments.push_back({centre[k], centre[l], config.edge_tube_radius_m, false});
+      append(in.key, centre[l]);
+    }
+  }
+  return out;
+}
+
+RegionInput objectRegion(const dsg::Node& object, const UtilityConfig& config) {
+  auto [lo, hi] = objectBox(object);
+  const std::string cls = mostProbableClass(classProbabilities(object));
+  const auto prior = config.object_size_prior_m.find(cls);
+  if (prior != config.object_size_prior_m.end()) {
+    const Eigen::Vector3d c = 0.5 * (lo + hi);
+    const Eigen::Vector3d half = (0.5 * (hi - lo)).cwiseMax(0.5 * prior->second);
+    lo = c - half;
+    hi = c + half;
+  }
+  RegionInput in;
+  in.id = object.id();
+  in.region.shells.push_back({lo, hi, config.object_shell_m});
+  append(in.key, lo);
+  append(in.key, hi);
+  return in;
+}
+
+std::map<std::string, double> classProbabilities(const dsg::Node& object) {
+  std::map<std::string, double> out;
+  const nlohmann::json& metadata = object.attributes().metadata;
+  const auto it = metadata.find(layout::keys::kClassProbabilities);
+  if (it == metadata.end()) return out;
+  const auto bad = [&](const std::string& why) {
+    return InputError("object " + object.symbol().str() + ": metadata '" +
+                      layout::keys::kClassProbabilities + "' " + why);
+  };
+  if (!it->is_object()) throw bad("is not an object {class: probability}");
+  for (auto e = it->begin(); e != it->end(); ++e) {
+    if (!e->is_number()) throw bad("entry '" + e.key() + "' is not a number");
+    const double p = e->get<double>();
+    if (!std::isfinite(p) || p < 0.0) throw bad("entry '" + e.key() + "' is not in [0, 1]");
+    out[e.key()] = p;
+  }
+  return out;
+}
+
+std::string mostProbableClass(const std::map<std::string, double>& probabilities) {
+  std::string best;
+  double best_p = -1.0;
+  for (const auto& [name, p] : probabilities)
+    if (p > best_p) {
+      best = name;
+      best_p = p;
+    }
+  return best;
+}
+
+}  // namespace dsgx::planner::detail

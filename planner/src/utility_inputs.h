@@ -1,0 +1,42 @@
+#pragma once
+// What the utility reads from the scene graph (utility.h): the regions of interest of places
+// and objects, and objects' class distributions. Private to planner/src.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dsgx/dsg/scene_graph.h"
+#include "dsgx/planner/utility_config.h"
+#include "utility_regions.h"
+
+namespace dsgx::planner::detail {
+
+// A region and the numbers that define it (equal keys = equal region geometry).
+struct RegionInput {
+  dsg::NodeId id = 0;
+  Region region;
+  std::vector<double> key;
+};
+
+// Place ids (prefix 'p' in the places layer), sorted. Throws InputError naming a place whose
+// attributes are not PlaceNodeAttributes.
+std::vector<dsg::NodeId> placeIds(const dsg::SceneGraph& graph);
+// Object ids (prefix 'O' in the objects layer), sorted. Throws InputError naming an object
+// whose attributes are not ObjectNodeAttributes.
+std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& graph);
+
+// Sphere of influence + segments to the places within edge_max_length_m, per place.
+std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
+                                      const std::vector<dsg::NodeId>& places,
+                                      const UtilityConfig& config);
+// Shell around the object's box (metadata "aabb", else its bounding box, else its position),
+// grown to the size prior of its most probable class.
+RegionInput objectRegion(const dsg::Node& object, const UtilityConfig& config);
+
+// The object's metadata "class_probabilities" ({} when absent). Throws InputError naming the
+// node when it is not an object of non-negative finite numbers.
+std::map<std::string, double> classProbabilities(const dsg::Node& object);
+// The most probable class (ties: first by name); "" for an empty distribution.
+std::string mostProbableClass(const std::map<std::string, double>& probabilities);
+
+}  // namespace dsgx::planner::detail
