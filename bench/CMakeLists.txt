@@ -2,3 +2,4 @@
 add_subdirectory(spectral)
 add_subdirectory(render)
 add_subdirectory(places)
+add_subdirectory(objects)

@@ -55,21 +55,40 @@ Eigen::Matrix3d properRotation(const Eigen::Matrix3d& r) {
 double volume(const mesh::OrientedBox& b) { return 8.0 * b.half_extents_m.prod(); }
 }  // namespace
 
-mesh::OrientedBox orientedVoxelBox(const std::vector<places::GlobalIndex>& voxels,
-                                   const places::GridGeometry& grid) {
+namespace {
+std::vector<Eigen::Vector3f> centresOf(const std::vector<places::GlobalIndex>& voxels,
+                                       const places::GridGeometry& grid) {
   std::vector<Eigen::Vector3f> centres;
   centres.reserve(voxels.size());
   for (const auto& v : voxels) centres.push_back(grid.centerOf(v).cast<float>());
-  // CGAL's search minimises the box of the centres, and heuristically; the box that matters
-  // encloses the cubes, whose widening depends on the axes. Of CGAL's axes, the upright box's
-  // and the grid's, keep the one whose enclosing box is smallest.
+  return centres;
+}
+// Of the grid's axes and `candidates`, the ones whose cube-enclosing box is smallest.
+mesh::OrientedBox smallestBox(const std::vector<places::GlobalIndex>& voxels,
+                              const places::GridGeometry& grid,
+                              std::initializer_list<Eigen::Matrix3d> candidates) {
   mesh::OrientedBox best = fitCubesAlong(voxels, grid, Eigen::Matrix3d::Identity());
-  for (const Eigen::Matrix3d& r : {mesh::orientedBoundingBox(centres).rotation,
-                                   mesh::uprightBoundingBox(centres).rotation}) {
+  for (const Eigen::Matrix3d& r : candidates) {
     const mesh::OrientedBox box = fitCubesAlong(voxels, grid, properRotation(r));
     if (volume(box) < volume(best) * (1.0 - 1e-9)) best = box;
   }
   return best;
+}
+}  // namespace
+
+mesh::OrientedBox orientedVoxelBox(const std::vector<places::GlobalIndex>& voxels,
+                                   const places::GridGeometry& grid) {
+  // CGAL's search minimises the box of the centres, and heuristically; the box that matters
+  // encloses the cubes, whose widening depends on the axes. Of CGAL's axes, the upright box's
+  // and the grid's, keep the one whose enclosing box is smallest.
+  const auto centres = centresOf(voxels, grid);
+  return smallestBox(voxels, grid, {mesh::orientedBoundingBox(centres).rotation,
+                                    mesh::uprightBoundingBox(centres).rotation});
+}
+
+mesh::OrientedBox uprightVoxelBox(const std::vector<places::GlobalIndex>& voxels,
+                                  const places::GridGeometry& grid) {
+  return smallestBox(voxels, grid, {mesh::uprightBoundingBox(centresOf(voxels, grid)).rotation});
 }
 
 std::map<std::string, double> meanClassProbabilities(const std::vector<SurfaceVoxel>& voxels,

@@ -112,6 +112,7 @@ ObjectUpdateStats ObjectExtractor::update(const places::VoxelMap& map, dsg::Scen
   checkGrid(map);
   const auto dirty = dirtyBlocks(map, &sensor_m);
   ObjectUpdateStats stats = recluster(map, graph, dirty, timings);
+  searchOwedBoxes(graph, stats, timings);
   if (config_.attach_to_places) {
     core::ScopedTimer attach_timer(timings, "objects/attach");
     for (const auto& [id, object] : objects_) {
@@ -130,6 +131,14 @@ ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::S
   core::ScopedTimer timer(timings, "objects/update");
   checkGrid(map);
   ObjectUpdateStats stats = recluster(map, graph, dirtyBlocks(map, nullptr), timings);
+  // A batch extraction searches every box.
+  for (auto& [id, object] : objects_)
+    if (object.voxels_at_obb_search == 0) {
+      object.summary.obb = orientedVoxelBox(object.voxels, grid_);
+      object.voxels_at_obb_search = object.voxels.size();
+      ++stats.obb_searches;
+      writeNode(graph, object);
+    }
   if (config_.attach_to_places) {
     core::ScopedTimer attach_timer(timings, "objects/attach");
     stats.attached = attachAll(graph);
@@ -366,16 +375,32 @@ void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph
     } else if (existed && std::abs(static_cast<double>(voxels.size()) - n0) <= config_.obb_refit_fraction * n0) {
       s.obb = fitCubesAlong(voxels, g, old->second.summary.obb.rotation);
       object.voxels_at_obb_search = old->second.voxels_at_obb_search;
-    } else {
+    } else if (stats.obb_searches < static_cast<std::size_t>(config_.max_obb_searches_per_update)) {
       s.obb = orientedVoxelBox(voxels, g);
       object.voxels_at_obb_search = voxels.size();
       ++stats.obb_searches;
+    } else {
+      s.obb = uprightVoxelBox(voxels, g);
+      object.voxels_at_obb_search = 0;  // search owed
     }
     object.voxels = std::move(voxels);
     if (existed) forget(id);
     ++(pending.created.count(id) ? stats.added : stats.updated);
     writeNode(graph, object);
     remember(std::move(object));
+  }
+}
+
+void ObjectExtractor::searchOwedBoxes(dsg::SceneGraph& graph, ObjectUpdateStats& stats,
+                                      core::Timings* timings) {
+  core::ScopedTimer boxes_timer(timings, "objects/boxes");
+  for (auto& [id, object] : objects_) {
+    if (stats.obb_searches >= static_cast<std::size_t>(config_.max_obb_searches_per_update)) break;
+    if (object.voxels_at_obb_search != 0) continue;
+    object.summary.obb = orientedVoxelBox(object.voxels, grid_);
+    object.voxels_at_obb_search = object.voxels.size();
+    ++stats.obb_searches;
+    writeNode(graph, object);
   }
 }
 

@@ -30,6 +30,9 @@ mesh::OrientedBox fitCubesAlong(const std::vector<places::GlobalIndex>& voxels,
 // voxel cube.
 mesh::OrientedBox orientedVoxelBox(const std::vector<places::GlobalIndex>& voxels,
                                    const places::GridGeometry& grid);
+// The same without CGAL's 3D search (the upright box's axes or the grid's): about 1 ms.
+mesh::OrientedBox uprightVoxelBox(const std::vector<places::GlobalIndex>& voxels,
+                                  const places::GridGeometry& grid);
 
 // Mean of the member voxels' class distributions, {"<class>": p, ..., "other": rest}: classes
 // below `min_listed_probability`, and the label set's own "other", are folded into "other";

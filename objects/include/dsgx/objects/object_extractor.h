@@ -27,6 +27,11 @@
 // centroid lies within active_radius_m of the sensor gets its nearest place as parent
 // (place_attachment.h); with no place in the graph objects stay unattached.
 //
+// Boxes: a CGAL search (costly) when an object is new or its voxel count changed by more than
+// obb_refit_fraction since the last search, else a refit along the previous axes; at most
+// max_obb_searches_per_update searches an update, the others get the upright box and their
+// search is owed to later updates (updateAll pays every owed search).
+//
 // Timers (when `timings` is set): "objects/update" per call, with "objects/cluster",
 // "objects/boxes" (CGAL searches and refits) and "objects/attach" inside it.
 #include <cstddef>
@@ -102,6 +107,7 @@ class ObjectExtractor {
   double maxExtentM(std::uint16_t class_id) const;
   void commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
               ObjectUpdateStats& stats, core::Timings* timings);
+  void searchOwedBoxes(dsg::SceneGraph& graph, ObjectUpdateStats& stats, core::Timings* timings);
   void forget(dsg::NodeId id);
   void remember(TrackedObject object);
   void writeNode(dsg::SceneGraph& graph, const TrackedObject& object) const;

@@ -38,7 +38,11 @@ struct ObjectsConfig {
   double match_centroid_tolerance_m = 0.3;
   // The CGAL box search runs again when the voxel count changed by more than this fraction
   // since the last search; otherwise the extents are refitted along the previous axes.
-  double obb_refit_fraction = 0.2;
+  double obb_refit_fraction = 0.3;
+  // At most this many CGAL searches per update (about 10-30 ms each): beyond it an object gets
+  // the upright box's axes (fast) and its search is owed, made by a later update with budget
+  // left (smallest ids first). Bounds the time of an update.
+  int max_obb_searches_per_update = 2;
 
   // --- Merging --------------------------------------------------------------------------
   // Two objects merge when the intersection of their axis-aligned boxes holds at least this
@@ -77,6 +81,8 @@ struct ObjectsConfig {
             "centroid distance of a re-observation without shared voxels", Range{0.0, 100.0});
     v.field("obb_refit_fraction", obb_refit_fraction,
             "relative voxel-count change that triggers a new CGAL box search", Range{0.0, 100.0});
+    v.field("max_obb_searches_per_update", max_obb_searches_per_update,
+            "CGAL box searches per update; the rest are owed", Range{0, 1e6});
     v.field("merge_containment_ratio", merge_containment_ratio,
             "share of the smaller box inside the other for a merge", Range{0.0, 1.0});
     v.field("merge_across_classes", merge_across_classes, "objects of different classes may merge");
