@@ -249,7 +249,12 @@ std::optional<PlaceGraphPaths::Leg> PlaceGraphPaths::leg(const Eigen::Vector2d& 
                                                          const Eigen::Vector2d& b) {
   const auto pa = attach(a), pb = attach(b);
   if (!pa || !pb) return std::nullopt;
-  const auto p = path(*pa, *pb);
+  return leg(a, *pa, b, *pb);
+}
+
+std::optional<PlaceGraphPaths::Leg> PlaceGraphPaths::leg(const Eigen::Vector2d& a, dsg::NodeId pa,
+                                                         const Eigen::Vector2d& b, dsg::NodeId pb) {
+  const auto p = path(pa, pb);
   if (!p) return std::nullopt;
   const Eigen::Vector2d first = findPlace(p->nodes.front())->xy;
   const Eigen::Vector2d last = findPlace(p->nodes.back())->xy;
@@ -286,10 +291,14 @@ TspProblem tourProblem(PlaceGraphPaths& paths, const Pose2& robot,
     p.utility.push_back(std::max(0.0, v.utility));
   }
   p.cost = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  std::vector<std::optional<dsg::NodeId>> attached;
+  for (const Pose2& pose : poses) attached.push_back(paths.attach(pose.xy));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 1; j < n; ++j) {
       if (i == j) continue;
-      const auto l = paths.leg(poses[i].xy, poses[j].xy);
+      const auto l = attached[i] && attached[j]
+                         ? paths.leg(poses[i].xy, *attached[i], poses[j].xy, *attached[j])
+                         : std::nullopt;
       p.cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
           l ? legCost(l->length_m, poses[i].yaw_rad, l->depart_yaw_rad, l->arrive_yaw_rad,
                       poses[j].yaw_rad, turn_weight_m_per_rad)

@@ -100,6 +100,9 @@ class PlaceGraphPaths {
     double arrive_yaw_rad = 0.0;
   };
   std::optional<Leg> leg(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  // The same with the ends already attached (to places `pa` and `pb`).
+  std::optional<Leg> leg(const Eigen::Vector2d& a, dsg::NodeId pa, const Eigen::Vector2d& b,
+                         dsg::NodeId pb);
 
   const PlaceGraphStats& stats() const { return stats_; }
   const PlaceGraphConfig& config() const { return config_; }
