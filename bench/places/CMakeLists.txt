@@ -14,3 +14,7 @@ target_include_directories(bench_front_end SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 target_link_libraries(bench_front_end PRIVATE dsgx::places dsgx::render dsgx::mesh benchmark::benchmark
                       TBB::tbb ${OCTOMAP_LIBRARIES})
 dsgx_target_warnings(bench_front_end)
+# Place extraction per frame along a bundled scene's tour beside the GVD update of the same frames.
+add_executable(bench_places bench_places.cc)
+target_link_libraries(bench_places PRIVATE dsgx::places dsgx::render dsgx::mesh benchmark::benchmark)
+dsgx_target_warnings(bench_places)

@@ -51,10 +51,8 @@ std::map<std::size_t, NodeId> matchClusters(const PlaceIndex& index, const Regio
 void eraseRecord(PlaceIndex& index, NodeId id) {
   const auto it = index.places.find(id);
   if (it == index.places.end()) return;
-  for (const GlobalIndex& g : it->second.voxels) {
-    const auto label = index.labels.find(g);
-    if (label != index.labels.end() && label->second == id) index.labels.erase(label);
-  }
+  for (const GlobalIndex& g : it->second.voxels)
+    if (index.labels.get(g) == id) index.labels.at(g) = 0;
   const auto cell = index.place_cells.find(it->second.cell);
   if (cell != index.place_cells.end()) {
     cell->second.erase(id);
@@ -167,7 +165,7 @@ void applyRegion(PlaceIndex& index, const RegionPlan& plan, const std::vector<Ca
     rec.cell = geo.blockOf(seed.index);
     for (const std::size_t i : clusters[c].members) rec.voxels.push_back(candidates[i].index);
     std::sort(rec.voxels.begin(), rec.voxels.end());
-    for (const GlobalIndex& g : rec.voxels) index.labels[g] = id;
+    for (const GlobalIndex& g : rec.voxels) index.labels.at(g) = id;
     index.place_cells[rec.cell].insert(id);
     index.places[id] = std::move(rec);
     now_active.insert(id);

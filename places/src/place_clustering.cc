@@ -2,8 +2,8 @@
 #include "place_clustering.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
-#include <unordered_map>
 
 namespace dsgx::places::place_detail {
 
@@ -15,9 +15,17 @@ bool seedsFirst(const Candidate& a, const Candidate& b) {
   return a.index < b.index;
 }
 
+template <typename T>
+void sortUnique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 }  // namespace
 
-std::vector<Cluster> clusterCandidates(std::vector<Candidate>& candidates, double compression_m) {
+Clustering clusterCandidates(std::vector<Candidate>& candidates, double compression_m,
+                             int voxels_per_side, const VoxelGrid<dsg::NodeId>& labels,
+                             const std::unordered_set<dsg::NodeId>& excluded) {
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& a, const Candidate& b) { return a.index < b.index; });
   candidates.erase(std::unique(candidates.begin(), candidates.end(),
@@ -25,18 +33,18 @@ std::vector<Cluster> clusterCandidates(std::vector<Candidate>& candidates, doubl
                    candidates.end());
   std::sort(candidates.begin(), candidates.end(), seedsFirst);
 
-  std::unordered_map<GlobalIndex, std::size_t, GlobalIndexHash> at;
-  at.reserve(candidates.size() * 2);
-  for (std::size_t i = 0; i < candidates.size(); ++i) at.emplace(candidates[i].index, i);
+  VoxelGrid<std::int32_t> at(voxels_per_side, -1);  // candidate index per voxel
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    at.at(candidates[i].index) = static_cast<std::int32_t>(i);
 
   constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::vector<std::size_t> owner(candidates.size(), kNone);
-  std::vector<Cluster> clusters;
+  Clustering out;
   const double limit2 = compression_m * compression_m;
   std::deque<std::size_t> frontier;
   for (std::size_t s = 0; s < candidates.size(); ++s) {
     if (owner[s] != kNone) continue;
-    const std::size_t id = clusters.size();
+    const std::size_t id = out.clusters.size();
     Cluster c;
     c.seed = s;
     owner[s] = id;
@@ -51,16 +59,28 @@ std::vector<Cluster> clusterCandidates(std::vector<Candidate>& candidates, doubl
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             if (dx == 0 && dy == 0 && dz == 0) continue;
-            const auto it = at.find(GlobalIndex(g.x + dx, g.y + dy, g.z + dz));
-            if (it == at.end() || owner[it->second] != kNone) continue;
-            if ((candidates[it->second].position_m - seed_p).squaredNorm() > limit2) continue;
-            owner[it->second] = id;
-            frontier.push_back(it->second);
+            const GlobalIndex n(g.x + dx, g.y + dy, g.z + dz);
+            const std::int32_t j = at.get(n);
+            if (j < 0) {
+              const dsg::NodeId place = labels.get(n);
+              if (place != 0 && !excluded.count(place)) out.touching.emplace_back(id, place);
+              continue;
+            }
+            const auto k = static_cast<std::size_t>(j);
+            if (owner[k] != kNone) {  // an earlier cluster: they touch (later ones see us)
+              if (owner[k] != id) out.adjacent.emplace_back(owner[k], id);
+              continue;
+            }
+            if ((candidates[k].position_m - seed_p).squaredNorm() > limit2) continue;
+            owner[k] = id;
+            frontier.push_back(k);
           }
     }
-    clusters.push_back(std::move(c));
+    out.clusters.push_back(std::move(c));
   }
-  return clusters;
+  sortUnique(out.adjacent);
+  sortUnique(out.touching);
+  return out;
 }
 
 }  // namespace dsgx::places::place_detail

@@ -1,11 +1,16 @@
 #pragma once
-// Internal to the place extractor: greedy clustering of GVD voxels along the GVD.
+// Internal to the place extractor: greedy clustering of GVD voxels along the GVD, recording
+// which clusters touch each other and which touch voxels of places outside the region.
 #include <cstddef>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "dsgx/dsg/node_symbol.h"
 #include "dsgx/places/index.h"
+#include "place_grid.h"
 
 namespace dsgx::places::place_detail {
 
@@ -23,10 +28,21 @@ struct Cluster {
   std::vector<std::size_t> members;
 };
 
+struct Clustering {
+  std::vector<Cluster> clusters;  // in seed order
+  // Clusters with 26-adjacent voxels: (smaller, larger), sorted, unique.
+  std::vector<std::pair<std::size_t, std::size_t>> adjacent;
+  // (cluster, place) where a cluster voxel is 26-adjacent to a voxel `labels` gives to a place
+  // not in `excluded`; sorted, unique.
+  std::vector<std::pair<std::size_t, dsg::NodeId>> touching;
+};
+
 // Sorts `candidates` in seed order — basis points desc, distance desc, index asc — (and drops
 // duplicate indices), then clusters them: the first unassigned candidate seeds a cluster that
 // grows through 26-connected unassigned candidates lying within compression_m of the seed.
-// Clusters come in seed order; every candidate is in exactly one.
-std::vector<Cluster> clusterCandidates(std::vector<Candidate>& candidates, double compression_m);
+// Every candidate ends in exactly one cluster.
+Clustering clusterCandidates(std::vector<Candidate>& candidates, double compression_m,
+                             int voxels_per_side, const VoxelGrid<dsg::NodeId>& labels,
+                             const std::unordered_set<dsg::NodeId>& excluded);
 
 }  // namespace dsgx::places::place_detail

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <tuple>
 
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/place_queries.h"
@@ -12,41 +13,13 @@ namespace dsgx::places::place_detail {
 namespace {
 
 using dsg::NodeId;
-using ClusterMap = std::unordered_map<GlobalIndex, std::size_t, GlobalIndexHash>;
-
+// GVD adjacency of the region's clusters, as sets for membership tests.
 struct Adjacency {
   std::set<std::pair<std::size_t, std::size_t>> clusters;  // (smaller, larger)
   std::set<std::pair<std::size_t, NodeId>> outside;        // (cluster, place outside the region)
+  explicit Adjacency(const Clustering& c)
+      : clusters(c.adjacent.begin(), c.adjacent.end()), outside(c.touching.begin(), c.touching.end()) {}
 };
-
-// Clusters whose voxels touch (26-neighbours) another cluster's or an outside place's voxels.
-Adjacency gvdAdjacency(const PlaceIndex& index, const RegionPlan& plan,
-                       const std::vector<Candidate>& candidates, const std::vector<Cluster>& clusters) {
-  ClusterMap cluster_of;
-  cluster_of.reserve(candidates.size() * 2);
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-    for (const std::size_t m : clusters[c].members) cluster_of.emplace(candidates[m].index, c);
-  Adjacency adj;
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-    for (const std::size_t m : clusters[c].members) {
-      const GlobalIndex g = candidates[m].index;
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (dx == 0 && dy == 0 && dz == 0) continue;
-            const GlobalIndex n(g.x + dx, g.y + dy, g.z + dz);
-            const auto it = cluster_of.find(n);
-            if (it != cluster_of.end()) {
-              if (it->second != c) adj.clusters.insert(std::minmax(c, it->second));
-              continue;
-            }
-            const auto label = index.labels.find(n);
-            if (label != index.labels.end() && !plan.old_set.count(label->second))
-              adj.outside.insert({c, label->second});
-          }
-    }
-  return adj;
-}
 
 class EdgeBuilder {
  public:
@@ -76,8 +49,12 @@ class EdgeBuilder {
       by_cell[geo.blockOf(candidates_[clusters_[c].seed].index)].push_back(c);
     const int r = static_cast<int>(std::ceil(config_.max_edge_length_m / geo.blockSizeM()));
     const double max2 = config_.max_edge_length_m * config_.max_edge_length_m;
+    const auto limit = static_cast<std::size_t>(config_.max_line_edges_per_place);
+    if (limit == 0) return;
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
       const Eigen::Vector3d pc = position(c);
+      // (length, other cluster or place) in increasing length: the shortest free ones win.
+      std::vector<std::tuple<double, bool, std::uint64_t>> near;
       const BlockIndex cell = geo.blockOf(candidates_[clusters_[c].seed].index);
       for (int dz = -r; dz <= r; ++dz)
         for (int dy = -r; dy <= r; ++dy)
@@ -85,18 +62,31 @@ class EdgeBuilder {
             const BlockIndex b(cell.x + dx, cell.y + dy, cell.z + dz);
             if (const auto it = by_cell.find(b); it != by_cell.end())
               for (const std::size_t d : it->second) {
-                if (d <= c || (position(d) - pc).squaredNorm() > max2) continue;
-                if (adj.clusters.count({c, d})) continue;
-                if (const auto w = lineClearance(pc, position(d))) out.push_back({c, d, 0, *w, false});
+                const double d2 = (position(d) - pc).squaredNorm();
+                if (d <= c || d2 > max2 || adj.clusters.count({c, d})) continue;
+                near.emplace_back(d2, false, d);
               }
             if (const auto it = index_.place_cells.find(b); it != index_.place_cells.end())
               for (const NodeId p : it->second) {
                 if (plan_.old_set.count(p) || adj.outside.count({c, p})) continue;
-                const Eigen::Vector3d& pp = index_.places.at(p).position_m;
-                if ((pp - pc).squaredNorm() > max2) continue;
-                if (const auto w = lineClearance(pc, pp)) out.push_back({c, std::nullopt, p, *w, false});
+                const double d2 = (index_.places.at(p).position_m - pc).squaredNorm();
+                if (d2 <= max2) near.emplace_back(d2, true, p);
               }
           }
+      std::sort(near.begin(), near.end());
+      std::size_t added = 0;
+      for (const auto& [d2, outside, other] : near) {
+        if (added >= limit) break;
+        const Eigen::Vector3d q =
+            outside ? index_.places.at(other).position_m : position(static_cast<std::size_t>(other));
+        const auto w = lineClearance(pc, q);
+        if (!w) continue;
+        ++added;
+        if (outside)
+          out.push_back({c, std::nullopt, other, *w, false});
+        else
+          out.push_back({c, static_cast<std::size_t>(other), 0, *w, false});
+      }
     }
   }
 
@@ -174,10 +164,11 @@ std::vector<bool> smallComponents(const std::vector<PendingEdge>& edges, std::si
 }  // namespace
 
 RegionEdges regionEdges(const PlaceIndex& index, const RegionPlan& plan,
-                        const std::vector<Candidate>& candidates,
-                        const std::vector<Cluster>& clusters, const Layer<EsdfVoxel>& esdf,
-                        const dsg::SceneGraph& graph, const PlacesConfig& config) {
-  const Adjacency adj = gvdAdjacency(index, plan, candidates, clusters);
+                        const std::vector<Candidate>& candidates, const Clustering& clustering,
+                        const Layer<EsdfVoxel>& esdf, const dsg::SceneGraph& graph,
+                        const PlacesConfig& config) {
+  const std::vector<Cluster>& clusters = clustering.clusters;
+  const Adjacency adj(clustering);
   const EdgeBuilder builder(index, plan, candidates, clusters, esdf, config);
   RegionEdges out;
   builder.addGvdEdges(adj, out.edges);

@@ -44,8 +44,8 @@ std::vector<Candidate> gatherCandidates(const place_detail::PlaceIndex& index, c
     const auto it = index.gvd_cells.find(cell);
     if (it == index.gvd_cells.end()) continue;
     for (const GlobalIndex& g : it->second) {
-      const auto label = index.labels.find(g);
-      if (label != index.labels.end() && !plan.old_set.count(label->second)) continue;
+      const NodeId label = index.labels.get(g);
+      if (label != 0 && !plan.old_set.count(label)) continue;
       voxels.push_back(g);
     }
   }
@@ -98,6 +98,7 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
   const GridGeometry& geo = esdf.geometry();
   if (!s.geometry) {
     s.geometry = geo;
+    s.labels.reset(geo.voxels_per_side, 0);
   } else if (s.geometry->voxel_size_m != geo.voxel_size_m ||
              s.geometry->voxels_per_side != geo.voxels_per_side) {
     throw InputError("places: the ESDF's grid geometry changed between updates");
@@ -111,12 +112,13 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
   std::vector<Candidate> candidates =
       gatherCandidates(s, plan, esdf.layer(), config_.min_distance_m);
   stats.candidate_voxels = candidates.size();
-  const std::vector<Cluster> clusters =
-      place_detail::clusterCandidates(candidates, config_.compression_distance_m);
+  const place_detail::Clustering clustering = place_detail::clusterCandidates(
+      candidates, config_.compression_distance_m, geo.voxels_per_side, s.labels, plan.old_set);
+  const std::vector<Cluster>& clusters = clustering.clusters;
   stats.clusters = clusters.size();
 
   place_detail::RegionEdges edges =
-      place_detail::regionEdges(s, plan, candidates, clusters, esdf.layer(), graph, config_);
+      place_detail::regionEdges(s, plan, candidates, clustering, esdf.layer(), graph, config_);
   stats.filtered = edges.filtered;
 
   place_detail::applyRegion(s, plan, candidates, clusters, edges, graph, config_, stamp_ns, stats);

@@ -91,8 +91,7 @@ RegionPlan planRegion(PlaceIndex& index, const Gvd& gvd, const Layer<EsdfVoxel>&
       --index.gvd_count;
       if (it->second.empty()) index.gvd_cells.erase(it);
     }
-    const auto label = index.labels.find(g);
-    if (label != index.labels.end()) dirty.insert(label->second);
+    if (const dsg::NodeId label = index.labels.get(g)) dirty.insert(label);
   }
   for (const GlobalIndex& g : gvd.added()) {
     const BlockIndex cell = geo.blockOf(g);
@@ -120,8 +119,7 @@ RegionPlan planRegion(PlaceIndex& index, const Gvd& gvd, const Layer<EsdfVoxel>&
   for (const BlockIndex& cell : changed) {
     if (const auto it = index.gvd_cells.find(cell); it != index.gvd_cells.end())
       for (const GlobalIndex& g : it->second)
-        if (const auto label = index.labels.find(g); label != index.labels.end())
-          dirty.insert(label->second);
+        if (const dsg::NodeId label = index.labels.get(g)) dirty.insert(label);
     if (const auto it = index.place_cells.find(cell); it != index.place_cells.end())
       dirty.insert(it->second.begin(), it->second.end());
   }

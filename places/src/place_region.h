@@ -21,6 +21,7 @@
 #include "dsgx/places/place_extractor.h"
 #include "dsgx/places/voxels.h"
 #include "place_clustering.h"
+#include "place_grid.h"
 
 namespace dsgx::places::place_detail {
 
@@ -39,8 +40,8 @@ struct PlaceIndex {
   // Per cell, a hash of its GVD voxels' indices, distances and basis counts when last seen:
   // a cell whose hash changed is re-extracted.
   std::unordered_map<BlockIndex, std::uint64_t, BlockIndexHash> signatures;
-  // Which place holds each clustered voxel.
-  std::unordered_map<GlobalIndex, dsg::NodeId, GlobalIndexHash> labels;
+  // Which place holds each clustered voxel (0 = none).
+  VoxelGrid<dsg::NodeId> labels;
   std::map<dsg::NodeId, PlaceRecord> places;
   std::unordered_map<BlockIndex, std::set<dsg::NodeId>, BlockIndexHash> place_cells;
   std::set<dsg::NodeId> active;  // places re-extracted by the last update
@@ -85,8 +86,8 @@ struct RegionEdges {
 
 // GVD-adjacency and straight-line edges of the region's clusters, then the component filter.
 RegionEdges regionEdges(const PlaceIndex& index, const RegionPlan& plan,
-                        const std::vector<Candidate>& candidates,
-                        const std::vector<Cluster>& clusters, const Layer<EsdfVoxel>& esdf,
+                        const std::vector<Candidate>& candidates, const Clustering& clustering,
+                        const Layer<EsdfVoxel>& esdf,
                         const dsg::SceneGraph& graph, const PlacesConfig& config);
 
 // Matches clusters to old region places, then updates the graph and the index.

@@ -13,7 +13,9 @@
 //  3. edges: two places whose clusters touch along the GVD, when the straight segment between
 //     them is observed free space (no site, inside or unknown voxel on it); and two places at
 //     most max_edge_length_m apart whose segment keeps at least edge_clearance_m from every
-//     obstacle. Weight = minimum ESDF distance sampled along the segment [m] (weighted = true);
+//     obstacle — each place adds at most max_line_edges_per_place of those, the shortest that
+//     are not GVD edges. Weight = minimum ESDF distance sampled along the segment [m]
+//     (weighted = true);
 //  4. components (through place edges) with fewer than min_component_size places are dropped.
 //
 // Incremental update. A cell (one ESDF block) changed when GVD voxels entered or left the GVD
@@ -62,6 +64,7 @@ struct PlacesConfig {
   int min_component_size = 3;           // smaller connected sets of places are dropped
   double max_edge_length_m = 1.2;       // longest straight-line (non-GVD) edge [m]
   double edge_clearance_m = 0.25;       // clearance a straight-line edge keeps everywhere [m]
+  int max_line_edges_per_place = 3;     // straight-line edges a re-extracted place adds, shortest first
   double active_radius_m = 5.0;         // cells this close to the sensor are checked for changes [m]
 
   template <class V>
@@ -76,6 +79,8 @@ struct PlacesConfig {
             Range{0.0, 20.0});
     v.field("edge_clearance_m", edge_clearance_m,
             "clearance a straight-line edge keeps from obstacles [m]", Range{0.0, 10.0});
+    v.field("max_line_edges_per_place", max_line_edges_per_place,
+            "straight-line edges a re-extracted place adds (the shortest)", Range{0, 100});
     v.field("active_radius_m", active_radius_m, "radius around the sensor checked for GVD changes [m]",
             Range{0.0, 1000.0});
   }
