@@ -25,11 +25,11 @@ dsg::NodeId addObject(dsg::SceneGraph& g, std::uint64_t i, const Eigen::Vector3d
   return id;
 }
 
-TEST(PlaceAttachment, PrefersTheSphereTheCentroidProjectsInto) {
+TEST(PlaceAttachment, PrefersTheSphereContainingTheCentroid) {
   dsg::SceneGraph g;
-  // Centroid at the origin, on the floor. A: straight above, 1.2 m, radius 1 (contains it
-  // from above). B: 0.9 m away sideways, radius 0.3 (nearer, but the centroid is not under it).
-  const auto a = addPlace(g, 0, {0.0, 0.0, 1.2}, 1.0);
+  // Centroid at the origin. A: 1.2 m above, radius 1.5 (contains it). B: 0.9 m away sideways,
+  // radius 0.3 (nearer, but does not contain it).
+  const auto a = addPlace(g, 0, {0.0, 0.0, 1.2}, 1.5);
   const auto b = addPlace(g, 1, {0.9, 0.0, 0.0}, 0.3);
   EXPECT_EQ(nearestPlaceForObject(g, Eigen::Vector3d::Zero(), 10.0), a);
   // Without any containing sphere, the nearest centre wins.

@@ -1,7 +1,8 @@
 #pragma once
 // Attaching objects to the places layer: each object's parent is its nearest place
-// (dsgx_layout.h: place -> object parent edge). Brute force over the place nodes, which is
-// fast for the hundreds of places of an indoor scene.
+// (dsgx_layout.h: place -> object parent edge), by the places module's own rule
+// (places::findNearestPlace: the place whose free-space sphere contains the point, else the
+// nearest centre; ties to the smaller id), so objects and agents attach alike.
 #include <cstddef>
 #include <optional>
 
@@ -11,11 +12,8 @@
 
 namespace dsgx::objects {
 
-// The place (PlaceNodeAttributes node of the places layer, prefix 'p') for a point: among the
-// places whose sphere (radius = `distance`, the clearance) the point projects into from above
-// (horizontal distance <= radius), the one with the nearest centre; when there is none, the
-// nearest centre overall. Only places within `max_distance_m` of `p` (centre distance) count;
-// nullopt when there is none. Ties go to the smaller id.
+// places::findNearestPlace(graph, p) when that place's centre lies within max_distance_m of p;
+// nullopt otherwise (also when the graph has no place).
 std::optional<dsg::NodeId> nearestPlaceForObject(const dsg::SceneGraph& graph,
                                                  const Eigen::Vector3d& p, double max_distance_m);
 
