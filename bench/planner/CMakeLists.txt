@@ -2,3 +2,7 @@
 add_executable(bench_navigation bench_navigation.cc)
 target_link_libraries(bench_navigation PRIVATE dsgx::planner benchmark::benchmark)
 dsgx_target_warnings(bench_navigation)
+# Utility of the DSG: full evaluation vs incremental update per frame on the apartment map.
+add_executable(bench_utility bench_utility.cc)
+target_link_libraries(bench_utility PRIVATE dsgx::planner dsgx::render dsgx::mesh benchmark::benchmark)
+dsgx_target_warnings(bench_utility)
