@@ -41,6 +41,7 @@ add_subdirectory(places)
 add_subdirectory(objects)
 add_subdirectory(rooms)
 add_subdirectory(eval)
+add_subdirectory(builder)
 add_subdirectory(planner)
 add_subdirectory(app)
 

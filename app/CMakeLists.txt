@@ -3,18 +3,24 @@ add_executable(dsgx
   cmd_config.cc
   cmd_eval.cc
   cmd_explore.cc
+  cmd_map.cc
   cmd_render.cc
   cmd_scene.cc
   cmd_spectral.cc
   cmd_test.cc
   config_document.cc
+  coverage_plot.cc
   main.cc
   plan_image.cc
+  run_outputs.cc
+  run_support.cc
+  tum_trajectory.cc
 )
 configure_file(${PROJECT_SOURCE_DIR}/cmake/build_dir.h.in
                ${CMAKE_BINARY_DIR}/generated/dsgx/build_dir.h @ONLY)
 target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools dsgx::eval
+                                   dsgx::builder dsgx::planner
                                    CLI11::CLI11 fmt::fmt
-                                   OpenCV::imgcodecs)
+                                   OpenCV::imgcodecs OpenCV::imgproc)
 dsgx_target_warnings(dsgx)
 set_target_properties(dsgx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

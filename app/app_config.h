@@ -2,38 +2,61 @@
 // The application's configuration document: one section per component, each a typed Config.
 // Defaults come from the structs; `--config FILE` then each `--set key=value` is applied, and
 // unknown keys or bad values fail naming the key.
+//
+// One deliberate difference from the components' own defaults: the sensor section starts from
+// the exploration scenario (depth noise and ~10 % per-object label confusion, see
+// explorationSensorDefaults), so that `dsgx map` (the exhaustive reference), `dsgx explore` and
+// `dsgx compare` see the same realistic sensor and the semantic terms have uncertainty to work
+// on. `--set sensor.noise.label_confusion_probability=0 --set
+// sensor.noise.depth_noise_coeff_per_m=0` turns it off.
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "dsgx/builder/dsg_builder.h"
+#include "dsgx/builder/simulated_agent.h"
+#include "dsgx/eval/eval_config.h"
+#include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/importer.h"
 #include "dsgx/mesh/office_generator.h"
-#include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/places/front_end.h"
+#include "dsgx/planner/dsg_planner.h"
+#include "dsgx/planner/exploration.h"
 #include "dsgx/render/sensor.h"
 
 namespace dsgx::app {
 
-// The simulated agent carrying the camera.
-struct AgentConfig {
-  double camera_height_m = 1.0;   // above the floor
-  double camera_pitch_rad = 0.2;  // positive looks down
+// What every run writes beside the DSG.
+struct OutputConfig {
+  double coverage_period_s = 5.0;  // simulated time between coverage samples [s]
+  double map_px_per_m = 40.0;      // map.png scale [pixels / m]
+  bool dsg_with_mesh = false;      // also store the mesh in dsg.json (the `mesh` key)
 
   template <class V>
   void declare(V& v) {
-    v.field("camera_height_m", camera_height_m, "camera height above the floor",
-            config::Range{0.05, 3.0});
-    v.field("camera_pitch_rad", camera_pitch_rad, "camera pitch, positive looks down",
-            config::Range{-1.5, 1.5});
+    using config::Range;
+    v.field("coverage_period_s", coverage_period_s, "simulated time between coverage samples [s]",
+            Range{0.1, 3600.0});
+    v.field("map_px_per_m", map_px_per_m, "map.png scale [pixels / m]", Range{5.0, 400.0});
+    v.field("dsg_with_mesh", dsg_with_mesh, "store the mesh in dsg.json too");
   }
 };
+
+// The exploration scenario's sensor: σ = 0.0025 z² depth noise (a structured-light camera's
+// quadratic model), 0.5 % dropout, and 10 % per-object, per-frame label confusion.
+render::SensorConfig explorationSensorDefaults();
 
 struct AppConfig {
   mesh::ImportConfig import;
   mesh::OfficeConfig generator;
-  render::SensorConfig sensor;
-  AgentConfig agent;
+  render::SensorConfig sensor = explorationSensorDefaults();
+  builder::AgentConfig agent;
   mesh::TourConfig tour;
   places::FrontEndConfig front_end;
+  builder::DsgBuilderConfig dsg;
+  eval::EvalConfig eval;
+  planner::DsgPlannerConfig planner;
+  planner::ExplorationConfig exploration;
+  OutputConfig output;
 
   template <class V>
   void declare(V& v) {
@@ -43,6 +66,11 @@ struct AppConfig {
     v.section("agent", agent);
     v.section("tour", tour);
     v.section("front_end", front_end);
+    v.section("dsg", dsg);
+    v.section("eval", eval);
+    v.section("planner", planner);
+    v.section("exploration", exploration);
+    v.section("output", output);
   }
 };
 

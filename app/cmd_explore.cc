@@ -1,151 +1,144 @@
-// `dsgx explore`: the main job. The exploration planner (issue 5) does not exist yet, so this
-// runs the most complete job that does — the robot maps the scene passively along its
-// ground-truth tour (every room, turning in place at each) through the full front end
-// (Embree sensor -> TSDF/occupancy/semantics -> ESDF/GVD -> mesh) — and says so plainly.
-#include <atomic>
+// `dsgx explore`: the main job. The simulated robot explores a scene it has never seen with an
+// exploration planner (default: dsgx's scene-graph planner, thesis Chapter 7), building the
+// DSG as it goes, until the planner has nothing left, the budget of simulated time runs out or
+// it is interrupted; then it writes the run's outputs (run_outputs.h).
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "app_config.h"
 #include "commands.h"
-#include "dsgx/core/io.h"
 #include "dsgx/core/log.h"
 #include "dsgx/core/progress.h"
-#include "dsgx/core/timing.h"
-#include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/scene_io.h"
-#include "dsgx/places/front_end.h"
-#include "dsgx/render/sensor.h"
-#include "plan_image.h"
+#include "dsgx/planner/dsg_planner.h"
+#include "dsgx/planner/exploration.h"
+#include "run_outputs.h"
+#include "run_support.h"
 
 namespace dsgx::app {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};  // set by SIGINT/SIGTERM; the loop stops and writes
-extern "C" void onSignal(int) { g_interrupted = true; }
-
-std::string defaultSceneName() {
-  for (const auto& s : mesh::bundledScenes())
-    if (s.is_default) return s.name;
-  throw InputError((mesh::bundledScenesDir() / "index.json").string() +
-                   ": no scene is marked as the default");
-}
-
-std::string tumLine(double t, const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.linear());
-  const Eigen::Vector3d p = T.translation();
-  return fmt::format("{:.3f} {:.6f} {:.6f} {:.6f} {:.9f} {:.9f} {:.9f} {:.9f}\n", t, p.x(), p.y(),
-                     p.z(), q.x(), q.y(), q.z(), q.w());
-}
-
 struct ExploreOptions {
   std::string scene;
   std::string out = "results/explore";
   std::string planner = "dsg";
-  double budget_s = 1800.0;
+  std::optional<double> budget_s;  // unset: exploration.budget_s
   std::uint64_t seed = 0;
 };
 
+// The planner's view of the robot follows the agent and the sensor sections, so that one
+// camera is described once.
+planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene& scene,
+                                        std::uint64_t seed) {
+  planner::DsgPlannerConfig p = cfg.planner;
+  const render::Intrinsics intr = render::Intrinsics::fromConfig(cfg.sensor.camera);
+  p.viewpoints.horizontal_fov_deg = cfg.sensor.camera.horizontal_fov_deg;
+  p.viewpoints.vertical_fov_deg = intr.verticalFovDeg();
+  p.viewpoints.camera_height_m = cfg.agent.camera_height_m;
+  p.viewpoints.camera_pitch_rad = cfg.agent.camera_pitch_rad;
+  p.viewpoints.min_range_m = cfg.sensor.camera.min_range_m;
+  p.viewpoints.max_range_m = cfg.sensor.camera.max_range_m;
+  p.viewpoints.seed = seed + p.viewpoints.seed;
+  p.tsp.seed = seed + p.tsp.seed;
+  p.navigation.seed = seed + p.navigation.seed;
+  p.clearance.robot_radius_m = scene.ground_truth.robot.radius_m;
+  p.clearance.max_height_m = scene.ground_truth.robot.height_m;
+  p.place_graph.robot_radius_m = scene.ground_truth.robot.radius_m;
+  return p;
+}
+
+std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const AppConfig& cfg,
+                                              const mesh::Scene& scene, std::uint64_t seed,
+                                              core::Timings* timings) {
+  if (name == "dsg")
+    return std::make_unique<planner::DsgPlanner>(plannerConfig(cfg, scene, seed), timings);
+  throw InputError(fmt::format("--planner '{}': unknown planner (available: dsg)", name));
+}
+
 int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
-  if (!(opt.budget_s > 0))
-    throw InputError(fmt::format("--budget-s: {} is not a positive number of seconds", opt.budget_s));
-  const AppConfig cfg = loadAppConfig(global);
-  const std::string name = opt.scene.empty() ? defaultSceneName() : opt.scene;
   const auto wall_start = std::chrono::steady_clock::now();
+  AppConfig cfg = loadAppConfig(global);
+  if (opt.budget_s) {
+    if (!(*opt.budget_s > 0))
+      throw InputError(fmt::format("--budget-s: {} is not a positive number of seconds", *opt.budget_s));
+    cfg.exploration.budget_s = *opt.budget_s;
+  }
+  cfg.sensor.noise.seed = opt.seed;
   core::Timings timings;
   mesh::Scene scene;
   {
     core::ScopedTimer t(&timings, "mesh/import");
-    scene = mesh::loadScene(name, cfg.import);
+    scene = mesh::loadScene(opt.scene.empty() ? defaultSceneName() : opt.scene, cfg.import);
   }
-  const auto tour = mesh::groundTruthTour(scene.ground_truth, cfg.tour);
-  render::SensorConfig sensor_cfg = cfg.sensor;
-  sensor_cfg.noise.seed = opt.seed;
-  const render::Sensor sensor(scene, sensor_cfg);
-  places::FrontEnd front_end(cfg.front_end, &timings);
-
-  const fs::path dir(opt.out);
-  std::string trajectory;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  core::Progress progress("explore (passive tour)", tour.size(), "frames");
-  std::size_t frames = 0;
-  double sim_time = 0.0;
-  std::string stop_reason = "tour_completed";
-  const double floor_z = scene.ground_truth.start ? scene.ground_truth.start->position.z() : 0.0;
-  for (const auto& pose : tour) {
-    if (g_interrupted) {
-      stop_reason = "interrupted";
-      break;
-    }
-    if (pose.t_s > opt.budget_s) {
-      stop_reason = "budget";
-      break;
-    }
-    const Eigen::Isometry3d T = render::sensorPose(
-        {pose.xy.x(), pose.xy.y(), floor_z + cfg.agent.camera_height_m}, pose.yaw_rad,
-        cfg.agent.camera_pitch_rad);
-    const render::Frame frame = sensor.render(T, frames, &timings);
-    front_end.processFrame(frame, &timings);
-    trajectory += tumLine(pose.t_s, T);
-    sim_time = pose.t_s;
-    progress.update(++frames);
-  }
-  front_end.flush(&timings);
-  progress.finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-
+  if (!scene.ground_truth.start)
+    throw InputError(fmt::format("scene '{}' has no start pose", scene.name));
+  const mesh::StartPose start = *scene.ground_truth.start;
+  if (!scene.ground_truth.footprint.empty() &&
+      !scene.ground_truth.footprint.navigable(start.position.head<2>()))
+    throw InputError(fmt::format("scene '{}': the start pose ({:.2f}, {:.2f}) is not in navigable "
+                                 "free space", scene.name, start.position.x(), start.position.y()));
+  std::unique_ptr<planner::Planner> planner = makePlanner(opt.planner, cfg, scene, opt.seed, &timings);
+  builder::MappingSession session(scene, cfg.sensor, sessionConfig(cfg), &timings);
+  builder::SimulatedAgent agent(cfg.agent, {start.position.head<2>(), start.yaw_rad},
+                                start.position.z());
+  const bool gt_navigation = cfg.planner.navigation.mode == "ground_truth";
+  planner::ExplorationLoop loop(cfg.exploration, session, agent, *planner,
+                                plannerConfig(cfg, scene, opt.seed).clearance,
+                                gt_navigation ? &scene.ground_truth : nullptr);
+  planner::ExplorationResult result;
   {
-    core::ScopedTimer t(&timings, "app/write_outputs");
-    front_end.writeMeshPly(dir / "mesh.ply");
-    core::writeFileAtomic(dir / "trajectory.tum", trajectory);
-    PlanOverlay overlay;
-    const auto welded = front_end.mesh();
-    overlay.mesh_vertices = welded.vertices;
-    overlay.mesh_classes = welded.classes;
-    for (std::size_t i = 0; i < frames; ++i) overlay.trajectory.push_back(tour[i].xy);
-    writePlanImage(scene, dir / "map.png", 40.0, &overlay);
+    InterruptGuard guard;
+    const auto budget_frames =
+        static_cast<std::size_t>(cfg.exploration.budget_s * cfg.agent.frame_rate_hz);
+    core::Progress progress(fmt::format("explore {} ({})", scene.name, planner->name()),
+                            budget_frames, "frames");
+    result = loop.run([&guard] { return guard.interrupted(); },
+                      [&](double) { progress.update(session.frames()); });
+    progress.finish();
+    session.finish();
   }
-  const double wall_s =
+  if (auto* dsg_planner = dynamic_cast<planner::DsgPlanner*>(planner.get()))
+    dsg_planner->annotate(session.dsg().graph());
+
+  RunReport report;
+  report.planner = planner->name();
+  report.seed = opt.seed;
+  report.stop_reason = result.stop_reason;
+  report.decision_time_s = result.decision_cpu_s;
+  report.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const auto mesh = front_end.mesh();
-  const nlohmann::json summary = {
-      {"scene", scene.name},
-      {"planner", opt.planner},
-      {"seed", opt.seed},
-      {"budget_s", opt.budget_s},
-      {"sim_time_s", sim_time},
-      {"wall_time_s", wall_s},
-      {"decision_time_s", 0.0},
-      {"frames", frames},
-      {"stop_reason", stop_reason},
-      {"explored", false},
-      {"note", "no exploration planner yet: the robot followed the ground-truth tour of every "
-               "room (passive mapping through the full front end); no scene graph is built yet"},
-      {"observed_voxels", front_end.map().observedVoxelCount()},
-      {"gvd_voxels", front_end.gvd().size()},
-      {"mesh_vertices", mesh.vertices.size()},
-      {"memory_bytes", front_end.memoryBytes()}};
-  core::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
-  core::writeFileAtomic(dir / "timing.json", timings.toJson().dump(2) + "\n");
-  std::cout << fmt::format(
-      "dsgx explore: the exploration planner is not implemented yet, so nothing was decided.\n"
-      "What ran: the robot followed the ground-truth tour of '{}' ({} rooms, {} frames, {:.0f} s "
-      "simulated, {:.0f} s wall; stop: {}) through the sensor, the voxel map, the ESDF/GVD and "
-      "the mesh ({} observed voxels, {} GVD voxels, {} mesh vertices).\nWrote {}/mesh.ply, "
-      "trajectory.tum, map.png, summary.json, timing.json\n",
-      scene.name, scene.ground_truth.countedRooms(), frames, sim_time, wall_s, stop_reason,
-      front_end.map().observedVoxelCount(), front_end.gvd().size(), mesh.vertices.size(),
-      dir.string());
-  return stop_reason == "interrupted" ? 130 : 0;
+  for (const auto& g : result.goals) report.viewpoints.push_back({g.pose.xy, g.pose.yaw_rad});
+  report.tour.push_back(agent.pose().xy);
+  for (const auto& v : result.last_tour) report.tour.push_back(v.pose.xy);
+  std::vector<double> cpu_ms;
+  nlohmann::json decisions = nlohmann::json::array();
+  for (const auto& d : result.decisions) {
+    cpu_ms.push_back(d.cpu_s * 1e3);
+    decisions.push_back({{"t_s", d.t_s}, {"cpu_ms", d.cpu_s * 1e3}, {"status", d.status},
+                         {"message", d.message}, {"path_length_m", d.path_length_m}});
+  }
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  report.extra = {
+      {"budget_s", cfg.exploration.budget_s},
+      {"navigation", cfg.planner.navigation.mode},
+      {"decisions", result.decisions.size()},
+      {"decision_ms", {{"median", cpu_ms.empty() ? 0.0 : cpu_ms[cpu_ms.size() / 2]},
+                       {"max", cpu_ms.empty() ? 0.0 : cpu_ms.back()}}},
+      {"decision_share_of_sim_time",
+       session.lastTimeS() > 0 ? result.decision_cpu_s / session.lastTimeS() : 0.0},
+      {"distance_m", agent.distanceTravelledM()},
+      {"decision_log", decisions}};
+  const fs::path dir(opt.out);
+  const RunOutputs written = writeRunOutputs(dir, scene, session, cfg, report, timings);
+  std::cout << describeRun(dir, written.summary, written.metrics);
+  return result.stop_reason == "interrupted" ? kInterruptedExitCode : 0;
 }
 
 }  // namespace
@@ -157,9 +150,10 @@ void registerExploreCommand(CLI::App& root, AppContext& ctx) {
                                          "bundled scene)");
   cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
   cmd->add_option("--planner", opt->planner, "Exploration strategy")->capture_default_str();
-  cmd->add_option("--budget-s", opt->budget_s, "Simulated navigation time budget, s")
+  cmd->add_option("--budget-s", opt->budget_s,
+                  "Simulated navigation time budget, s (default: exploration.budget_s)");
+  cmd->add_option("--seed", opt->seed, "Random seed (sensor noise, viewpoint sampling, TSP)")
       ->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Random seed (sensor noise)")->capture_default_str();
   cmd->callback([&ctx, opt]() { ctx.action = [&ctx, opt]() { return runExplore(ctx.global, *opt); }; });
 }
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app::registerConfigCommands(root, ctx);
   app::registerSpectralCommands(root, ctx);
   app::registerRenderCommand(root, ctx);
+  app::registerMapCommand(root, ctx);
   app::registerExploreCommand(root, ctx);
   app::registerEvalCommand(root, ctx);
   app::registerTestCommand(root, ctx);

@@ -2,5 +2,6 @@
 add_subdirectory(spectral)
 add_subdirectory(render)
 add_subdirectory(places)
-add_subdirectory(planner)
 add_subdirectory(objects)
+add_subdirectory(builder)
+add_subdirectory(planner)

@@ -1,6 +1,8 @@
 # dsgx::planner — exploration: the Planner interface, the weighted-entropy utility of the scene
 # graph, viewpoints, TSP ordering and navigation paths. Keep each source list alphabetical.
 set(DSGX_PLANNER_CORE_SOURCES
+  src/dsg_planner.cc
+  src/exploration.cc
   src/planner.cc
 )
 # Utility of the DSG's entities (thesis eq. 7.17-7.31).
@@ -27,7 +29,7 @@ add_library(dsgx_planner
 )
 add_library(dsgx::planner ALIAS dsgx_planner)
 target_include_directories(dsgx_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh dsgx::rooms Eigen3::Eigen)
+target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx::mesh dsgx::rooms dsgx::spectral dsgx::builder Eigen3::Eigen)
 # OMPL stays inside planner/src (navigator's RRT-Connect wrapper). Debian's omplConfig also lists
 # Boost's -dev libraries, which libompl.so already links itself: link libompl alone.
 find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)

@@ -108,7 +108,22 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
     return failure(NavigationStatus::kNoPlacePath, "map mode needs the places graph and the ESDF");
   const EsdfClearance& clear = *maps.clearance;
   const double z = maps.floor_z_m;
-  if (!clear.isFree(from, z)) return failure(NavigationStatus::kStartNotFree, "start is not clear in the ESDF");
+  const double r0 = config_.start_unknown_free_radius_m;
+  // Free for the robot: clear in the ESDF, or, near the start, not known to be blocked.
+  PlaceGraphPaths& graph_paths = *maps.places;
+  auto free = [&](const Eigen::Vector2d& xy) {
+    if (clear.isFree(xy, z)) return true;
+    if (!clear.isFreeOrUnknown(xy, z)) return false;
+    return (xy - from).norm() <= r0 || (config_.unknown_free_in_places && graph_paths.inFreeSpace(xy));
+  };
+  auto segmentFree = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double step = 0.5 * clear.voxelSizeM();
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int i = 0; i <= n; ++i)
+      if (!free(a + (b - a) * (static_cast<double>(i) / n))) return false;
+    return true;
+  };
+  if (!free(from)) return failure(NavigationStatus::kStartNotFree, "start is not clear in the ESDF");
   if (!clear.isFree(to, z)) return failure(NavigationStatus::kGoalNotFree, "goal is not clear in the ESDF");
   PlaceGraphPaths& places = *maps.places;
   const auto pa = places.attach(from), pb = places.attach(to);
@@ -132,9 +147,9 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
       if ((p->xy - xy).norm() <= p->radius_m + config_.corridor_margin_m) return true;
     return (xy - from).norm() <= config_.corridor_margin_m || (xy - to).norm() <= config_.corridor_margin_m;
   };
-  auto valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && clear.isFree(xy, z); };
+  auto valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && free(xy); };
 
-  if (clear.isSegmentFree(from, to, z)) {
+  if (segmentFree(from, to)) {
     r.waypoints = {from, to};
   } else {
     core::ScopedTimer ompl_timer(timings_, "planner/navigate_ompl");

@@ -127,7 +127,8 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   core::ScopedTimer timer(timings, "planner/utility");
   const auto& layer = map.occupancy();
   const detail::VoxelInterest interest{config_.free_probability_max,
-                                       config_.occupied_probability_min};
+                                       config_.occupied_probability_min,
+                                       config_.unobserved_at_frontier_only};
   const std::vector<dsg::NodeId> places = detail::placeIds(graph);
   const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
   std::vector<detail::RegionInput> inputs = detail::placeRegions(graph, places, config_);

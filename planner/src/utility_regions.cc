@@ -107,6 +107,17 @@ double VoxelInterest::entropy(const places::OccupancyVoxel* voxel, bool& of_inte
   return -p * std::log(p) - (1.0 - p) * std::log(1.0 - p);
 }
 
+bool VoxelInterest::nextToObservedFree(const places::Layer<places::OccupancyVoxel>& layer,
+                                       const places::GlobalIndex& g) const {
+  static constexpr int kOffsets[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                         {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const auto& o : kOffsets) {
+    const places::OccupancyVoxel* n = layer.findVoxel({g.x + o[0], g.y + o[1], g.z + o[2]});
+    if (n != nullptr && n->observed && probability(*n) <= free_max) return true;
+  }
+  return false;
+}
+
 bool VoxelInterest::settledOccupied(const places::OccupancyVoxel* voxel) const {
   return voxel != nullptr && voxel->observed && probability(*voxel) >= occupied_min;
 }
@@ -154,8 +165,12 @@ RegionEntropy regionEntropy(const Region& region, const std::vector<BlockIndex>&
           if (!active.contains(c)) continue;
           ++out.region_voxels;
           bool of_interest = false;
-          const double h = interest.entropy(block ? &block->voxel(linear) : nullptr, of_interest);
+          const places::OccupancyVoxel* voxel = block ? &block->voxel(linear) : nullptr;
+          const double h = interest.entropy(voxel, of_interest);
           if (!of_interest) continue;
+          if (interest.frontier_only && (voxel == nullptr || !voxel->observed) &&
+              !interest.nextToObservedFree(layer, g.globalOf(b, places::VoxelIndex(x, y, z))))
+            continue;
           ++out.num_voxels;
           out.entropy += h;
         }

@@ -44,9 +44,13 @@ struct Region {
 struct VoxelInterest {
   double free_max = 0.35;
   double occupied_min = 0.65;
+  // Unobserved voxels count only next to (6-neighbour) observed free space.
+  bool frontier_only = false;
   // The voxel's entropy [nats] and whether it is of interest; `voxel` null = unobserved.
   double entropy(const places::OccupancyVoxel* voxel, bool& of_interest) const;
   bool settledOccupied(const places::OccupancyVoxel* voxel) const;
+  bool nextToObservedFree(const places::Layer<places::OccupancyVoxel>& layer,
+                          const places::GlobalIndex& g) const;
 };
 
 struct RegionEntropy {

@@ -76,6 +76,7 @@ dsg::NodeId addRoom(dsg::SceneGraph& g, std::uint64_t index,
 UtilityConfig noEdges() {
   UtilityConfig c;
   c.edge_max_length_m = 0.0;
+  c.unobserved_at_frontier_only = false;  // eq. 7.13 over every unobserved voxel
   return c;
 }
 
@@ -155,6 +156,7 @@ TEST(Utility, PotentialEdgeSegmentsAndBlocking) {
   UtilityConfig c;
   c.edge_max_length_m = 1.5;
   c.edge_tube_radius_m = 0.05;
+  c.unobserved_at_frontier_only = false;
   UtilityEvaluator eval(c);
   eval.update(g, map);
   // Segment voxels x = 5..15 on the line (11), 2 of them already in each sphere: 19 + 9.
@@ -405,7 +407,11 @@ class UtilityRandom : public ::testing::Test {
 
   places::VoxelMap map_{mapConfig()};
   dsg::SceneGraph graph_;
-  UtilityConfig config_;
+  UtilityConfig config_ = [] {
+    UtilityConfig c;
+    c.unobserved_at_frontier_only = false;  // the reference counts every unobserved voxel
+    return c;
+  }();
 };
 
 TEST_F(UtilityRandom, MatchesBruteForce) {
@@ -506,3 +512,25 @@ TEST(UtilityConfig, RejectsMalformedObjectMetadata) {
 
 }  // namespace
 }  // namespace dsgx::planner
+
+// dsgx's observability filter (utility_config.h, unobserved_at_frontier_only): an unobserved
+// voxel counts only beside observed free space.
+TEST(Utility, UnobservedVoxelsCountOnlyAtTheFrontier) {
+  places::VoxelMap map(mapConfig());
+  dsg::SceneGraph g;
+  const dsg::NodeId p = addPlace(g, 1, centre(5, 5, 5), 0.15);  // 19 voxels
+  setVoxel(map, {5, 5, 5}, -2.0f);  // settled free centre: its 6 face neighbours are frontier
+  setVoxel(map, {6, 5, 5}, 3.5f);   // one of them settled occupied instead
+  UtilityConfig c = noEdges();
+  c.unobserved_at_frontier_only = true;
+  UtilityEvaluator eval(c);
+  eval.update(g, map);
+  // 5 unobserved face neighbours of the free centre count; the 12 edge neighbours touch no
+  // observed free voxel (their face neighbours are unobserved or the occupied one).
+  EXPECT_EQ(eval.getEntity(p).num_voxels, 5u);
+  EXPECT_NEAR(eval.getEntity(p).geometric_entropy, 5 * kLog2, 1e-12);
+  // Without the filter every unobserved voxel counts: 19 - 2 observed = 17.
+  UtilityEvaluator all(noEdges());
+  all.update(g, map);
+  EXPECT_EQ(all.getEntity(p).num_voxels, 17u);
+}

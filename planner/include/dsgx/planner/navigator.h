@@ -36,12 +36,20 @@ namespace dsgx::planner {
 struct NavigationConfig {
   std::string mode = "map";            // "map" | "ground_truth"
   double corridor_margin_m = 0.5;      // OMPL may leave the corridor's spheres by this much [m]
-  double planning_time_s = 0.5;        // RRT-Connect's time limit (it stops at its first path) [s]
+  double planning_time_s = 0.2;        // RRT-Connect's time limit (it stops at its first path) [s]
   double planner_range_m = 0.5;        // RRT-Connect's extension step [m]
   int simplify_steps = 200;            // vertex-reduction and shortcut attempts
   bool check_places_layer = true;      // map mode: check the whole path against the places
   double places_tolerance_m = 0.15;    // a path point may lie this far outside every sphere [m]
   double path_check_step_m = 0.05;     // spacing of the checked path points [m]
+  // The robot's surroundings within this radius of the start count as free unless an observed
+  // voxel says otherwise (EsdfClearance::isFreeOrUnknown): the camera, mounted above the robot
+  // and pitched forward, never sees the floor column under and right around the robot [m].
+  double start_unknown_free_radius_m = 1.0;
+  // Under a place's sphere (observed free space at the sphere's height), unobserved voxels of
+  // the column below count as free too, unless an observed voxel says otherwise: the camera
+  // sees the floor band near the robot only from afar.
+  bool unknown_free_in_places = true;
   std::uint64_t seed = 1;
 
   template <class V>
@@ -61,6 +69,10 @@ struct NavigationConfig {
             "distance a path point may lie outside every place sphere [m]", Range{0.0, 5.0});
     v.field("path_check_step_m", path_check_step_m, "spacing of checked path points [m]",
             Range{0.001, 1.0});
+    v.field("unknown_free_in_places", unknown_free_in_places,
+            "unobserved column voxels under a place sphere count as free");
+    v.field("start_unknown_free_radius_m", start_unknown_free_radius_m,
+            "around the start, unobserved space counts as free [m]", Range{0.0, 5.0});
     v.field("seed", seed, "seed of OMPL's sampler and simplifier", Range{0, 4.2e9});
   }
 };

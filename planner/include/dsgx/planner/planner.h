@@ -17,6 +17,7 @@
 #include "dsgx/dsg/scene_graph.h"
 #include "dsgx/places/esdf_integrator.h"
 #include "dsgx/places/voxel_map.h"
+#include "dsgx/spectral/agent_graph.h"
 
 namespace dsgx::mesh {
 struct GroundTruth;
@@ -38,12 +39,14 @@ struct Viewpoint {
 };
 
 // What a planner may read when deciding. Pointers are never null except `ground_truth`,
-// which is set only in the `ground_truth` navigation mode.
+// which is set only in the `ground_truth` navigation mode, and `agent_graph` (the robot's
+// pose graph, for the trajectory term), null when the loop keeps none.
 struct PlannerState {
   const dsg::SceneGraph* graph = nullptr;
   const places::VoxelMap* map = nullptr;
   const places::EsdfIntegrator* esdf = nullptr;
   const mesh::GroundTruth* ground_truth = nullptr;
+  const spectral::AgentGraph* agent_graph = nullptr;
   Pose2 robot;
   double floor_z_m = 0.0;        // floor height under the robot [m]
   double sim_time_s = 0.0;       // simulated time since the start [s]
@@ -80,6 +83,10 @@ class Planner {
   virtual PlanResult plan(const PlannerState& state, const TerminationCondition& stop) = 0;
   // Called when the robot reached (reached = true) or gave up on (false) the last goal.
   virtual void goalFinished(const PlannerState& state, bool reached) {}
+  // Polled by the loop while the robot travels to the current goal (about once per simulated
+  // second): true when the goal is no longer worth reaching (e.g. its target was observed on
+  // the way), which triggers a new decision. Counted as decision time.
+  virtual bool shouldReplan(const PlannerState& state) { return false; }
 };
 
 }  // namespace dsgx::planner

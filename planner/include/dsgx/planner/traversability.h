@@ -44,6 +44,10 @@ class EsdfClearance {
   double clearance(const Eigen::Vector2d& xy, double floor_z_m) const;
   // clearance >= robot_radius_m + margin_m.
   bool isFree(const Eigen::Vector2d& xy, double floor_z_m) const;
+  // Like isFree, but unobserved voxels pass: no observed voxel of the column is an obstacle or
+  // closer than robot_radius_m + margin_m to one. For the robot's own surroundings, which its
+  // camera (above and looking ahead) cannot see but its body occupies.
+  bool isFreeOrUnknown(const Eigen::Vector2d& xy, double floor_z_m) const;
   // Every point of the segment, at steps of half a voxel, is free.
   bool isSegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double floor_z_m) const;
 

@@ -27,13 +27,19 @@ struct UtilityConfig {
   // (eq. 7.21's split into o_1..o_H and o_{H+1}..o_J, which the thesis leaves open).
   double room_determining_ratio = 5.0;
   // Candidates are places and objects whose own utility exceeds this [nats].
-  double epsilon = 1.0;
+  double epsilon = 5.0;
 
   // Voxels of interest: unobserved voxels (p = 0.5, entropy log 2) and observed voxels whose
   // occupancy probability lies strictly between these two bounds (uncertain). Voxels below
   // `free_probability_max` or above `occupied_probability_min` are settled: weight 0.
   double free_probability_max = 0.35;
   double occupied_probability_min = 0.65;
+  // Observability (dsgx's addition; the thesis counts every unobserved voxel): an unobserved
+  // voxel is of interest only when a face neighbour is observed free space, i.e. on the
+  // boundary a sensor can see across. Without it the never-observable voxels inside walls and
+  // furniture, or under the camera's blind band near the floor, keep entities' utility above ε
+  // forever. Off gives eq. 7.13 over every unobserved voxel.
+  bool unobserved_at_frontier_only = true;
 
   // Places: the sphere of influence has radius = the place's `distance` + this margin [m].
   double sphere_margin_m = 0.0;
@@ -73,6 +79,8 @@ struct UtilityConfig {
     v.field("occupied_probability_min", occupied_probability_min,
             "occupancy probability above which an observed voxel is settled occupied",
             Range{0.5, 1.0});
+    v.field("unobserved_at_frontier_only", unobserved_at_frontier_only,
+            "unobserved voxels count only next to observed free space");
     v.field("sphere_margin_m", sphere_margin_m, "added to a place's radius", Range{-10.0, 10.0});
     v.field("edge_max_length_m", edge_max_length_m,
             "places closer than this get a potential-edge segment (0 = off)", Range{0.0, 100.0});

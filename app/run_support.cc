@@ -1,0 +1,44 @@
+#include "run_support.h"
+
+#include <csignal>
+
+#include "dsgx/core/error.h"
+#include "dsgx/mesh/scene_io.h"
+
+namespace dsgx::app {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onSignal(int) { g_interrupted = 1; }
+
+}  // namespace
+
+std::string defaultSceneName() {
+  for (const auto& s : mesh::bundledScenes())
+    if (s.is_default) return s.name;
+  throw InputError((mesh::bundledScenesDir() / "index.json").string() +
+                   ": no scene is marked as the default");
+}
+
+builder::SessionConfig sessionConfig(const AppConfig& config) {
+  builder::SessionConfig s;
+  s.front_end = config.front_end;
+  s.dsg = config.dsg;
+  s.coverage_period_s = config.output.coverage_period_s;
+  return s;
+}
+
+InterruptGuard::InterruptGuard() {
+  g_interrupted = 0;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+}
+
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+bool InterruptGuard::interrupted() const { return g_interrupted != 0; }
+
+}  // namespace dsgx::app

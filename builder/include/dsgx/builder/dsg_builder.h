@@ -1,0 +1,118 @@
+#pragma once
+// The scene-graph back end: after each front-end frame it brings the DSG up to date, layer by
+// layer, from the bottom up —
+//   places   (places::PlaceExtractor) after every ESDF run, around the sensor;
+//   objects  (objects::ObjectExtractor) every objects_every_n_frames frames, around the sensor,
+//            attached to their nearest place;
+//   agent    (spectral::AgentGraph) every frame: SE(2) keyframes every d metres or θ radians,
+//            odometry edges with the eq. 5.1 information and simulated loop closures, mirrored
+//            as 'a' nodes in layer 2 (dsgx_layout.h) with their parent = nearest place;
+//   rooms    (rooms::RoomFinder) every rooms_every_n_frames frames: incremental attachment of
+//            new places, full filtration every rooms.resegment_every_n_updates updates, labels
+//            and the building node.
+// Each stage touches only what changed near the sensor (or a bounded schedule), so the time per
+// frame is bounded; `finish()` runs every stage over the whole map once (the final graph).
+//
+// Timers: "dsg/update" per call with the stages' own timers ("places/place_update",
+// "objects/update", "rooms/update", "dsg/agent") inside.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "dsgx/builder/simulated_agent.h"
+#include "dsgx/core/config.h"
+#include "dsgx/core/timing.h"
+#include "dsgx/dsg/scene_graph.h"
+#include "dsgx/objects/object_extractor.h"
+#include "dsgx/places/front_end.h"
+#include "dsgx/places/place_extractor.h"
+#include "dsgx/rooms/room_finder.h"
+#include "dsgx/spectral/agent_graph.h"
+
+namespace dsgx::builder {
+
+struct DsgBuilderConfig {
+  places::PlacesConfig places;
+  objects::ObjectsConfig objects;
+  rooms::RoomsConfig rooms;
+  spectral::AgentGraphConfig agent_graph;
+  int objects_every_n_frames = 1;  // object update period [frames]
+  int rooms_every_n_frames = 5;    // room update period [frames]
+
+  template <class V>
+  void declare(V& v) {
+    using config::Range;
+    v.section("places", places);
+    v.section("objects", objects);
+    v.section("rooms", rooms);
+    v.section("agent_graph", agent_graph);
+    v.field("objects_every_n_frames", objects_every_n_frames, "object update period [frames]",
+            Range{1, 1000});
+    v.field("rooms_every_n_frames", rooms_every_n_frames, "room update period [frames]",
+            Range{1, 1000});
+  }
+};
+
+// What one update did and how long each stage took [s].
+struct DsgUpdateStats {
+  bool places_ran = false;
+  bool objects_ran = false;
+  bool rooms_ran = false;
+  bool new_keyframe = false;
+  places::PlaceUpdateStats places;
+  objects::ObjectUpdateStats objects;
+  rooms::RoomUpdateStats rooms;
+  double places_s = 0.0;
+  double objects_s = 0.0;
+  double rooms_s = 0.0;
+  double agent_s = 0.0;
+  double total_s = 0.0;
+};
+
+class DsgBuilder {
+ public:
+  // Validates every section (InputError naming "dsg.<section>.<key>"). `timings` may be null.
+  explicit DsgBuilder(const DsgBuilderConfig& config = {}, core::Timings* timings = nullptr);
+
+  // Call once after each FrontEnd::processFrame with the stats it returned, the camera pose
+  // of the frame, the robot's planar pose and the simulated time [s].
+  DsgUpdateStats update(const places::FrontEnd& front_end,
+                        const places::FrontEndFrameStats& frame_stats,
+                        const Eigen::Isometry3d& T_world_sensor, const AgentPose& robot,
+                        double time_s);
+  // After the last frame (and FrontEnd::flush): every stage over the whole map, every object
+  // and keyframe re-attached, a full room segmentation.
+  DsgUpdateStats finish(const places::FrontEnd& front_end, double time_s);
+
+  const dsg::SceneGraph& graph() const { return graph_; }
+  dsg::SceneGraph& graph() { return graph_; }
+  const spectral::AgentGraph& agentGraph() const { return agent_graph_; }
+  const rooms::RoomFinder& roomFinder() const { return rooms_; }
+  const objects::ObjectExtractor& objectExtractor() const { return objects_; }
+  const places::PlaceExtractor& placeExtractor() const { return places_; }
+  const DsgBuilderConfig& config() const { return config_; }
+  std::size_t updates() const { return updates_; }
+
+ private:
+  void updateAgent(const AgentPose& robot, double floor_z_m, double time_s, DsgUpdateStats& stats);
+  void mirrorKeyframe(std::size_t index, double floor_z_m, double time_s);
+  void attachAgents();
+
+  DsgBuilderConfig config_;
+  core::Timings* timings_;
+  dsg::SceneGraph graph_;
+  places::PlaceExtractor places_;
+  objects::ObjectExtractor objects_;
+  rooms::RoomFinder rooms_;
+  spectral::AgentGraph agent_graph_;
+  std::size_t mirrored_edges_ = 0;         // agent-graph edges already in graph_
+  std::vector<dsg::NodeId> unattached_agents_;  // keyframes still without a parent place
+  std::size_t updates_ = 0;
+};
+
+// The keyframe node id of agent-graph keyframe `index` ('a' symbol).
+dsg::NodeId keyframeId(std::size_t index);
+
+}  // namespace dsgx::builder

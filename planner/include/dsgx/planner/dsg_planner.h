@@ -1,0 +1,149 @@
+#pragma once
+// dsgx's exploration strategy: the robot decides where to go by reasoning over the scene graph
+// itself (thesis Chapter 7), with no separate frontier search.
+//
+// One decision (plan()):
+//  1. Utility: UtilityEvaluator::update over the DSG and the occupancy map (incremental); the
+//     candidates are the places and objects whose own utility exceeds ε.
+//  2. Room (hierarchical choice): candidates are grouped by room (a candidate's room is its
+//     place's parent room; an object's is its place's; candidates without a room form one
+//     group). room_choice "myopic" takes the group of the highest aggregated utility; "tsp"
+//     orders the groups by a TSP over group utilities and distances (beyond the thesis) and
+//     takes the first. With finish_room, the group of the previous goal is kept while it has
+//     candidates.
+//  3. Viewpoints: for the max_viewpoints best candidates of the group, ViewpointSampler puts a
+//     viewpoint in the sector nearest the robot (capped at the room's extent); a target the
+//     robot already visited that still has utility gets the next sector (passive visibility);
+//     a target whose sectors are all used or blacklisted, or that was given
+//     max_visits_per_target viewpoints (its remaining voxels are not observable from where the
+//     robot can stand), is dropped for good.
+//  4. Order: TSP (Held–Karp up to tsp.exact_max_nodes) over the robot and the viewpoints; leg
+//     costs from shortest paths over the places graph (PlaceGraphPaths, cached) plus turning;
+//     with w_trajectory > 0 each viewpoint's utility gains w_trajectory × the relative D-opt
+//     change of the agent pose graph along the path to it (spectral module, low-rank update).
+//  5. Path: the Navigator plans the first leg only (map mode: A* over places + OMPL in the
+//     ESDF; ground_truth mode: the footprint). If it fails, the next viewpoint in the order is
+//     tried (max_navigation_attempts); the failed target's sector is blacklisted.
+// The chosen goal and the rest of the order are returned (PlanResult::tour).
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dsgx/core/config.h"
+#include "dsgx/core/timing.h"
+#include "dsgx/planner/navigator.h"
+#include "dsgx/planner/place_paths.h"
+#include "dsgx/planner/planner.h"
+#include "dsgx/planner/traversability.h"
+#include "dsgx/planner/tsp.h"
+#include "dsgx/planner/utility.h"
+#include "dsgx/planner/viewpoints.h"
+#include "dsgx/spectral/hallucination.h"
+
+namespace dsgx::planner {
+
+struct DsgPlannerConfig {
+  UtilityConfig utility;
+  ViewpointConfig viewpoints;
+  TspConfig tsp;
+  NavigationConfig navigation;
+  PlaceGraphConfig place_graph;
+  ClearanceConfig clearance;
+  spectral::HallucinationConfig hallucination;
+  std::string room_choice = "myopic";  // "myopic" | "tsp"
+  bool finish_room = true;             // keep the current room while it has candidates
+  int max_viewpoints = 12;             // viewpoints ordered per decision
+  int max_navigation_attempts = 4;     // viewpoints tried in order until one is reachable
+  int max_visits_per_target = 2;       // viewpoints given to one entity before it is dropped
+
+  template <class V>
+  void declare(V& v) {
+    using config::OneOf;
+    using config::Range;
+    v.section("utility", utility);
+    v.section("viewpoints", viewpoints);
+    v.section("tsp", tsp);
+    v.section("navigation", navigation);
+    v.section("place_graph", place_graph);
+    v.section("clearance", clearance);
+    v.section("hallucination", hallucination);
+    v.field("room_choice", room_choice, "how the next room is chosen", OneOf{{"myopic", "tsp"}});
+    v.field("finish_room", finish_room, "keep the current room while it has candidates");
+    v.field("max_viewpoints", max_viewpoints, "viewpoints ordered per decision", Range{1, 200});
+    v.field("max_navigation_attempts", max_navigation_attempts,
+            "viewpoints tried in order until one is reachable", Range{1, 200});
+    v.field("max_visits_per_target", max_visits_per_target,
+            "viewpoints given to one entity before it is dropped", Range{1, 100});
+  }
+};
+
+// What the last decision saw (for logs, summary.json and tests).
+struct DecisionInfo {
+  std::size_t candidates = 0;
+  std::size_t groups = 0;
+  dsg::NodeId room = 0;  // the chosen group's room (0: candidates without a room)
+  std::size_t viewpoints = 0;
+  std::size_t navigation_attempts = 0;
+  double total_utility = 0.0;   // eq. 7.31 over the graph [nats]
+  double room_utility = 0.0;    // the chosen group's
+  double trajectory_gain = 0.0; // of the chosen goal (w_trajectory × relative D-opt change)
+  bool tsp_exact = false;
+};
+
+class DsgPlanner : public Planner {
+ public:
+  // Validates every section (InputError naming "planner.<section>.<key>").
+  // `timings` may be null; timers "planner/decide" and the components' own.
+  explicit DsgPlanner(const DsgPlannerConfig& config = {}, core::Timings* timings = nullptr);
+  ~DsgPlanner() override;
+
+  std::string name() const override { return "dsg"; }
+  PlanResult plan(const PlannerState& state, const TerminationCondition& stop) override;
+  void goalFinished(const PlannerState& state, bool reached) override;
+  // True when the current goal's target has dropped to utility <= ε (observed on the way).
+  bool shouldReplan(const PlannerState& state) override;
+
+  const DsgPlannerConfig& config() const { return config_; }
+  const UtilityEvaluator& utility() const { return utility_; }
+  const DecisionInfo& lastDecision() const { return last_; }
+  // Writes each entity's utility / entropy into its metadata (dsgx_layout.h keys).
+  void annotate(dsg::SceneGraph& graph) const { utility_.writeToGraph(graph); }
+
+ private:
+  struct Group {
+    dsg::NodeId room = 0;
+    double utility = 0.0;
+    std::vector<Candidate> candidates;  // by decreasing utility
+  };
+  std::vector<Group> groupCandidates(const dsg::SceneGraph& graph,
+                                     const std::vector<Candidate>& candidates) const;
+  const Group* chooseGroup(const std::vector<Group>& groups, const PlannerState& state);
+  std::optional<ViewTarget> targetOf(const dsg::SceneGraph& graph, const Candidate& c) const;
+  double roomExtentM(const dsg::SceneGraph& graph, dsg::NodeId room) const;
+  std::vector<ViewpointSample> sampleViewpoints(const dsg::SceneGraph& graph, const Group& group,
+                                                const PlannerState& state, const EsdfClearance& clearance);
+  std::vector<double> trajectoryGains(const PlannerState& state,
+                                      const std::vector<ViewpointSample>& samples);
+
+  DsgPlannerConfig config_;
+  core::Timings* timings_;
+  UtilityEvaluator utility_;
+  PlaceGraphPaths place_paths_;
+  Navigator navigator_;
+  std::unique_ptr<ViewpointSampler> sampler_;
+  std::unique_ptr<EsdfClearance> clearance_;  // rebuilt when the ESDF object changes
+  const places::EsdfIntegrator* clearance_esdf_ = nullptr;
+  std::set<dsg::NodeId> visited_;   // targets whose viewpoint was reached
+  std::map<dsg::NodeId, int> visits_;  // viewpoints reached or given up on, per target
+  std::set<dsg::NodeId> dropped_;   // targets with no sector left
+  std::optional<dsg::NodeId> current_room_;
+  std::optional<Viewpoint> current_goal_;
+  DecisionInfo last_;
+  std::map<std::string, int> nav_failures_;  // of the current decision, by status
+};
+
+}  // namespace dsgx::planner

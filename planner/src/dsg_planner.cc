@@ -1,0 +1,344 @@
+#include "dsgx/planner/dsg_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/spectral/trajectory_utility.h"
+
+namespace dsgx::planner {
+namespace layout = dsg::layout;
+
+namespace {
+
+DsgPlannerConfig validated(const DsgPlannerConfig& config) {
+  config::validateConfig(config, "planner");
+  try {
+    config.hallucination.validate();
+  } catch (const spectral::PoseGraphError& e) {
+    throw InputError(std::string("planner.hallucination: ") + e.what());
+  }
+  return config;
+}
+
+// The room a place belongs to (its parent in the rooms layer), or 0.
+dsg::NodeId roomOfPlace(const dsg::SceneGraph& graph, dsg::NodeId place) {
+  const dsg::Node* node = graph.findNode(place);
+  if (node == nullptr || !node->parent()) return 0;
+  return layout::isRoom(*node->parent()) ? *node->parent() : 0;
+}
+
+dsg::NodeId roomOfCandidate(const dsg::SceneGraph& graph, dsg::NodeId id) {
+  if (layout::isPlace(id)) return roomOfPlace(graph, id);
+  const dsg::Node* node = graph.findNode(id);
+  if (node == nullptr || !node->parent()) return 0;
+  return roomOfPlace(graph, *node->parent());
+}
+
+}  // namespace
+
+DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, core::Timings* timings)
+    : config_(validated(config)),
+      timings_(timings),
+      utility_(config_.utility),
+      place_paths_(config_.place_graph, timings),
+      navigator_(config_.navigation, timings) {}
+
+DsgPlanner::~DsgPlanner() = default;
+
+std::vector<DsgPlanner::Group> DsgPlanner::groupCandidates(
+    const dsg::SceneGraph& graph, const std::vector<Candidate>& candidates) const {
+  std::map<dsg::NodeId, Group> by_room;
+  for (const Candidate& c : candidates) {
+    if (dropped_.count(c.id)) continue;
+    const dsg::NodeId room = roomOfCandidate(graph, c.id);
+    Group& g = by_room[room];
+    g.room = room;
+    g.candidates.push_back(c);
+  }
+  std::vector<Group> out;
+  for (auto& [room, g] : by_room) {
+    // The room's aggregated utility when it has one (places + objects + its own semantic
+    // term), else the sum over its candidates.
+    const EntityUtility* ru = room != 0 ? utility_.findEntity(room) : nullptr;
+    if (ru != nullptr) {
+      g.utility = ru->utility;
+    } else {
+      for (const Candidate& c : g.candidates) g.utility += c.utility;
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+const DsgPlanner::Group* DsgPlanner::chooseGroup(const std::vector<Group>& groups,
+                                                 const PlannerState& state) {
+  if (groups.empty()) return nullptr;
+  if (config_.finish_room && current_room_) {
+    for (const Group& g : groups)
+      if (g.room == *current_room_) return &g;
+  }
+  if (config_.room_choice == "myopic" || groups.size() == 1) {
+    const Group* best = &groups.front();
+    for (const Group& g : groups)
+      if (g.utility > best->utility) best = &g;  // ties: the lower room id (sorted)
+    return best;
+  }
+  // "tsp": order the groups by a TSP over their utilities and the place-graph distances from
+  // the robot to each group's best candidate; the first of the order is chosen.
+  TspProblem problem;
+  const std::size_t n = groups.size();
+  problem.cost = Eigen::MatrixXd::Constant(n + 1, n + 1, std::numeric_limits<double>::infinity());
+  problem.utility.assign(n + 1, 0.0);
+  std::vector<Eigen::Vector2d> anchor(n + 1);
+  anchor[0] = state.robot.xy;
+  for (std::size_t i = 0; i < n; ++i) {
+    const dsg::Node& node = state.graph->getNode(groups[i].candidates.front().id);
+    anchor[i + 1] = node.attributes().position.head<2>();
+    problem.utility[i + 1] = std::max(0.0, groups[i].utility);
+  }
+  for (std::size_t a = 0; a <= n; ++a) {
+    problem.cost(a, a) = 0.0;
+    for (std::size_t b = 0; b <= n; ++b) {
+      if (a == b) continue;
+      if (auto leg = place_paths_.leg(anchor[a], anchor[b])) problem.cost(a, b) = leg->length_m;
+    }
+  }
+  // Unreachable groups still get a (large) finite cost so that the TSP has a tour.
+  const double far = 1e4;
+  for (std::size_t a = 0; a <= n; ++a)
+    for (std::size_t b = 0; b <= n; ++b)
+      if (!std::isfinite(problem.cost(a, b))) problem.cost(a, b) = far;
+  const TspSolution tour = solveTour(problem, config_.tsp);
+  return &groups[tour.order.front() - 1];
+}
+
+std::optional<ViewTarget> DsgPlanner::targetOf(const dsg::SceneGraph& graph,
+                                               const Candidate& c) const {
+  const dsg::Node* node = graph.findNode(c.id);
+  if (node == nullptr) return std::nullopt;
+  if (const auto* place = node->as<dsg::PlaceNodeAttributes>())
+    return ViewTarget::sphere(c.id, place->position, place->distance, c.utility);
+  if (const auto* object = node->as<dsg::ObjectNodeAttributes>()) {
+    const Eigen::Vector3d dims = object->bounding_box.type != dsg::BoundingBox::Type::kInvalid
+                                     ? object->bounding_box.dimensions
+                                     : Eigen::Vector3d::Constant(0.2);
+    const Eigen::Vector3d centre = object->bounding_box.type != dsg::BoundingBox::Type::kInvalid
+                                       ? object->bounding_box.center
+                                       : object->position;
+    return ViewTarget::box(c.id, centre, dims, c.utility);
+  }
+  return std::nullopt;
+}
+
+double DsgPlanner::roomExtentM(const dsg::SceneGraph& graph, dsg::NodeId room) const {
+  if (room == 0) return std::numeric_limits<double>::infinity();
+  const dsg::Node* node = graph.findNode(room);
+  const auto* attrs = node ? node->as<dsg::RoomNodeAttributes>() : nullptr;
+  if (attrs == nullptr || attrs->bounding_box.type == dsg::BoundingBox::Type::kInvalid)
+    return std::numeric_limits<double>::infinity();
+  return attrs->bounding_box.dimensions.head<2>().norm();
+}
+
+std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph& graph,
+                                                          const Group& group,
+                                                          const PlannerState& state,
+                                                          const EsdfClearance& clearance) {
+  (void)clearance;
+  std::vector<ViewpointSample> out;
+  const double cap = roomExtentM(graph, group.room);
+  for (const Candidate& c : group.candidates) {
+    if (static_cast<int>(out.size()) >= config_.max_viewpoints) break;
+    const auto target = targetOf(graph, c);
+    if (!target) continue;
+    if (visits_[c.id] >= config_.max_visits_per_target) {
+      dropped_.insert(c.id);
+      continue;
+    }
+    std::optional<ViewpointSample> s =
+        visited_.count(c.id)
+            ? sampler_->nextSector(*target, state.robot.xy, state.floor_z_m, cap)
+            : sampler_->sample(*target, state.robot.xy, state.floor_z_m, cap);
+    visited_.erase(c.id);  // the next sector is taken once per visit
+    if (!s) {
+      dropped_.insert(c.id);  // every sector used or blacklisted
+      continue;
+    }
+    out.push_back(*s);
+  }
+  return out;
+}
+
+std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
+                                                const std::vector<ViewpointSample>& samples) {
+  std::vector<double> gains(samples.size(), 0.0);
+  if (config_.utility.w_trajectory == 0.0 || state.agent_graph == nullptr ||
+      state.agent_graph->numKeyframes() < 2)
+    return gains;
+  core::ScopedTimer timer(timings_, "planner/trajectory_utility");
+  spectral::DOptEvaluator evaluator = spectral::DOptEvaluator::fromAgentGraph(*state.agent_graph);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector2d goal = samples[i].viewpoint.pose.xy;
+    std::vector<Eigen::Vector2d> waypoints{state.robot.xy};
+    if (const auto from = place_paths_.attach(state.robot.xy)) {
+      if (const auto to = place_paths_.attach(goal)) {
+        if (auto path = place_paths_.path(*from, *to))
+          for (const dsg::NodeId p : path->nodes) waypoints.push_back(place_paths_.findPlace(p)->xy);
+      }
+    }
+    waypoints.push_back(goal);
+    std::vector<spectral::Pose2> poses;
+    for (const auto& p : spectral::posesAlongPolyline(waypoints, state.robot.yaw_rad)) poses.push_back(p);
+    poses.push_back({goal, samples[i].viewpoint.pose.yaw_rad});
+    const spectral::Branch branch =
+        spectral::hallucinate(*state.agent_graph, poses, config_.hallucination);
+    const spectral::TrajectoryUtility tu = spectral::trajectoryUtility(evaluator, branch);
+    gains[i] = utility_.trajectoryUtility(tu.relative_change);
+  }
+  return gains;
+}
+
+PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationCondition& stop) {
+  core::ScopedTimer timer(timings_, "planner/decide");
+  last_ = {};
+  nav_failures_.clear();
+  PlanResult result;
+  const dsg::SceneGraph& graph = *state.graph;
+  utility_.update(graph, *state.map, timings_);
+  last_.total_utility = utility_.total();
+  place_paths_.update(graph);
+  if (clearance_esdf_ != state.esdf || !clearance_) {
+    clearance_ = std::make_unique<EsdfClearance>(state.esdf->layer(), config_.clearance);
+    sampler_ = std::make_unique<ViewpointSampler>(config_.viewpoints, &place_paths_, clearance_.get());
+    clearance_esdf_ = state.esdf;
+  }
+  if (stop && stop()) {
+    result.status = PlannerStatus::kAborted;
+    result.message = "stopped before a decision";
+    return result;
+  }
+  const std::vector<Candidate> candidates = utility_.candidates();
+  last_.candidates = candidates.size();
+  std::vector<Group> groups = groupCandidates(graph, candidates);
+  last_.groups = groups.size();
+  while (!groups.empty()) {
+    const Group* group = chooseGroup(groups, state);
+    std::vector<ViewpointSample> samples = sampleViewpoints(graph, *group, state, *clearance_);
+    if (samples.empty()) {
+      // No viewpoint for this room's candidates: try the next room.
+      if (current_room_ == group->room) current_room_.reset();
+      const dsg::NodeId room = group->room;
+      groups.erase(std::remove_if(groups.begin(), groups.end(),
+                                  [room](const Group& g) { return g.room == room; }),
+                   groups.end());
+      continue;
+    }
+    last_.room = group->room;
+    last_.room_utility = group->utility;
+    last_.viewpoints = samples.size();
+    const std::vector<double> gains = trajectoryGains(state, samples);
+    // TSP over the robot (node 0) and the viewpoints.
+    const std::size_t n = samples.size();
+    TspProblem problem;
+    problem.cost = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    problem.utility.assign(n + 1, 0.0);
+    std::vector<Pose2> poses{state.robot};
+    for (const auto& s : samples) poses.push_back(s.viewpoint.pose);
+    for (std::size_t i = 0; i < n; ++i)
+      problem.utility[i + 1] = std::max(0.0, samples[i].viewpoint.utility + gains[i]);
+    constexpr double kUnreachableCost = 1e4;
+    for (std::size_t a = 0; a <= n; ++a)
+      for (std::size_t b = 0; b <= n; ++b) {
+        if (a == b) continue;
+        const auto leg = place_paths_.leg(poses[a].xy, poses[b].xy);
+        problem.cost(a, b) =
+            leg ? legCost(leg->length_m, poses[a].yaw_rad, leg->depart_yaw_rad, leg->arrive_yaw_rad,
+                          poses[b].yaw_rad, config_.tsp.turn_weight_m_per_rad)
+                : kUnreachableCost;
+      }
+    const TspSolution tour = solveTour(problem, config_.tsp);
+    last_.tsp_exact = tour.exact;
+    NavigationMaps maps;
+    maps.places = &place_paths_;
+    maps.clearance = clearance_.get();
+    maps.ground_truth = state.ground_truth;
+    maps.floor_z_m = state.floor_z_m;
+    for (std::size_t k = 0; k < tour.order.size(); ++k) {
+      if (static_cast<int>(last_.navigation_attempts) >= config_.max_navigation_attempts) break;
+      if (stop && stop()) {
+        result.status = PlannerStatus::kAborted;
+        result.message = "stopped while planning the path";
+        return result;
+      }
+      const ViewpointSample& s = samples[tour.order[k] - 1];
+      ++last_.navigation_attempts;
+      const NavigationResult nav = navigator_.plan(state.robot.xy, s.viewpoint.pose.xy, maps);
+      if (!nav.ok()) {
+        nav_failures_[toString(nav.status)] += 1;
+        // Unreachable from here: this sample's sector will not be tried again for the target.
+        visited_.insert(s.viewpoint.target);
+        ++visits_[s.viewpoint.target];
+        continue;
+      }
+      result.status = PlannerStatus::kGoalFound;
+      result.goal = s.viewpoint;
+      result.path = nav.waypoints;
+      for (std::size_t j = k + 1; j < tour.order.size(); ++j)
+        result.tour.push_back(samples[tour.order[j] - 1].viewpoint);
+      last_.trajectory_gain = gains[tour.order[k] - 1];
+      result.message = fmt::format(
+          "{} candidates in {} rooms; room {} (utility {:.1f}); goal {} (utility {:.1f}) via a "
+          "{:.1f} m path; {} viewpoints ordered{}",
+          last_.candidates, last_.groups, last_.room ? dsg::symbolName(last_.room) : "-",
+          last_.room_utility, dsg::symbolName(s.viewpoint.target), s.viewpoint.utility,
+          nav.length_m, n, tour.exact ? " (exact TSP)" : "");
+      current_room_ = group->room;
+      current_goal_ = s.viewpoint;
+      return result;
+    }
+    // Nothing in this room was reachable: the next room.
+    if (current_room_ == group->room) current_room_.reset();
+    const dsg::NodeId room = group->room;
+    groups.erase(std::remove_if(groups.begin(), groups.end(),
+                                [room](const Group& g) { return g.room == room; }),
+                 groups.end());
+    result.status = PlannerStatus::kUnreachable;
+  }
+  if (result.status != PlannerStatus::kUnreachable) {
+    result.status = PlannerStatus::kNoCandidates;
+    result.message = fmt::format("no entity has utility above {:.2f} with a viewpoint left",
+                                 config_.utility.epsilon);
+  } else {
+    result.message = "no viewpoint of any candidate is reachable (navigation:";
+    for (const auto& [status, count] : nav_failures_) result.message += fmt::format(" {} x{}", status, count);
+    result.message += ")";
+  }
+  current_room_.reset();
+  return result;
+}
+
+bool DsgPlanner::shouldReplan(const PlannerState& state) {
+  if (!current_goal_) return false;
+  core::ScopedTimer timer(timings_, "planner/should_replan");
+  utility_.update(*state.graph, *state.map, timings_);
+  const EntityUtility* e = utility_.findEntity(current_goal_->target);
+  return e == nullptr || e->own_utility <= config_.utility.epsilon;
+}
+
+void DsgPlanner::goalFinished(const PlannerState& state, bool reached) {
+  (void)state;
+  (void)reached;
+  // Reached with utility left, or given up on: either way the target's next sector is used
+  // the next time it is a candidate (passive visibility check, Sec. 7.4.3).
+  if (current_goal_) {
+    visited_.insert(current_goal_->target);
+    ++visits_[current_goal_->target];
+  }
+  current_goal_.reset();
+}
+
+}  // namespace dsgx::planner

@@ -1,0 +1,77 @@
+// End-to-end exploration: the scene-graph planner explores a bundled scene it has never seen,
+// through the real sensor, front end and DSG stages, and must find every room; the same seed
+// must give the same trajectory and the same DSG.
+#include <gtest/gtest.h>
+
+#include "dsgx/builder/mapping_session.h"
+#include "dsgx/dsg/dsg_io.h"
+#include "dsgx/eval/metrics.h"
+#include "dsgx/eval/observed_floor.h"
+#include "dsgx/mesh/scene_io.h"
+#include "dsgx/planner/dsg_planner.h"
+#include "dsgx/planner/exploration.h"
+
+namespace dsgx::planner {
+namespace {
+
+struct Explored {
+  std::vector<builder::TrajectorySample> trajectory;
+  std::string dsg_json;
+  ExplorationResult result;
+  eval::DsgMetrics metrics;
+};
+
+Explored explore(const std::string& scene_name, double budget_s, std::uint64_t seed) {
+  const mesh::Scene scene = mesh::loadScene(scene_name, {});
+  render::SensorConfig sensor;
+  sensor.noise.depth_noise_coeff_per_m = 0.0025;
+  sensor.noise.label_confusion_probability = 0.1;
+  sensor.noise.seed = seed;
+  builder::MappingSession session(scene, sensor, {});
+  const mesh::StartPose start = *scene.ground_truth.start;
+  builder::SimulatedAgent agent({}, {start.position.head<2>(), start.yaw_rad}, start.position.z());
+  DsgPlannerConfig pc;
+  pc.viewpoints.seed += seed;
+  pc.tsp.seed += seed;
+  pc.navigation.seed += seed;
+  DsgPlanner planner(pc);
+  ExplorationConfig ec;
+  ec.budget_s = budget_s;
+  ExplorationLoop loop(ec, session, agent, planner, pc.clearance, nullptr);
+  Explored out;
+  out.result = loop.run({});
+  session.finish();
+  out.trajectory = session.trajectory();
+  out.dsg_json = dsg::dumpDsg(session.dsg().graph());
+  const auto& m = session.frontEnd().mesh();
+  eval::ObservedMesh observed;
+  for (const auto& v : m.vertices) observed.vertices.push_back(v.cast<double>());
+  observed.faces = m.triangles;
+  observed.classes = m.classes;
+  const eval::EvalConfig ecfg;
+  out.metrics = eval::evaluateDsg(session.dsg().graph(), scene.ground_truth,
+                                  eval::observeFloor(observed, scene.ground_truth, ecfg), ecfg);
+  return out;
+}
+
+TEST(Exploration, FindsEveryRoomOfTheStudio) {
+  const Explored run = explore("studio", 900.0, 0);
+  EXPECT_NE(run.result.stop_reason, "unreachable");
+  EXPECT_GT(run.result.decisions.size(), 2u);
+  EXPECT_EQ(run.metrics.rooms.coverage, 1.0)
+      << run.metrics.rooms.matched << " of " << run.metrics.rooms.gt_count << " rooms; stop "
+      << run.result.stop_reason;
+  EXPECT_GT(run.metrics.objects.coverage, 0.5);
+}
+
+TEST(Exploration, SameSeedSameTrajectoryAndGraph) {
+  const Explored a = explore("studio", 60.0, 3);
+  const Explored b = explore("studio", 60.0, 3);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i)
+    ASSERT_TRUE(a.trajectory[i].T_world_sensor.isApprox(b.trajectory[i].T_world_sensor, 0.0)) << i;
+  EXPECT_EQ(a.dsg_json, b.dsg_json);
+}
+
+}  // namespace
+}  // namespace dsgx::planner
