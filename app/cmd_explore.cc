@@ -58,24 +58,31 @@ std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const App
                                               const mesh::Scene& scene, std::uint64_t seed,
                                               core::Timings* timings) {
   if (name == "dsg")
-    return std::make_unique<planner::DsgPlanner>(plannerConfig(cfg, scene, seed), timings);
+    return std::make_unique<planner::DsgPlanner>(plannerConfig(cfg, scene, seed),
+                                                 rooms::makeObjectRoomModel(cfg.dsg.rooms, "dsg.rooms"),
+                                                 timings);
   throw InputError(fmt::format("--planner '{}': unknown planner (available: dsg)", name));
 }
 
 int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   AppConfig cfg = loadAppConfig(global);
+  const std::string scene_name = opt.scene.empty() ? defaultSceneName() : opt.scene;
   if (opt.budget_s) {
     if (!(*opt.budget_s > 0))
       throw InputError(fmt::format("--budget-s: {} is not a positive number of seconds", *opt.budget_s));
     cfg.exploration.budget_s = *opt.budget_s;
+  } else if (cfg.exploration.budget_s == planner::ExplorationConfig{}.budget_s) {
+    // Not set by the user: a bundled scene's own budget (scenes/index.json), if it has one.
+    if (const auto b = mesh::findBundledScene(scene_name); b && b->budget_s > 0)
+      cfg.exploration.budget_s = b->budget_s;
   }
   cfg.sensor.noise.seed = opt.seed;
   core::Timings timings;
   mesh::Scene scene;
   {
     core::ScopedTimer t(&timings, "mesh/import");
-    scene = mesh::loadScene(opt.scene.empty() ? defaultSceneName() : opt.scene, cfg.import);
+    scene = mesh::loadScene(scene_name, cfg.import);
   }
   if (!scene.ground_truth.start)
     throw InputError(fmt::format("scene '{}' has no start pose", scene.name));
@@ -151,7 +158,8 @@ void registerExploreCommand(CLI::App& root, AppContext& ctx) {
   cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
   cmd->add_option("--planner", opt->planner, "Exploration strategy")->capture_default_str();
   cmd->add_option("--budget-s", opt->budget_s,
-                  "Simulated navigation time budget, s (default: exploration.budget_s)");
+                  "Simulated navigation time budget, s (default: the bundled scene's budget_s, "
+                  "else exploration.budget_s)");
   cmd->add_option("--seed", opt->seed, "Random seed (sensor noise, viewpoint sampling, TSP)")
       ->capture_default_str();
   cmd->callback([&ctx, opt]() { ctx.action = [&ctx, opt]() { return runExplore(ctx.global, *opt); }; });

@@ -104,6 +104,11 @@ std::vector<BundledScene> bundledScenes(const fs::path& scenes_dir) {
     b.source = s.value("source", "");
     b.description = s.value("description", "");
     b.is_default = b.name == def;
+    if (s.contains("budget_s")) {
+      if (!s["budget_s"].is_number() || !(s["budget_s"].get<double>() > 0))
+        throw InputError(index.string() + ": scene '" + b.name + "': 'budget_s' must be a positive number");
+      b.budget_s = s["budget_s"].get<double>();
+    }
     out.push_back(std::move(b));
   }
   return out;

@@ -41,10 +41,11 @@ dsg::NodeId roomOfCandidate(const dsg::SceneGraph& graph, dsg::NodeId id) {
 
 }  // namespace
 
-DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, core::Timings* timings)
+DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel model,
+                       core::Timings* timings)
     : config_(validated(config)),
       timings_(timings),
-      utility_(config_.utility),
+      utility_(config_.utility, std::move(model)),
       place_paths_(config_.place_graph, timings),
       navigator_(config_.navigation, timings) {}
 

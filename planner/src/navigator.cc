@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 
 #include "dsgx/mesh/ground_truth.h"
@@ -149,8 +150,29 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
   };
   auto valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && free(xy); };
 
+  // The places corridor itself, shortcut greedily: place edges are observed-free straight
+  // lines, so this is usually valid and much cheaper than sampling.
+  auto corridorPath = [&]() -> std::optional<std::vector<Eigen::Vector2d>> {
+    std::vector<Eigen::Vector2d> pts{from};
+    for (const PathPlace* p : spheres) pts.push_back(p->xy);
+    pts.push_back(to);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (!segmentFree(pts[i - 1], pts[i])) return std::nullopt;
+    std::vector<Eigen::Vector2d> out{pts.front()};
+    std::size_t i = 0;
+    while (i + 1 < pts.size()) {
+      std::size_t j = pts.size() - 1;
+      while (j > i + 1 && !segmentFree(pts[i], pts[j])) --j;
+      out.push_back(pts[j]);
+      i = j;
+    }
+    return out;
+  };
+  std::optional<std::vector<Eigen::Vector2d>> corridor_path;
   if (segmentFree(from, to)) {
     r.waypoints = {from, to};
+  } else if ((corridor_path = corridorPath())) {
+    r.waypoints = std::move(*corridor_path);
   } else {
     core::ScopedTimer ompl_timer(timings_, "planner/navigate_ompl");
     detail::OmplQuery q;
@@ -165,7 +187,8 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
     q.simplify_steps = config_.simplify_steps;
     q.seed = static_cast<std::uint32_t>(config_.seed);
     auto path = detail::planOmpl2d(q);
-    if (!path) return failure(NavigationStatus::kNoMotionPlan, "OMPL found no path in the corridor");
+    if (!path)
+      return failure(NavigationStatus::kNoMotionPlan, "OMPL found no path in the corridor");
     r.waypoints = std::move(*path);
     r.used_sampling = true;
   }
@@ -175,7 +198,8 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
     return f;
   }
   r.status = NavigationStatus::kOk;
-  r.message = r.used_sampling ? "corridor + RRT-Connect" : "straight segment";
+  r.message = r.used_sampling ? "corridor + RRT-Connect"
+                 : r.waypoints.size() == 2 ? "straight segment" : "places corridor";
   return r;
 }
 

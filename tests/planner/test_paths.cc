@@ -207,11 +207,13 @@ TEST_F(NavFixture, MapModeGoesAroundThePartitionWithClearance) {
   const Eigen::Vector2d from(1.0, 1.0), to(5.0, 1.0);
   const NavigationResult r = nav.plan(from, to, maps);
   ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_TRUE(r.used_sampling);
+  // The straight line is blocked: the path comes from the places corridor (shortcut) or, when
+  // a leg of it is not clear, from RRT-Connect.
+  EXPECT_GT(r.waypoints.size(), 2u);
   EXPECT_EQ(r.waypoints.front(), from);
   EXPECT_EQ(r.waypoints.back(), to);
-  // Lower bound: around the partition's corners inflated by radius + margin (0.25 m).
-  const Eigen::Vector2d c1(2.25, 3.05), c2(3.75, 3.05);
+  // Lower bound: around the partition's corners inflated by the radius (0.20 m; margin 0).
+  const Eigen::Vector2d c1(2.30, 3.00), c2(3.70, 3.00);
   const double bound = (c1 - from).norm() + (c2 - c1).norm() + (to - c2).norm();
   EXPECT_GE(r.length_m, bound - 0.15);
   EXPECT_LE(r.length_m, 1.35 * bound);
@@ -220,7 +222,7 @@ TEST_F(NavFixture, MapModeGoesAroundThePartitionWithClearance) {
     for (int k = 0; k <= 50; ++k)
       min_clearance = std::min(
           min_clearance, horizontalClearance(r.waypoints[i] + (r.waypoints[i + 1] - r.waypoints[i]) * (k / 50.0), true));
-  EXPECT_GE(min_clearance, 0.25 - 0.1);  // the ESDF's voxel resolution
+  EXPECT_GE(min_clearance, 0.20 - 0.1);  // the ESDF's voxel resolution
   std::printf("around the partition: %.2f m (bound %.2f m), %zu waypoints, min clearance %.3f m\n",
               r.length_m, bound, r.waypoints.size(), min_clearance);
 }

@@ -510,9 +510,6 @@ TEST(UtilityConfig, RejectsMalformedObjectMetadata) {
   }
 }
 
-}  // namespace
-}  // namespace dsgx::planner
-
 // dsgx's observability filter (utility_config.h, unobserved_at_frontier_only): an unobserved
 // voxel counts only beside observed free space.
 TEST(Utility, UnobservedVoxelsCountOnlyAtTheFrontier) {
@@ -534,3 +531,7 @@ TEST(Utility, UnobservedVoxelsCountOnlyAtTheFrontier) {
   all.update(g, map);
   EXPECT_EQ(all.getEntity(p).num_voxels, 17u);
 }
+
+}  // namespace
+}  // namespace dsgx::planner
+

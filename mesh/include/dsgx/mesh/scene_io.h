@@ -23,6 +23,9 @@ struct BundledScene {
   std::string source;       // where it came from (e.g. "sweethome3d:Studio.xml")
   std::string description;
   bool is_default = false;
+  // Exploration budget of simulated time for this scene [s] (index.json "budget_s"); the
+  // thesis's 30 minutes unless the scene is small enough to need less. 0 = not given.
+  double budget_s = 0.0;
 };
 
 // The scenes listed in `<scenes_dir>/index.json`; default dir: this source tree's scenes/.

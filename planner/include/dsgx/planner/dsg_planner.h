@@ -55,10 +55,10 @@ struct DsgPlannerConfig {
   ClearanceConfig clearance;
   spectral::HallucinationConfig hallucination;
   std::string room_choice = "myopic";  // "myopic" | "tsp"
-  bool finish_room = true;             // keep the current room while it has candidates
+  bool finish_room = false;            // keep the current room while it has candidates
   int max_viewpoints = 12;             // viewpoints ordered per decision
   int max_navigation_attempts = 4;     // viewpoints tried in order until one is reachable
-  int max_visits_per_target = 2;       // viewpoints given to one entity before it is dropped
+  int max_visits_per_target = 1;       // viewpoints given to one entity before it is dropped
 
   template <class V>
   void declare(V& v) {
@@ -96,9 +96,13 @@ struct DecisionInfo {
 
 class DsgPlanner : public Planner {
  public:
-  // Validates every section (InputError naming "planner.<section>.<key>").
+  // Validates every section (InputError naming "planner.<section>.<key>"). `model` is the
+  // P(object | room) table of the rooms module (pass rooms::makeObjectRoomModel of the DSG's
+  // rooms config, so that labelling and the semantic utility share one table).
   // `timings` may be null; timers "planner/decide" and the components' own.
-  explicit DsgPlanner(const DsgPlannerConfig& config = {}, core::Timings* timings = nullptr);
+  explicit DsgPlanner(const DsgPlannerConfig& config = {},
+                      rooms::ObjectRoomModel model = rooms::ObjectRoomModel::defaults(),
+                      core::Timings* timings = nullptr);
   ~DsgPlanner() override;
 
   std::string name() const override { return "dsg"; }

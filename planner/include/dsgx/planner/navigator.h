@@ -2,8 +2,11 @@
 // The path of the leg the robot actually executes, in one of two navigation modes:
 //
 //  map (default): plan only on what was mapped. A* over the places graph gives a corridor of
-//    place spheres from the place the start attaches to to the goal's; then OMPL's RRT-Connect
-//    plans in the plane inside that corridor (each sphere widened by corridor_margin_m), a state
+//    place spheres from the place the start attaches to to the goal's. When every leg of the
+//    corridor's own polyline (start, the places' centres, goal) is valid, that polyline,
+//    shortcut greedily, is the path (place edges are observed-free straight lines; no
+//    sampling). Otherwise OMPL's RRT-Connect plans in the plane inside that corridor (each
+//    sphere widened by corridor_margin_m), a state
 //    being valid when the ESDF column over it is observed and clear of the robot (EsdfClearance),
 //    and OMPL's path simplifier shortens it. When the straight segment is valid it is used as is
 //    (no sampling). The whole path is then checked for traversability over the places layer:

@@ -18,7 +18,10 @@ namespace dsgx::planner {
 
 struct ClearanceConfig {
   double robot_radius_m = 0.20;  // GroundTruth::robot default
-  double margin_m = 0.05;        // extra clearance beyond the radius [m]
+  // Extra clearance beyond the radius [m]. 0 by default: ESDF distances run between voxel
+  // centres (0.10 m), and furnished rooms leave passages of 0.21-0.25 m column clearance that
+  // a 0.20 m robot fits through.
+  double margin_m = 0.0;
   double min_height_m = 0.30;    // lowest checked voxel above the floor [m]
   double max_height_m = 1.20;    // highest checked voxel above the floor (robot height) [m]
 

@@ -26,8 +26,9 @@ struct UtilityConfig {
   // An object class is room-determining when max_r P(o|r) / min_r P(o|r) exceeds this ratio
   // (eq. 7.21's split into o_1..o_H and o_{H+1}..o_J, which the thesis leaves open).
   double room_determining_ratio = 5.0;
-  // Candidates are places and objects whose own utility exceeds this [nats].
-  double epsilon = 5.0;
+  // Candidates are places and objects whose own utility exceeds this [nats] (50 nats = 72
+  // unobserved voxels at log 2 each, about 0.07 m³ of 0.10 m voxels).
+  double epsilon = 50.0;
 
   // Voxels of interest: unobserved voxels (p = 0.5, entropy log 2) and observed voxels whose
   // occupancy probability lies strictly between these two bounds (uncertain). Voxels below
