@@ -54,7 +54,11 @@ namespace dsgx::places {
 
 struct EsdfConfig {
   double max_distance_m = 2.0;  // propagation cap [m]; free voxels farther from any site hold it
-  double band_voxels = 1.0;     // |tsdf| < band_voxels * voxel_size is a fixed site [voxels]
+  // |tsdf| < band_voxels * voxel_size is a fixed site [voxels]. 2 rather than 1: surfaces seen
+  // at a grazing angle (the floor from across a room) have no TSDF value within one voxel of
+  // zero, and a 1-voxel band loses them as sites, which inflates clearances and merges rooms
+  // (apartment_2bed tour: 2 rooms found with band 1, 5 with band 2).
+  double band_voxels = 2.0;
   // GVD: two parents are distinct basis points when, seen from the voxel, the angle between
   // them is >= min_gvd_angle_deg, or when they are more than min_basis_separation_voxels apart.
   double min_gvd_angle_deg = 120.0;          // [deg]
