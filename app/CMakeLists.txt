@@ -12,6 +12,7 @@ add_executable(dsgx
   coverage_plot.cc
   main.cc
   plan_image.cc
+  planner_factory.cc
   run_outputs.cc
   run_support.cc
   tum_trajectory.cc

@@ -1,0 +1,48 @@
+#include "planner_factory.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "dsgx/core/error.h"
+#include "dsgx/render/sensor.h"
+#include "dsgx/rooms/rooms_config.h"
+
+namespace dsgx::app {
+
+planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene& scene,
+                                        std::uint64_t seed) {
+  planner::DsgPlannerConfig p = cfg.planner;
+  const render::Intrinsics intr = render::Intrinsics::fromConfig(cfg.sensor.camera);
+  p.viewpoints.horizontal_fov_deg = cfg.sensor.camera.horizontal_fov_deg;
+  p.viewpoints.vertical_fov_deg = intr.verticalFovDeg();
+  p.viewpoints.camera_height_m = cfg.agent.camera_height_m;
+  p.viewpoints.camera_pitch_rad = cfg.agent.camera_pitch_rad;
+  p.viewpoints.min_range_m = cfg.sensor.camera.min_range_m;
+  p.viewpoints.max_range_m = cfg.sensor.camera.max_range_m;
+  p.viewpoints.seed = seed + p.viewpoints.seed;
+  p.tsp.seed = seed + p.tsp.seed;
+  p.navigation.seed = seed + p.navigation.seed;
+  p.clearance.robot_radius_m = scene.ground_truth.robot.radius_m;
+  p.clearance.max_height_m = scene.ground_truth.robot.height_m;
+  p.place_graph.robot_radius_m = scene.ground_truth.robot.radius_m;
+  return p;
+}
+
+std::vector<std::string> plannerNames() {
+  // Baselines add their names here, in the order of the comparison table's columns.
+  return {"dsg"};
+}
+
+std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const AppConfig& cfg,
+                                              const mesh::Scene& scene, std::uint64_t seed,
+                                              core::Timings* timings) {
+  if (name == "dsg")
+    return std::make_unique<planner::DsgPlanner>(
+        plannerConfig(cfg, scene, seed), rooms::makeObjectRoomModel(cfg.dsg.rooms, "dsg.rooms"),
+        timings);
+  // Baselines: one branch each, below.
+  throw InputError(fmt::format("--planner '{}': unknown planner (available: {})", name,
+                               fmt::join(plannerNames(), ", ")));
+}
+
+}  // namespace dsgx::app
