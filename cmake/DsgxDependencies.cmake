@@ -30,6 +30,7 @@ dsgx_require(OpenCVModules "libopencv-core-dev libopencv-imgproc-dev libopencv-i
 dsgx_require(ompl libompl-dev)
 set(OpenGL_GL_PREFERENCE GLVND)
 dsgx_require(OpenGL "libegl-dev libgl-dev" COMPONENTS EGL OpenGL)
+dsgx_require(Freetype libfreetype-dev)
 if(DSGX_BUILD_TESTS)
   dsgx_require(GTest "libgtest-dev libgmock-dev")
 endif()
