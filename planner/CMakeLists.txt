@@ -4,9 +4,11 @@ set(DSGX_PLANNER_CORE_SOURCES
   src/dsg_planner.cc
   src/exploration.cc
   src/planner.cc
+  src/trajectory_terms.cc
 )
 # Utility of the DSG's entities (thesis eq. 7.17-7.31).
 set(DSGX_PLANNER_UTILITY_SOURCES
+  src/utility_blocks.cc
   src/utility_config.cc
   src/utility_evaluator.cc
   src/utility_inputs.cc

@@ -1,10 +1,11 @@
 #include <algorithm>
-#include <limits>
+#include <cmath>
 
 #include "dsgx/core/error.h"
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/mesh/labels.h"
 #include "dsgx/planner/utility.h"
+#include "utility_blocks.h"
 #include "utility_inputs.h"
 #include "utility_regions.h"
 
@@ -12,12 +13,19 @@ namespace dsgx::planner {
 
 namespace layout = dsg::layout;
 
-// A region's last evaluation and the block generations it saw.
+// A region's voxels (rebuilt when its geometry or its segments' blocking changes) and, per
+// block, the partial sum of the last evaluation with the block entry's version it saw.
 struct UtilityEvaluator::RegionCache {
-  static constexpr std::uint64_t kAbsent = std::numeric_limits<std::uint64_t>::max();
+  struct Part {
+    detail::BlockVoxels voxels;
+    std::uint64_t version = 0;  // 0: never evaluated
+    double entropy = 0.0;
+    std::size_t num_voxels = 0;
+  };
   std::vector<double> key;
-  std::vector<places::BlockIndex> blocks;
-  std::vector<std::uint64_t> generations;  // per block; kAbsent = not allocated
+  std::vector<bool> blocked;  // per segment
+  bool built = false;
+  std::vector<Part> parts;
   detail::RegionEntropy result;
 };
 
@@ -25,29 +33,58 @@ namespace {
 
 using Cache = UtilityEvaluator::RegionCache;
 
-std::uint64_t generationOf(const places::Layer<places::OccupancyVoxel>& layer,
-                           const places::BlockIndex& b) {
-  const auto* block = layer.findBlock(b);
-  return block ? block->generation : Cache::kAbsent;
+std::vector<bool> blockedFlags(const detail::Region& region) {
+  std::vector<bool> out;
+  out.reserve(region.segments.size());
+  for (const detail::Segment& s : region.segments) out.push_back(s.blocked);
+  return out;
 }
 
-bool upToDate(const Cache& cache, const detail::RegionInput& in,
-              const places::Layer<places::OccupancyVoxel>& layer) {
-  if (cache.key != in.key) return false;
-  for (std::size_t i = 0; i < cache.blocks.size(); ++i)
-    if (generationOf(layer, cache.blocks[i]) != cache.generations[i]) return false;
+// Rebuilds the voxel lists when the geometry changed; returns whether it did.
+bool syncGeometry(Cache& cache, detail::RegionInput& in, const places::GridGeometry& geometry,
+                  detail::BlockInterestCache& blocks) {
+  detail::markBlockedSegments(in.region, geometry, blocks);
+  std::vector<bool> blocked = blockedFlags(in.region);
+  if (cache.built && cache.key == in.key && cache.blocked == blocked) return false;
+  cache.key = in.key;
+  cache.blocked = std::move(blocked);
+  cache.built = true;
+  cache.parts.clear();
+  for (detail::BlockVoxels& v : detail::regionVoxels(in.region, geometry))
+    cache.parts.push_back({std::move(v), 0, 0.0, 0});
   return true;
 }
 
-void recompute(Cache& cache, detail::RegionInput& in,
-               const places::Layer<places::OccupancyVoxel>& layer,
-               const detail::VoxelInterest& interest) {
-  cache.key = in.key;
-  cache.blocks = detail::regionBlocks(in.region, layer.geometry());
-  cache.generations.clear();
-  for (const auto& b : cache.blocks) cache.generations.push_back(generationOf(layer, b));
-  detail::markBlockedSegments(in.region, layer, interest);
-  cache.result = detail::regionEntropy(in.region, cache.blocks, layer, interest);
+// Re-sums the parts whose block entry changed, then the region, in block order (equal inputs
+// give bit-identical sums however the cache got there). Returns the voxels read.
+std::size_t evaluate(Cache& cache, detail::BlockInterestCache& blocks,
+                     const detail::VoxelInterest& interest) {
+  const double log2 = std::log(2.0);
+  std::size_t visited = 0;
+  detail::RegionEntropy r;
+  for (Cache::Part& part : cache.parts) {
+    const detail::BlockInterestCache::Entry& e = blocks.entry(part.voxels.block);
+    if (part.version != e.version) {
+      part.version = e.version;
+      part.entropy = 0.0;
+      part.num_voxels = 0;
+      for (const std::uint32_t i : part.voxels.linear) {
+        const detail::VoxelCode code = e.codes[i];
+        if (code == detail::VoxelCode::kNone) continue;
+        bool of_interest = false;
+        part.entropy +=
+            code == detail::VoxelCode::kUnobserved ? log2 : interest.entropy(&e.block->voxel(i), of_interest);
+        ++part.num_voxels;
+      }
+      visited += part.voxels.linear.size();
+    }
+    r.entropy += part.entropy;
+    r.num_voxels += part.num_voxels;
+    r.region_voxels += part.voxels.linear.size();
+  }
+  r.visited = visited;
+  cache.result = r;
+  return visited;
 }
 
 bool isKnownClass(const std::string& name, const rooms::ObjectRoomModel& model) {
@@ -78,13 +115,23 @@ const dsg::RoomNodeAttributes* roomOf(const dsg::SceneGraph& graph, const dsg::N
 UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoomModel model)
     : config_(config),
       model_(std::move(model)),
-      weights_(config.semantic_default_weight, config.semantic_class_weights) {
+      weights_(config.semantic_default_weight, config.semantic_class_weights),
+      blocks_(std::make_unique<detail::BlockInterestCache>(
+          detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
+                                config.unobserved_at_frontier_only})) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
 }
 
-void UtilityEvaluator::reset() { regions_.clear(); }
+UtilityEvaluator::~UtilityEvaluator() = default;
+UtilityEvaluator::UtilityEvaluator(UtilityEvaluator&&) noexcept = default;
+UtilityEvaluator& UtilityEvaluator::operator=(UtilityEvaluator&&) noexcept = default;
+
+void UtilityEvaluator::reset() {
+  regions_.clear();
+  blocks_->clear();
+}
 
 const EntityUtility* UtilityEvaluator::findEntity(dsg::NodeId id) const {
   auto it = entities_.find(id);
@@ -136,18 +183,20 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
 
   UtilityUpdateStats stats;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
+  blocks_->beginUpdate(layer);
   for (detail::RegionInput& in : inputs) {
     auto it = regions_.find(in.id);
     std::shared_ptr<RegionCache> cache =
         it != regions_.end() ? it->second : std::make_shared<RegionCache>();
     ++stats.regions;
-    if (it == regions_.end() || !upToDate(*cache, in, layer)) {
-      recompute(*cache, in, layer, interest);
-      ++stats.regions_recomputed;
-      stats.voxels_visited += cache->result.visited;
-    }
+    const bool rebuilt = syncGeometry(*cache, in, layer.geometry(), *blocks_);
+    const std::size_t visited = evaluate(*cache, *blocks_, interest);
+    if (rebuilt || visited > 0) ++stats.regions_recomputed;
+    stats.voxels_visited += visited;
     kept[in.id] = std::move(cache);
   }
+  blocks_->endUpdate();
+  stats.blocks_recomputed = blocks_->blocksRecomputed();
   regions_ = std::move(kept);
   aggregate(graph, places, objects);
   return stats;

@@ -1,9 +1,12 @@
 #include "utility_inputs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "dsgx/core/error.h"
 #include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/places/index.h"
 
 namespace dsgx::planner::detail {
 namespace {
@@ -81,17 +84,39 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
     centre.push_back(attrs.position);
     radius.push_back(attrs.distance + config.sphere_margin_m);
   }
-  const double max2 = config.edge_max_length_m * config.edge_max_length_m;
+  const double max_len = config.edge_max_length_m;
+  const double max2 = max_len * max_len;
+  // Spatial hash with cells of edge_max_length_m: a place's partners lie in the 27 cells
+  // around its own.
+  std::unordered_map<places::GlobalIndex, std::vector<std::size_t>, places::GlobalIndexHash> cells;
+  const auto cellOf = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = (p / max_len).array().floor();
+    return places::GlobalIndex(static_cast<int>(c.x()), static_cast<int>(c.y()),
+                               static_cast<int>(c.z()));
+  };
+  if (max_len > 0.0)
+    for (std::size_t k = 0; k < places.size(); ++k) cells[cellOf(centre[k])].push_back(k);
   std::vector<RegionInput> out(places.size());
+  std::vector<std::size_t> near;
   for (std::size_t k = 0; k < places.size(); ++k) {
     RegionInput& in = out[k];
     in.id = places[k];
     if (radius[k] >= 0.0) in.region.spheres.push_back({centre[k], radius[k]});
     append(in.key, centre[k]);
     in.key.push_back(radius[k]);
-    if (config.edge_max_length_m <= 0.0) continue;
-    for (std::size_t l = 0; l < places.size(); ++l) {
-      if (l == k || (centre[l] - centre[k]).squaredNorm() > max2) continue;
+    if (max_len <= 0.0) continue;
+    near.clear();
+    const places::GlobalIndex c = cellOf(centre[k]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
+          if (it == cells.end()) continue;
+          for (std::size_t l : it->second)
+            if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) near.push_back(l);
+        }
+    std::sort(near.begin(), near.end());  // by id, as the places are
+    for (std::size_t l : near) {
       in.region.segments.push_back({centre[k], centre[l], config.edge_tube_radius_m, false});
       append(in.key, centre[l]);
     }

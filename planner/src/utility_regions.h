@@ -3,6 +3,7 @@
 // influence), segments with a radius (potential edges between places) and box shells (around
 // objects), and the entropy of the occupancy voxels they contain. Private to planner/src.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,32 +49,27 @@ struct VoxelInterest {
   bool frontier_only = false;
   // The voxel's entropy [nats] and whether it is of interest; `voxel` null = unobserved.
   double entropy(const places::OccupancyVoxel* voxel, bool& of_interest) const;
-  bool settledOccupied(const places::OccupancyVoxel* voxel) const;
-  bool nextToObservedFree(const places::Layer<places::OccupancyVoxel>& layer,
-                          const places::GlobalIndex& g) const;
 };
 
 struct RegionEntropy {
-  double entropy = 0.0;          // sum of the voxels' entropy [nats]
-  std::size_t num_voxels = 0;    // voxels of interest
+  double entropy = 0.0;           // sum of the voxels' entropy [nats]
+  std::size_t num_voxels = 0;     // voxels of interest
   std::size_t region_voxels = 0;  // every voxel of the region
-  std::size_t visited = 0;       // voxels tested
+  std::size_t visited = 0;        // voxels read by the last evaluation
 };
 
-// Sorted, unique indices of the blocks that the primitives' bounding boxes overlap (blocked
-// segments included, so that their unblocking is noticed).
-std::vector<places::BlockIndex> regionBlocks(const Region& region,
-                                             const places::GridGeometry& geometry);
+// Occupancy probability of a voxel's log-odds.
+double occupancyProbability(const places::OccupancyVoxel& voxel);
 
-// Marks the segments whose centre line (sampled every quarter voxel) crosses a settled
-// occupied voxel.
-void markBlockedSegments(Region& region, const places::Layer<places::OccupancyVoxel>& layer,
-                         const VoxelInterest& interest);
+// The voxels of a region that lie in one block: linear indices (GridGeometry::linear),
+// increasing.
+struct BlockVoxels {
+  places::BlockIndex block;
+  std::vector<std::uint32_t> linear;
+};
 
-// Entropy of the region over `blocks` (regionBlocks' output), summed in block order then
-// voxel order, so that equal inputs give bit-identical sums.
-RegionEntropy regionEntropy(const Region& region, const std::vector<places::BlockIndex>& blocks,
-                            const places::Layer<places::OccupancyVoxel>& layer,
-                            const VoxelInterest& interest);
+// Every voxel whose centre lies in the region (blocked segments excluded), grouped by block,
+// blocks sorted. Only the voxels in each primitive's bounding box are tested.
+std::vector<BlockVoxels> regionVoxels(const Region& region, const places::GridGeometry& geometry);
 
 }  // namespace dsgx::planner::detail

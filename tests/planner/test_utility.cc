@@ -315,9 +315,23 @@ TEST(Utility, BuildingAggregatesRoomsAndMetadata) {
 // block machinery.
 struct Reference {
   double free_max = 0.35, occ_min = 0.65;
+  bool frontier_only = false;  // unobserved voxels count only beside observed free ones
+  bool observedFree(const places::VoxelMap& map, const GlobalIndex& gi) const {
+    const places::OccupancyVoxel* v = map.occupancy().findVoxel(gi);
+    return v && v->observed && sigmoid(v->log_odds) <= free_max;
+  }
   double entropy(const places::VoxelMap& map, const GlobalIndex& gi) const {
     const places::OccupancyVoxel* v = map.occupancy().findVoxel(gi);
-    if (!v || !v->observed) return kLog2;
+    if (!v || !v->observed) {
+      if (!frontier_only) return kLog2;
+      for (int a = 0; a < 3; ++a)
+        for (int d : {-1, 1}) {
+          GlobalIndex n = gi;
+          (a == 0 ? n.x : a == 1 ? n.y : n.z) += d;
+          if (observedFree(map, n)) return kLog2;
+        }
+      return 0.0;
+    }
     const double p = sigmoid(v->log_odds);
     return (p > free_max && p < occ_min) ? h2(p) : 0.0;
   }
@@ -365,7 +379,8 @@ class UtilityRandom : public ::testing::Test {
 
   // The reference geometric entropy of one node.
   double reference(dsg::NodeId id) const {
-    const Reference ref;
+    Reference ref;
+    ref.frontier_only = config_.unobserved_at_frontier_only;
     const dsg::Node& node = graph_.getNode(id);
     const auto* p = node.as<dsg::PlaceNodeAttributes>();
     std::vector<Eigen::Vector3d> open_ends;  // other ends of unblocked segments
@@ -456,6 +471,54 @@ TEST_F(UtilityRandom, IncrementalEqualsFullRecompute) {
   graph_.removeNode(dsg::NodeSymbol('O', 2));
   incremental.update(graph_, map_);
   EXPECT_EQ(incremental.findEntity(dsg::NodeSymbol('O', 2)), nullptr);
+}
+
+// The frontier filter reads face neighbours across block faces (blocks of 8 voxels here):
+// full and incremental evaluations against brute force, before and after changes.
+TEST_F(UtilityRandom, FrontierOnlyMatchesBruteForceAcrossBlocks) {
+  config_.unobserved_at_frontier_only = true;
+  UtilityEvaluator incremental(config_);
+  const auto check = [&](const UtilityEvaluator& eval) {
+    for (const auto& [id, e] : eval.entities()) {
+      SCOPED_TRACE(dsg::symbolName(id));
+      EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
+    }
+  };
+  incremental.update(graph_, map_);
+  check(incremental);
+  // Clear a slab on block faces (x = 7 | 8, y = 15 | 16) and free a voxel just outside the
+  // sampled cube (x = 24: a block no region's voxels lie in).
+  for (int z = 0; z < 16; ++z) {
+    setVoxel(map_, {7, 4 + z % 8, z}, -2.0f);
+    setVoxel(map_, {8 + z % 8, 16, z}, 0.2f);
+    setVoxel(map_, {24, 3 + z % 4, z}, -2.0f);
+  }
+  incremental.update(graph_, map_);
+  check(incremental);
+  UtilityEvaluator full(config_);
+  full.update(graph_, map_);
+  for (const auto& [id, e] : full.entities())
+    EXPECT_EQ(incremental.getEntity(id).geometric_entropy, e.geometric_entropy);
+}
+
+// An unobserved voxel on a block face becomes of interest when the voxel across the face (in a
+// block the region does not overlap) is observed free: the incremental update notices.
+TEST(Utility, FrontierAcrossABlockFaceIsIncremental) {
+  places::VoxelMap map(mapConfig());  // blocks of 8 voxels
+  dsg::SceneGraph g;
+  const dsg::NodeId p = addPlace(g, 1, centre(7, 5, 5), 0.04);  // voxel (7, 5, 5) only
+  setVoxel(map, {0, 0, 0}, -2.0f);  // allocates block (0, 0, 0)
+  UtilityConfig c = noEdges();
+  c.unobserved_at_frontier_only = true;
+  UtilityEvaluator eval(c);
+  eval.update(g, map);
+  EXPECT_EQ(eval.getEntity(p).num_voxels, 0u);
+  setVoxel(map, {8, 5, 5}, -2.0f);  // block (1, 0, 0)
+  const UtilityUpdateStats s = eval.update(g, map);
+  EXPECT_EQ(s.regions_recomputed, 1u);
+  EXPECT_EQ(eval.getEntity(p).num_voxels, 1u);
+  EXPECT_NEAR(eval.getEntity(p).geometric_entropy, kLog2, 1e-15);
+  EXPECT_EQ(eval.update(g, map).regions_recomputed, 0u);
 }
 
 TEST(UtilityConfig, RejectsBadInput) {

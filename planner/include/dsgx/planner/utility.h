@@ -28,9 +28,13 @@
 //   own(r) = H_w(r^s),             U(r) = own(r) + sum_{places p in r} U(p)
 //   U(B) = sum_{rooms r in B} U(r);   total() = the whole sum over every entity, eq. 7.31
 //   without the trajectory term, which depends on a path (trajectoryUtility()).
-// Incremental: a region is recomputed only when its geometry (position, radius, box, nearby
-// places) changed or one of its blocks' occupancy Block::generation changed (or the block
-// was allocated / removed); semantic terms are recomputed every update (no voxels).
+// Incremental: each occupancy block's voxel codes (of interest: unobserved at the frontier,
+// uncertain) are computed once per change of the block or of a face neighbour
+// (Block::generation) and shared by every region over the block. A region keeps its voxel list
+// per block (rebuilt only when its geometry -- position, radius, box, nearby places -- or the
+// blocking of a segment changed) with one partial sum per block, re-summed only when that
+// block's codes changed. Sums run in block order, so the incremental values are bit-identical
+// to a fresh evaluation. Semantic terms are recomputed every update (no voxels).
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -99,7 +103,12 @@ struct UtilityUpdateStats {
   std::size_t regions = 0;             // place and object regions in the graph
   std::size_t regions_recomputed = 0;  // of which recomputed from voxels this update
   std::size_t voxels_visited = 0;      // voxels read by the recomputation
+  std::size_t blocks_recomputed = 0;   // occupancy blocks whose voxel codes were recomputed
 };
+
+namespace detail {
+class BlockInterestCache;  // utility_blocks.h
+}
 
 class UtilityEvaluator {
  public:
@@ -108,6 +117,10 @@ class UtilityEvaluator {
   // set nor a room class of `model`).
   explicit UtilityEvaluator(const UtilityConfig& config = {},
                             rooms::ObjectRoomModel model = rooms::ObjectRoomModel::defaults());
+
+  ~UtilityEvaluator();
+  UtilityEvaluator(UtilityEvaluator&&) noexcept;
+  UtilityEvaluator& operator=(UtilityEvaluator&&) noexcept;
 
   const UtilityConfig& config() const { return config_; }
   const rooms::ObjectRoomModel& model() const { return model_; }
@@ -159,6 +172,7 @@ class UtilityEvaluator {
   ClassWeights weights_;
   std::map<dsg::NodeId, EntityUtility> entities_;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
+  std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
   double total_ = 0.0;
 };
 

@@ -1,0 +1,163 @@
+#include "utility_blocks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dsgx::planner::detail {
+namespace {
+
+using places::BlockIndex;
+
+constexpr std::uint64_t kAbsent = std::numeric_limits<std::uint64_t>::max();
+
+constexpr std::uint8_t kObserved = 1;
+constexpr std::uint8_t kFree = 2;       // observed, p <= free_max
+constexpr std::uint8_t kUncertain = 4;  // observed, free_max < p < occupied_min
+constexpr std::uint8_t kOccupied = 8;   // observed, p >= occupied_min
+
+// The six face neighbours, in the order of Entry::generations[1..6].
+const std::array<BlockIndex, 6> kFaces = {BlockIndex(1, 0, 0),  BlockIndex(-1, 0, 0),
+                                          BlockIndex(0, 1, 0),  BlockIndex(0, -1, 0),
+                                          BlockIndex(0, 0, 1),  BlockIndex(0, 0, -1)};
+
+std::uint8_t flagsOf(const places::OccupancyVoxel& v, const VoxelInterest& interest) {
+  if (!v.observed) return 0;
+  const double p = occupancyProbability(v);
+  if (p <= interest.free_max) return kObserved | kFree;
+  if (p >= interest.occupied_min) return kObserved | kOccupied;
+  return kObserved | kUncertain;
+}
+
+}  // namespace
+
+void BlockInterestCache::beginUpdate(const OccupancyLayer& layer) {
+  layer_ = &layer;
+  ++stamp_;
+  recomputed_ = 0;
+  last_local_ = nullptr;
+}
+
+std::uint64_t BlockInterestCache::generationOf(const BlockIndex& b) const {
+  const auto* block = layer_->findBlock(b);
+  return block ? block->generation : kAbsent;
+}
+
+const BlockInterestCache::Local& BlockInterestCache::local(const BlockIndex& b) {
+  const auto* block = layer_->findBlock(b);
+  const std::uint64_t generation = block ? block->generation : kAbsent;
+  auto [it, inserted] = locals_.try_emplace(b);
+  Local& l = it->second;
+  l.used = stamp_;
+  if (!inserted && l.generation == generation) return l;
+  l.generation = generation;
+  l.flags.clear();
+  if (block) {
+    l.flags.resize(block->voxels().size());
+    for (std::size_t i = 0; i < l.flags.size(); ++i) l.flags[i] = flagsOf(block->voxel(i), interest_);
+  }
+  return l;
+}
+
+const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b) {
+  auto [it, inserted] = entries_.try_emplace(b);
+  Entry& e = it->second;
+  if (!inserted && e.checked == stamp_) return e;
+  e.checked = stamp_;
+  std::array<std::uint64_t, 7> generations{};
+  generations.fill(0);
+  generations[0] = generationOf(b);
+  if (interest_.frontier_only)
+    for (std::size_t f = 0; f < kFaces.size(); ++f) generations[f + 1] = generationOf(b + kFaces[f]);
+  const bool stale = inserted || generations != e.generations;
+  // The locals this entry reads stay in use (endUpdate keeps them).
+  const Local& own = local(b);
+  std::array<const Local*, 6> faces{};
+  if (interest_.frontier_only)
+    for (std::size_t f = 0; f < kFaces.size(); ++f) faces[f] = &local(b + kFaces[f]);
+  e.block = layer_->findBlock(b);
+  if (!stale) return e;
+
+  ++recomputed_;
+  e.generations = generations;
+  e.version = next_version_++;
+  const int n = layer_->geometry().voxels_per_side;
+  const std::size_t count = static_cast<std::size_t>(n) * n * n;
+  e.codes.assign(count, VoxelCode::kNone);
+  const auto flagAt = [&](const Local& l, std::size_t i) -> std::uint8_t {
+    return l.flags.empty() ? 0 : l.flags[i];
+  };
+  // Whether the face neighbour (x + dx, ...) is observed free; crosses into the neighbour
+  // block at the faces.
+  const auto freeNeighbour = [&](int x, int y, int z) {
+    const int c[3] = {x, y, z};
+    for (std::size_t f = 0; f < kFaces.size(); ++f) {
+      const int d[3] = {kFaces[f].x, kFaces[f].y, kFaces[f].z};
+      int q[3] = {c[0] + d[0], c[1] + d[1], c[2] + d[2]};
+      const Local* l = &own;
+      for (int a = 0; a < 3; ++a) {
+        if (q[a] < 0 || q[a] >= n) {
+          l = faces[f];  // across the face: the neighbour block's opposite face
+          q[a] -= d[a] * n;
+        }
+      }
+      const std::size_t i = static_cast<std::size_t>(q[0]) +
+                            static_cast<std::size_t>(n) *
+                                (static_cast<std::size_t>(q[1]) + static_cast<std::size_t>(n) * q[2]);
+      if (flagAt(*l, i) & kFree) return true;
+    }
+    return false;
+  };
+  std::size_t linear = 0;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x, ++linear) {
+        const std::uint8_t f = flagAt(own, linear);
+        if (f & kUncertain) {
+          e.codes[linear] = VoxelCode::kUncertain;
+        } else if (!(f & kObserved) && (!interest_.frontier_only || freeNeighbour(x, y, z))) {
+          e.codes[linear] = VoxelCode::kUnobserved;
+        }
+      }
+  return e;
+}
+
+bool BlockInterestCache::settledOccupied(const places::GlobalIndex& g) {
+  const places::GridGeometry& geometry = layer_->geometry();
+  const BlockIndex b = geometry.blockOf(g);
+  if (last_local_ == nullptr || !(b == last_block_)) {
+    last_local_ = &local(b);
+    last_block_ = b;
+  }
+  if (last_local_->flags.empty()) return false;
+  return (last_local_->flags[geometry.linear(geometry.voxelOf(g))] & kOccupied) != 0;
+}
+
+void BlockInterestCache::endUpdate() {
+  for (auto it = entries_.begin(); it != entries_.end();)
+    it = it->second.checked == stamp_ ? std::next(it) : entries_.erase(it);
+  for (auto it = locals_.begin(); it != locals_.end();)
+    it = it->second.used == stamp_ ? std::next(it) : locals_.erase(it);
+  last_local_ = nullptr;
+}
+
+void markBlockedSegments(Region& region, const places::GridGeometry& g,
+                         BlockInterestCache& cache) {
+  for (Segment& s : region.segments) {
+    const double len = (s.b - s.a).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * g.voxel_size_m))));
+    s.blocked = false;
+    for (int i = 0; i <= steps && !s.blocked; ++i) {
+      const Eigen::Vector3d x = s.a + (s.b - s.a) * (static_cast<double>(i) / steps);
+      s.blocked = cache.settledOccupied(g.globalIndexOf(x));
+    }
+  }
+}
+
+void BlockInterestCache::clear() {
+  entries_.clear();
+  locals_.clear();
+  last_local_ = nullptr;
+}
+
+}  // namespace dsgx::planner::detail

@@ -1,0 +1,81 @@
+#pragma once
+// Per-block cache of what each occupancy voxel contributes to the utility's regions of
+// interest (utility.h), shared by every region that overlaps the block. Private to planner/src.
+//
+// A block's entry is valid while its own Block::generation and, with frontier_only, its six
+// face neighbours' generations are unchanged (an unobserved voxel on a block face is of
+// interest when the voxel across the face is observed free). Each recomputation gives the
+// entry a new `version`, so that a region's cached partial sum over the block can tell whether
+// it is stale without looking at voxels.
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "dsgx/places/layer.h"
+#include "dsgx/places/voxels.h"
+#include "utility_regions.h"
+
+namespace dsgx::planner::detail {
+
+// What one voxel adds to a region it lies in.
+enum class VoxelCode : std::uint8_t {
+  kNone = 0,        // settled, or unobserved but not at the frontier
+  kUnobserved = 1,  // unobserved and of interest: log 2
+  kUncertain = 2,   // observed, free_max < p < occupied_min: binary entropy of p
+};
+
+class BlockInterestCache {
+ public:
+  using OccupancyLayer = places::Layer<places::OccupancyVoxel>;
+
+  struct Entry {
+    std::uint64_t version = 0;  // > 0; changes whenever `codes` may have changed
+    const places::Block<places::OccupancyVoxel>* block = nullptr;  // null: not allocated
+    std::vector<VoxelCode> codes;  // per linear voxel index
+    std::array<std::uint64_t, 7> generations{};  // own, then the 6 face neighbours
+    std::uint64_t checked = 0;  // the update stamp of the last validation
+  };
+
+  explicit BlockInterestCache(const VoxelInterest& interest) : interest_(interest) {}
+
+  // Starts an update over `layer`: entries are validated at most once per update.
+  void beginUpdate(const OccupancyLayer& layer);
+  // The up-to-date entry of block `b` (computed when missing or stale).
+  const Entry& entry(const places::BlockIndex& b);
+  // Whether the voxel is observed with p >= occupied_min.
+  bool settledOccupied(const places::GlobalIndex& g);
+  // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).
+  void endUpdate();
+  void clear();
+
+  std::size_t blocksRecomputed() const { return recomputed_; }
+
+ private:
+  // Per-voxel flags of one block, valid for one generation of it.
+  struct Local {
+    std::uint64_t generation = 0;
+    std::vector<std::uint8_t> flags;  // empty: block not allocated (every voxel unobserved)
+    std::uint64_t used = 0;
+  };
+  const Local& local(const places::BlockIndex& b);
+  std::uint64_t generationOf(const places::BlockIndex& b) const;
+
+  VoxelInterest interest_;
+  const OccupancyLayer* layer_ = nullptr;
+  std::uint64_t stamp_ = 0;
+  std::uint64_t next_version_ = 1;
+  std::size_t recomputed_ = 0;  // this update
+  std::unordered_map<places::BlockIndex, Entry, places::BlockIndexHash> entries_;
+  std::unordered_map<places::BlockIndex, Local, places::BlockIndexHash> locals_;
+  // The last block settledOccupied looked at (consecutive samples share blocks).
+  places::BlockIndex last_block_;
+  const Local* last_local_ = nullptr;
+};
+
+// Marks the segments whose centre line (sampled every quarter voxel) crosses a settled
+// occupied voxel.
+void markBlockedSegments(Region& region, const places::GridGeometry& geometry,
+                         BlockInterestCache& cache);
+
+}  // namespace dsgx::planner::detail
