@@ -43,6 +43,7 @@ add_subdirectory(rooms)
 add_subdirectory(eval)
 add_subdirectory(builder)
 add_subdirectory(planner)
+add_subdirectory(planner/baselines)
 add_subdirectory(viewer)
 add_subdirectory(app)
 
