@@ -74,8 +74,11 @@ PlaceGraph PlaceGraph::fromSceneGraph(const dsg::SceneGraph& graph) {
     const auto b = out.findIndex(key.hi);
     if (!a || !b) continue;
     const double length = (out.positions[*a] - out.positions[*b]).norm();
-    out.adjacency[*a].push_back({*b, length});
-    out.adjacency[*b].push_back({*a, length});
+    double clearance = std::min(out.distances_m[*a], out.distances_m[*b]);
+    const dsg::EdgeAttributes& info = graph.getEdge(key.lo, key.hi).attributes;
+    if (info.weighted) clearance = std::min(clearance, info.weight);
+    out.adjacency[*a].push_back({*b, length, clearance});
+    out.adjacency[*b].push_back({*a, length, clearance});
   }
   for (auto& list : out.adjacency)
     std::sort(list.begin(), list.end(),
@@ -308,19 +311,100 @@ std::vector<std::vector<std::size_t>> mergeWeakSeeds(
   return out;
 }
 
-Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) {
-  Segmentation out;
-  const auto min_size = static_cast<std::size_t>(config.min_room_places);
-  out.sweep = distanceFiltration(places, dilationThresholds(config), min_size);
-  const auto chosen = selectPlateau(out.sweep, config);
-  if (!chosen) {
-    out.unassigned = places.ids;
-    return out;
+namespace {
+
+// One component of the persistence filtration: its peak place and the places it owns (not
+// yet in any seed), and its seed once it has one.
+struct FiltrationComponent {
+  std::size_t peak = 0;
+  std::vector<std::size_t> own;
+  std::optional<std::size_t> seed;  // index into the seed list
+};
+
+struct FilterEdge {
+  double clearance_m = 0.0;
+  std::size_t a = 0;
+  std::size_t b = 0;
+};
+
+}  // namespace
+
+std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
+                                                      const RoomsConfig& config,
+                                                      double* seed_level_m) {
+  const double floor_m = config.min_dilation_m;
+  const auto min_size = static_cast<std::size_t>(config.min_seed_places);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < places.size(); ++i)
+    if (places.distances_m[i] >= floor_m) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return places.distances_m[a] > places.distances_m[b];
+  });
+  std::vector<FilterEdge> edges;
+  for (std::size_t i = 0; i < places.size(); ++i)
+    for (const auto& n : places.adjacency[i])
+      if (n.index > i && n.clearance_m >= floor_m) edges.push_back({n.clearance_m, i, n.index});
+  std::stable_sort(edges.begin(), edges.end(), [](const FilterEdge& x, const FilterEdge& y) {
+    return x.clearance_m > y.clearance_m;
+  });
+
+  DisjointSets sets(places.size());
+  std::map<std::size_t, FiltrationComponent> comps;  // by root
+  std::vector<std::vector<std::size_t>> seeds;
+  double lowest = std::numeric_limits<double>::infinity();
+  auto takeSeed = [&](FiltrationComponent& c, double level) {
+    if (c.seed || c.own.empty()) return;
+    std::sort(c.own.begin(), c.own.end());
+    c.seed = seeds.size();
+    seeds.push_back(std::move(c.own));
+    c.own.clear();
+    lowest = std::min(lowest, level);
+  };
+  // Higher peak first; equal peaks: the lower place index is the elder.
+  auto elder = [&](std::size_t pa, std::size_t pb) {
+    const double da = places.distances_m[pa], db = places.distances_m[pb];
+    return da != db ? da > db : pa < pb;
+  };
+  std::size_t next = 0;
+  for (const FilterEdge& e : edges) {
+    for (; next < order.size() && places.distances_m[order[next]] >= e.clearance_m; ++next)
+      comps[order[next]] = {order[next], {order[next]}, std::nullopt};
+    std::size_t ra = sets.find(e.a), rb = sets.find(e.b);
+    if (ra == rb) continue;
+    if (!elder(comps[ra].peak, comps[rb].peak)) std::swap(ra, rb);
+    FiltrationComponent old = std::move(comps[ra]), young = std::move(comps[rb]);
+    comps.erase(ra);
+    comps.erase(rb);
+    const double persistence = places.distances_m[young.peak] - e.clearance_m;
+    if (young.seed ||
+        (persistence >= config.min_room_persistence_m && young.own.size() >= min_size &&
+         e.clearance_m <= config.max_door_clearance_m)) {
+      takeSeed(young, e.clearance_m);
+      takeSeed(old, e.clearance_m);
+    } else {
+      old.own.insert(old.own.end(), young.own.begin(), young.own.end());
+    }
+    comps[sets.unite(ra, rb)] = std::move(old);
   }
-  out.threshold_m = out.sweep[*chosen].threshold_m;
-  auto seeds = componentsAbove(places, *out.threshold_m, min_size);
-  std::vector<int> label = growSeeds(places, seeds);
-  seeds = mergeWeakSeeds(places, seeds, label, config.min_persistence_m);
+  for (; next < order.size(); ++next)
+    comps[order[next]] = {order[next], {order[next]}, std::nullopt};
+  for (auto& [root, c] : comps)
+    if (!c.seed && c.own.size() >= min_size) takeSeed(c, floor_m);
+  if (seed_level_m) *seed_level_m = lowest;
+  // Ordered by their smallest place index, as componentsAbove orders them.
+  std::sort(seeds.begin(), seeds.end(),
+            [](const auto& x, const auto& y) { return x.front() < y.front(); });
+  return seeds;
+}
+
+namespace {
+
+// Fills out.rooms / out.unassigned from the seeds grown over the places (or from `grown`, a
+// growth already done).
+Segmentation assignSeeds(const PlaceGraph& places,
+                         const std::vector<std::vector<std::size_t>>& seeds, Segmentation out,
+                         const std::vector<int>* grown = nullptr) {
+  const std::vector<int> label = grown ? *grown : growSeeds(places, seeds);
   out.rooms.resize(seeds.size());
   for (std::size_t i = 0; i < places.size(); ++i) {
     if (label[i] < 0)
@@ -333,6 +417,34 @@ Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) 
   std::sort(out.rooms.begin(), out.rooms.end(),
             [](const auto& a, const auto& b) { return a.front() < b.front(); });
   return out;
+}
+
+}  // namespace
+
+Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) {
+  Segmentation out;
+  const auto min_size = static_cast<std::size_t>(config.min_room_places);
+  out.sweep = distanceFiltration(places, dilationThresholds(config), min_size);
+  if (config.plateau_rule == "persistence") {
+    double level = 0.0;
+    const auto seeds = persistentSeeds(places, config, &level);
+    if (seeds.empty()) {
+      out.unassigned = places.ids;
+      return out;
+    }
+    out.threshold_m = level;
+    return assignSeeds(places, seeds, std::move(out));
+  }
+  const auto chosen = selectPlateau(out.sweep, config);
+  if (!chosen) {
+    out.unassigned = places.ids;
+    return out;
+  }
+  out.threshold_m = out.sweep[*chosen].threshold_m;
+  auto seeds = componentsAbove(places, *out.threshold_m, min_size);
+  std::vector<int> label = growSeeds(places, seeds);
+  seeds = mergeWeakSeeds(places, seeds, label, config.min_persistence_m);
+  return assignSeeds(places, seeds, std::move(out), &label);
 }
 
 }  // namespace dsgx::rooms

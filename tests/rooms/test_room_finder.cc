@@ -97,6 +97,74 @@ TEST(RoomFinder, SingleRoomGivesOneRoom) {
   EXPECT_TRUE(g.intraLayerEdges(dsg::layout::kRoomLayer).empty());
 }
 
+// A hall of three 4 m x 4 m bays joined by wide passages (clearance 0.8 m: furniture, not
+// doors) and a 2.5 m x 3 m bathroom behind a doorway of clearance 0.4 m. The bays peak at
+// 1.75 m, the bathroom at 1.25 m (but only two places above 0.75 m): the sweep counts 2 for
+// t in (0.4, 0.8] and 3 (the bays) for t in (0.8, 1.5], so a plateau rule picks the three
+// bays and the bathroom grows into one of them. The answer is two rooms: hall and bathroom.
+struct HallAndBathroom {
+  dsg::SceneGraph graph;
+  std::vector<NodeId> hall, bathroom;
+};
+
+HallAndBathroom hallAndBathroom() {
+  HallAndBathroom t;
+  std::vector<std::vector<NodeId>> bays;
+  for (int k = 0; k < 3; ++k) {
+    const double x0 = 4.8 * k;
+    bays.push_back(test::addBoxPlaces(t.graph, Box{x0, 0, x0 + 4, 4}, 0.5, 0.25, 100 * k));
+    t.hall.insert(t.hall.end(), bays.back().begin(), bays.back().end());
+  }
+  // Row y = 1.75 is row 3 of 8; column 5 (x0 + 2.75, clearance 1.25) and column 2.
+  for (int k = 0; k < 2; ++k) {
+    const NodeId gap = test::addPlace(t.graph, 400 + k, {4.8 * k + 4.4, 1.75, 1.0}, 0.8);
+    t.hall.push_back(gap);
+    test::connectPlaces(t.graph, bays[k][3 * 8 + 5], gap);
+    test::connectPlaces(t.graph, gap, bays[k + 1][3 * 8 + 2]);
+  }
+  t.bathroom = test::addBoxPlaces(t.graph, Box{4.8 * 2 + 5, 0, 4.8 * 2 + 7.5, 3}, 0.5, 0.25, 500);
+  const NodeId door = test::addPlace(t.graph, 600, {4.8 * 2 + 4.5, 0.75, 1.0}, 0.4);
+  test::connectPlaces(t.graph, bays[2][1 * 8 + 5], door);  // (x0 + 2.75, 0.75): clearance 0.75
+  test::connectPlaces(t.graph, door, t.bathroom[1 * 5 + 1]);  // (x0 + 5.75, 0.75): 0.75
+  return t;
+}
+
+TEST(RoomFinder, PersistenceCutsEachRoomAtItsOwnDoorway) {
+  HallAndBathroom t = hallAndBathroom();
+  RoomsConfig config;
+  config.plateau_rule = "persistence";
+  RoomFinder finder(config);
+  EXPECT_EQ(finder.update(t.graph).num_rooms, 2u);
+  const NodeId hall = *finder.findRoomOf(t.hall[0]);
+  const NodeId bath = *finder.findRoomOf(t.bathroom[0]);
+  EXPECT_NE(hall, bath);
+  for (NodeId p : t.hall) EXPECT_EQ(finder.findRoomOf(p), hall);
+  for (NodeId p : t.bathroom) EXPECT_EQ(finder.findRoomOf(p), bath);
+  // One threshold for the whole map cannot do it: the plateau rules split the hall's bays.
+  RoomsConfig single;
+  single.plateau_rule = "longest_plateau";
+  RoomFinder plateau(single);
+  HallAndBathroom t2 = hallAndBathroom();
+  EXPECT_NE(plateau.update(t2.graph).num_rooms, 2u);
+}
+
+TEST(RoomFinder, EdgeClearanceCutsRoomsAtADoorwayTheEndsDoNotShow) {
+  // Two rooms whose only link is a straight edge between two wide places through a doorway:
+  // the edge's weight (0.35 m, the least clearance along it) is the passage, not its ends.
+  dsg::SceneGraph g;
+  const auto a = test::addBoxPlaces(g, Box{0, 0, 4, 4}, 0.5, 0.25, 0);
+  const auto b = test::addBoxPlaces(g, Box{4.5, 0, 8.5, 4}, 0.5, 0.25, 100);
+  dsg::EdgeAttributes e;
+  e.weighted = true;
+  e.weight = 0.35;
+  g.addEdge(a[3 * 8 + 6], b[3 * 8 + 1], e);  // (3.25, 1.75) - (5.25, 1.75), ends 0.75 m
+  RoomsConfig config;
+  config.plateau_rule = "persistence";
+  RoomFinder finder(config);
+  EXPECT_EQ(finder.update(g).num_rooms, 2u);
+  EXPECT_NE(finder.findRoomOf(a[0]), finder.findRoomOf(b[0]));
+}
+
 TEST(RoomFinder, DeterministicWhateverTheInsertionOrder) {
   TwoRooms t1 = twoRooms();
   // The same graph built in reverse node order.

@@ -22,7 +22,9 @@ namespace dsgx::rooms {
 struct PlaceGraph {
   struct Neighbour {
     std::size_t index = 0;
-    double length_m = 0.0;  // distance between the two place centres
+    double length_m = 0.0;     // distance between the two place centres
+    double clearance_m = 0.0;  // the edge's clearance: its weight (least clearance along it)
+                               // when weighted, never above either end's distance
   };
   std::vector<dsg::NodeId> ids;
   std::vector<Eigen::Vector3d> positions;  // m
@@ -94,6 +96,23 @@ std::vector<SeedSaddle> seedSaddles(const PlaceGraph& places,
 std::vector<std::vector<std::size_t>> mergeWeakSeeds(
     const PlaceGraph& places, const std::vector<std::vector<std::size_t>>& seeds,
     std::vector<int>& label, double min_persistence_m);
+
+// Seeds from the persistence of the clearance superlevel filtration (rule "persistence"):
+// places (distance >= min_dilation_m) and edges (clearance >= min_dilation_m) enter by
+// decreasing clearance; a component is born at its highest place (its peak) and dies when an
+// edge joins it to a component with a higher peak, at that edge's clearance (the saddle: a
+// doorway, or a gap between furniture). A component that dies with persistence (peak - saddle)
+// >= min_room_persistence_m, at a saddle <= max_door_clearance_m (wider passages are furniture
+// or open plan) and with >= min_seed_places places of its own is a room: its seed is its own
+// places at that moment, and the component it joins takes its own places then as its seed
+// (when it has none yet). Components that never die are rooms when they have
+// >= min_seed_places places. Edges enter at their own clearance (Neighbour::clearance_m), so a
+// straight edge through a doorway is cut at the doorway. Unlike one threshold for the whole map, each room is cut at its
+// own doorway level, so a bathroom (low peak) and a hall (high peak) both seed. `seed_level_m`
+// (when not null) receives the lowest clearance at which a seed was taken.
+std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
+                                                      const RoomsConfig& config,
+                                                      double* seed_level_m = nullptr);
 
 // The whole segmentation.
 Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config);

@@ -23,13 +23,22 @@ struct RoomsConfig {
   //  "most_components": the largest component count held for >= min_plateau_steps
   //                     consecutive thresholds (its lowest threshold);
   //  "longest_plateau": the count held for the most consecutive thresholds (ties: more
-  //                     components), Hydra's "stable" choice.
+  //                     components), Hydra's "stable" choice;
+  //  "persistence":     no single threshold: each room is cut where it dies in the
+  //                     filtration (persistentSeeds in room_segmentation.h).
   std::string plateau_rule = "most_components";
   int min_plateau_steps = 3;
   // Furniture can split one room into two cores at the chosen threshold; a doorway instead
   // joins cores that rise well above it. Adjacent rooms whose weaker core peaks less than
   // this above the widest passage between them are merged [m] (0 = never merge).
   double min_persistence_m = 0.22;
+  // Rule "persistence": a component is a room when it dies at least this far below its peak
+  // [m], ...
+  double min_room_persistence_m = 0.20;
+  // ... at a passage of at most this clearance (a doorway is at most about 2 x this wide) [m],
+  double max_door_clearance_m = 0.50;
+  // ... with a seed (its own places when it dies) of at least this many places.
+  int min_seed_places = 10;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
@@ -53,12 +62,18 @@ struct RoomsConfig {
     v.field("min_room_places", min_room_places, "smallest component (places) that seeds a room",
             Range{1, 100000});
     v.field("plateau_rule", plateau_rule, "which threshold of the sweep is used",
-            OneOf{{"most_components", "longest_plateau"}});
+            OneOf{{"most_components", "longest_plateau", "persistence"}});
     v.field("min_plateau_steps", min_plateau_steps,
             "consecutive thresholds a count must hold (most_components)", Range{1, 1000});
     v.field("min_persistence_m", min_persistence_m,
             "merge adjacent rooms whose weaker core rises less above their passage, m",
             Range{0.0, 10.0});
+    v.field("min_room_persistence_m", min_room_persistence_m,
+            "persistence rule: least rise of a room's peak above its doorway, m", Range{0.0, 10.0});
+    v.field("max_door_clearance_m", max_door_clearance_m,
+            "persistence rule: passages with more clearance never cut rooms, m", Range{0.0, 10.0});
+    v.field("min_seed_places", min_seed_places,
+            "persistence rule: least places of a room's seed", Range{1, 100000});
     v.field("resegment_every_n_updates", resegment_every_n_updates,
             "full filtration every n updates (1 = every update)", Range{1, 1000000});
     v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",
