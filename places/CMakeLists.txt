@@ -12,6 +12,7 @@ add_library(dsgx_places
   src/marching_cubes_block.cc
   src/mesh_integrator.cc
   src/mesh_io.cc
+  src/observed_area.cc
   src/place_apply.cc
   src/place_clustering.cc
   src/place_edges.cc

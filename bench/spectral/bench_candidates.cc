@@ -9,6 +9,8 @@
 //                 analyses prepared outside the timer (the fair baseline)
 //   full          the same with pattern + symbolic analysis per candidate (as the thesis did)
 // Counters: ours_ms, numeric_ms, full_ms per batch, ratio = numeric / ours, ratio_full,
+// ratio_candidates = numeric refactorisations / low-rank updates (the shared base
+// factorisation, base_ms, left out of both),
 // per_candidate_us (ours, updates only), max_rel_err (|D_ours − D_numeric| / D),
 // solves_per_candidate (factor solves after the column cache), closures_per_candidate.
 // The graph and the candidates are synthetic and seeded (no ../shared needed).
@@ -129,7 +131,7 @@ void BM_Candidates(benchmark::State& state) {
   }
 
   std::vector<double> ours_d(count), numeric_d(count);
-  double ours_s = 0.0, updates_s = 0.0, numeric_s = 0.0, full_s = 0.0;
+  double ours_s = 0.0, updates_s = 0.0, numeric_s = 0.0, numeric_base_s = 0.0, full_s = 0.0;
   int batches = 0;
   std::size_t solves = 0, closures = 0;
   for (const Branch& b : branches) closures += b.numLoopClosures();
@@ -145,10 +147,12 @@ void BM_Candidates(benchmark::State& state) {
       });
     });
     numeric_s += seconds([&] {
-      BlockGraphMatrix base(g.numKeyframes(), 1, ends);  // D_before: a new graph per decision
-      base.setWeights(g.edgeWeights());
-      base.factorize();
-      benchmark::DoNotOptimize(base.logDetReduced());
+      numeric_base_s += seconds([&] {
+        BlockGraphMatrix base(g.numKeyframes(), 1, ends);  // D_before: a new graph per decision
+        base.setWeights(g.edgeWeights());
+        base.factorize();
+        benchmark::DoNotOptimize(base.logDetReduced());
+      });
       for (std::size_t i = 0; i < count; ++i) {
         augmented[i]->setWeights(aug_weights[i]);
         augmented[i]->factorize();
@@ -176,6 +180,10 @@ void BM_Candidates(benchmark::State& state) {
   state.counters["full_ms"] = 1e3 * full_s / batches;
   state.counters["ratio"] = numeric_s / ours_s;
   state.counters["ratio_full"] = full_s / ours_s;
+  // Candidate evaluation alone (the base factorisation, which both need for D_before, left out):
+  // N low-rank updates against N numeric refactorisations.
+  state.counters["ratio_candidates"] = (numeric_s - numeric_base_s) / updates_s;
+  state.counters["base_ms"] = 1e3 * numeric_base_s / batches;
   state.counters["per_candidate_us"] = 1e6 * updates_s / batches / static_cast<double>(count);
   state.counters["max_rel_err"] = max_err;
   state.counters["solves_per_candidate"] =

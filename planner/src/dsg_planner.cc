@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/planner/trajectory_terms.h"
 #include "dsgx/spectral/trajectory_utility.h"
 
 namespace dsgx::planner {
@@ -182,6 +183,14 @@ std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
     return gains;
   core::ScopedTimer timer(timings_, "planner/trajectory_utility");
   spectral::DOptEvaluator evaluator = spectral::DOptEvaluator::fromAgentGraph(*state.agent_graph);
+  // σ and P(lc) from the map, ΔΦ from the factor the candidates are evaluated against.
+  const spectral::NoveltyFunction novelty = noveltyFromMap(
+      *state.map, config_.hallucination, state.floor_z_m, config_.clearance.max_height_m);
+  const spectral::LoopProbabilityFunction probability = loopProbabilityFromMap(
+      *state.map, config_.hallucination, state.floor_z_m, config_.clearance.max_height_m);
+  const spectral::MarginalInformationFunction marginal = [&evaluator](std::size_t i) {
+    return evaluator.marginalInformation(i);
+  };
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Eigen::Vector2d goal = samples[i].viewpoint.pose.xy;
     std::vector<Eigen::Vector2d> waypoints{state.robot.xy};
@@ -195,8 +204,8 @@ std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
     std::vector<spectral::Pose2> poses;
     for (const auto& p : spectral::posesAlongPolyline(waypoints, state.robot.yaw_rad)) poses.push_back(p);
     poses.push_back({goal, samples[i].viewpoint.pose.yaw_rad});
-    const spectral::Branch branch =
-        spectral::hallucinate(*state.agent_graph, poses, config_.hallucination);
+    const spectral::Branch branch = spectral::hallucinate(
+        *state.agent_graph, poses, config_.hallucination, novelty, probability, marginal);
     const spectral::TrajectoryUtility tu = spectral::trajectoryUtility(evaluator, branch);
     gains[i] = utility_.trajectoryUtility(tu.relative_change);
   }

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "dsgx/core/error.h"
+#include "dsgx/places/observed_area.h"
 #include "dsgx/spectral/low_rank_dopt.h"
 
 namespace dsgx::planner {
@@ -143,9 +144,10 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
       }
       if (config_.use_spectral_stop && session_.dsg().agentGraph().numKeyframes() >= 2) {
         const double d = spectral::DOptEvaluator::fromAgentGraph(session_.dsg().agentGraph()).dOpt();
-        const double volume =
-            static_cast<double>(session_.frontEnd().map().observedVoxelCount()) * voxel * voxel * voxel;
-        if (stopping.update(d, volume)) {
+        // A of eq. 5.15: the observed floor area under the robot's floor height [m²].
+        const double area_m2 =
+            places::observedFloorAreaM2(session_.frontEnd().map(), agent_.floorZ(), voxel);
+        if (stopping.update(d, area_m2)) {
           result.stop_reason = spectral::StoppingCriterion::kStopReason;
           break;
         }

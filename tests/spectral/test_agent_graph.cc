@@ -3,6 +3,7 @@
 // validation.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <tuple>
 
@@ -106,7 +107,8 @@ std::set<std::pair<std::size_t, std::size_t>> bruteForceClosures(const AgentGrap
       const Keyframe& b = g.keyframes()[c];
       const double d = (a.pose.xy - b.pose.xy).norm();
       if (d <= lc.radius_m && a.travel_m - b.travel_m >= lc.min_travel_m &&
-          std::abs(wrapAngle(a.pose.yaw_rad - b.pose.yaw_rad)) <= lc.max_yaw_diff_rad)
+          std::abs(wrapAngle(a.pose.yaw_rad - b.pose.yaw_rad)) <= lc.max_yaw_diff_rad &&
+          viewOverlap(a.pose, b.pose, lc) >= lc.min_overlap)
         found.emplace_back(d, c);
     }
     std::sort(found.begin(), found.end());
@@ -147,10 +149,14 @@ TEST(AgentGraph, LoopClosuresWhenRevisitingTheStart) {
     EXPECT_LE(c, 4u);
     for (const Edge& e : g.poseGraph().edges()) {
       if (e.from != c || e.to != k) continue;
-      // Relative pose from the ground-truth poses, information diag(1/σ²).
+      // Relative pose from the ground-truth poses, information ω · diag(1/σ²).
       const Pose expected = g.poseGraph().nodes()[c].pose.inverse() * g.poseGraph().nodes()[k].pose;
       EXPECT_LT((e.relative.t - expected.t).norm(), 1e-12);
-      EXPECT_LT((e.information - lc_info).cwiseAbs().maxCoeff(), 1e-9);
+      const double omega =
+          viewOverlap(g.keyframes()[k].pose, g.keyframes()[c].pose, g.config().loop_closure);
+      EXPECT_GE(omega, g.config().loop_closure.min_overlap);
+      EXPECT_LE(omega, 1.0);
+      EXPECT_LT((e.information - omega * lc_info).cwiseAbs().maxCoeff(), 1e-9 * 2500.0);
     }
   }
   EXPECT_NEAR(lc_info(0, 0), 400.0, 1e-9);
@@ -170,6 +176,46 @@ TEST(AgentGraph, NoLoopClosureOnAStraightPassOrWithoutOverlap) {
   test::feed(h, Driver({}).drive(4.0).turn(M_PI).drive(4.0).poses());
   EXPECT_GT(h.numLoopClosures(), 0u);
   EXPECT_EQ(graphClosures(h), bruteForceClosures(h));
+}
+
+// Monte Carlo reference of the sector overlap (uniform points in a's sector).
+double monteCarloOverlap(const Pose2& a, const Pose2& b, double range, double fov) {
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  int inside = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double r = range * std::sqrt(uniform());
+    const double t = a.yaw_rad + (uniform() - 0.5) * fov;
+    const Eigen::Vector2d q = a.xy + r * Eigen::Vector2d(std::cos(t), std::sin(t)) - b.xy;
+    if (q.norm() <= range && std::abs(wrapAngle(std::atan2(q.y(), q.x()) - b.yaw_rad)) <= 0.5 * fov)
+      ++inside;
+  }
+  return static_cast<double>(inside) / n;
+}
+
+TEST(AgentGraph, ViewOverlapOfSectors) {
+  const double fov = M_PI / 3.0, range = 3.0;
+  // Same apex: the shared angle over the sector's angle, exactly (to the grid's 1/32).
+  for (const double delta : {0.0, 0.2, 0.5, 0.9, 1.2})
+    EXPECT_NEAR(viewOverlap({{1, 2}, 0.3}, {{1, 2}, 0.3 + delta}, range, fov),
+                std::max(0.0, (fov - delta) / fov), 1.0 / 32.0)
+        << delta;
+  // Facing each other from 2 m, back to back, and far apart.
+  EXPECT_GT(viewOverlap({{0, 0}, 0.0}, {{2, 0}, M_PI}, range, fov), 0.05);
+  EXPECT_EQ(viewOverlap({{0, 0}, 0.0}, {{0, 0}, M_PI}, range, fov), 0.0);
+  EXPECT_EQ(viewOverlap({{0, 0}, 0.0}, {{10, 0}, 0.0}, range, fov), 0.0);
+  // Displaced and rotated views against a Monte Carlo integral.
+  const std::vector<std::pair<Pose2, Pose2>> cases = {
+      {{{0, 0}, 0.0}, {{1.0, 0.5}, 0.4}},
+      {{{0, 0}, 0.0}, {{-1.5, 0.0}, 0.0}},
+      {{{0.5, -0.5}, 1.0}, {{0.0, 0.5}, 0.2}},
+      {{{0, 0}, 0.0}, {{2, 0}, M_PI}}};
+  for (const auto& [a, b] : cases)
+    EXPECT_NEAR(viewOverlap(a, b, range, fov), monteCarloOverlap(a, b, range, fov), 0.03);
 }
 
 TEST(AgentGraph, ConfigErrorsNameTheKey) {

@@ -108,7 +108,10 @@ TEST(Hallucination, PredictsTheLoopClosuresThatDrivingThePathMakes) {
     const Pose2& c = g.keyframes()[e.from].pose;
     EXPECT_LE((p.xy - c.xy).norm(), lc.radius_m);
     EXPECT_LE(std::abs(wrapAngle(p.yaw_rad - c.yaw_rad)), lc.max_yaw_diff_rad);
-    EXPECT_NEAR(e.weight, dOptWeight(loopClosureInformation(lc)), 1e-9);
+    // No marginal information given: the measurement's weight, ω‖Φ̂‖₀.
+    const double omega = viewOverlap(p, c, lc);
+    EXPECT_GE(omega, lc.min_overlap);
+    EXPECT_NEAR(e.weight, omega * dOptWeight(loopClosureInformation(lc)), 1e-9 * e.weight);
   }
   // Drive it for real (1 cm / 0.01 rad samples): the same number of nodes and closures.
   AgentGraph driven;
@@ -131,8 +134,12 @@ TEST(Hallucination, NoveltyAndProbabilityScaleTheWeights) {
   half.loop_closure_probability = 0.5;
   const Branch b = hallucinate(g, closingPath(), half, [](const Pose2&) { return 0.5; });
   ASSERT_GT(b.numLoopClosures(), 0u);
+  const auto overlap = [&g](const Branch& br, const BranchEdge& e) {
+    return viewOverlap(br.keyframes[e.to - br.base_nodes], g.keyframes()[e.from].pose,
+                       g.config().loop_closure);
+  };
   for (const BranchEdge& e : b.edges) {
-    const double expected = e.loop_closure ? 1.5 * 0.5 * loop : 1.5 * odo;
+    const double expected = e.loop_closure ? 1.5 * 0.5 * overlap(b, e) * loop : 1.5 * odo;
     EXPECT_NEAR(e.weight, expected, 1e-9 * expected);
     EXPECT_NEAR(dOptWeight(e.information), e.weight, 1e-9 * expected);
   }
@@ -140,7 +147,7 @@ TEST(Hallucination, NoveltyAndProbabilityScaleTheWeights) {
   const Branch c = hallucinate(g, closingPath(), {}, [](const Pose2&) { return 7.0; },
                                [](const Pose2&, const Pose2&) { return 0.25; });
   for (const BranchEdge& e : c.edges) {
-    const double expected = e.loop_closure ? 2.0 * 0.25 * loop : 2.0 * odo;
+    const double expected = e.loop_closure ? 2.0 * 0.25 * overlap(c, e) * loop : 2.0 * odo;
     EXPECT_NEAR(e.weight, expected, 1e-9 * expected);
   }
   HallucinationConfig never;
@@ -148,6 +155,46 @@ TEST(Hallucination, NoveltyAndProbabilityScaleTheWeights) {
   const Branch n = hallucinate(g, closingPath(), never);
   EXPECT_EQ(n.numLoopClosures(), 0u);
   EXPECT_EQ(n.numNodes(), b.numNodes());
+}
+
+TEST(Hallucination, Equation5_3WeighsClosuresByInformationDifferenceAndLoopShare) {
+  AgentGraph g;
+  test::feed(g, squareWithoutLastLeg().poses());
+  // A hand-made marginal: J_i = 10 + i, so ΔΦ between the last keyframe and c is (n−1) − c.
+  const std::size_t n = g.numKeyframes();
+  const MarginalInformationFunction marginal = [](std::size_t i) { return 10.0 + i; };
+  const Branch b = hallucinate(g, closingPath(), {}, [](const Pose2&) { return 0.25; }, {},
+                               marginal);
+  ASSERT_GE(b.numLoopClosures(), 3u);
+  const double total = static_cast<double>(n + b.numNodes());
+  for (const BranchEdge& e : b.edges) {
+    if (!e.loop_closure) continue;
+    ASSERT_LT(e.from, n);
+    const double delta_phi = static_cast<double>(n - 1 - e.from);
+    const double psi = static_cast<double>(e.to - e.from + 1) / total;
+    const double expected = 1.25 * psi * delta_phi;
+    EXPECT_NEAR(e.weight, expected, 1e-12 * expected);
+    EXPECT_NEAR(dOptWeight(e.information), expected, 1e-9 * expected);
+    EXPECT_GT(psi, 0.0);
+    EXPECT_LE(psi, 1.0);
+  }
+  // Equal marginal information (re-observing what is known as well as here): no closure.
+  const Branch flat = hallucinate(g, closingPath(), {}, {}, {}, [](std::size_t) { return 3.0; });
+  EXPECT_EQ(flat.numLoopClosures(), 0u);
+  EXPECT_EQ(flat.numNodes(), b.numNodes());
+  // Switched off: the measurement weight again.
+  HallucinationConfig off;
+  off.information_difference = false;
+  const Branch m = hallucinate(g, closingPath(), off, {}, {}, marginal);
+  EXPECT_EQ(m.numLoopClosures(), b.numLoopClosures());
+  for (const BranchEdge& e : m.edges) {
+    if (!e.loop_closure) continue;
+    EXPECT_NEAR(e.weight,
+                viewOverlap(m.keyframes[e.to - n], g.keyframes()[e.from].pose,
+                            g.config().loop_closure) *
+                    dOptWeight(loopClosureInformation(g.config().loop_closure)),
+                1e-9 * e.weight);
+  }
 }
 
 TEST(Hallucination, EdgeCases) {

@@ -134,6 +134,33 @@ TEST(LowRankDOpt, AgentBranchMatchesTheLaplacianEstimatorOfTheMaterialisedGraph)
   EXPECT_LE(std::abs(ev.dOpt() - c0.d), 1e-9 * c0.d);
 }
 
+TEST(LowRankDOpt, MarginalInformationIsTheInverseResistanceToTheAnchor) {
+  const RandomCase c = randomCase(7, 40, 0);
+  DOptEvaluator ev(c.n, c.ends, c.weights);
+  // Dense reference: L (weighted Laplacian), reduced by removing node 0, inverted.
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(c.n), static_cast<Eigen::Index>(c.n));
+  double anchor_degree = 0.0;
+  for (std::size_t j = 0; j < c.ends.size(); ++j) {
+    const auto [u, v] = c.ends[j];
+    const auto a = static_cast<Eigen::Index>(u), b = static_cast<Eigen::Index>(v);
+    L(a, a) += c.weights[j];
+    L(b, b) += c.weights[j];
+    L(a, b) -= c.weights[j];
+    L(b, a) -= c.weights[j];
+    if ((u == 0) != (v == 0)) anchor_degree += c.weights[j];
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(c.n) - 1;
+  const Eigen::MatrixXd inv = L.bottomRightCorner(m, m).inverse();
+  for (std::size_t i = 1; i < c.n; ++i) {
+    const double expected = 1.0 / inv(static_cast<Eigen::Index>(i) - 1, static_cast<Eigen::Index>(i) - 1);
+    EXPECT_NEAR(ev.marginalInformation(i), expected, 1e-9 * expected) << i;
+    // J_i never exceeds the node's weighted degree, the anchor's value.
+    EXPECT_LE(ev.marginalInformation(i), L(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) * (1 + 1e-12));
+  }
+  EXPECT_NEAR(ev.marginalInformation(0), anchor_degree, 1e-12 * anchor_degree);
+  EXPECT_THROW(ev.marginalInformation(c.n), PoseGraphError);
+}
+
 TEST(LowRankDOpt, RejectsBadInput) {
   EXPECT_THROW(DOptEvaluator(3, {{0, 1}}, {1.0}), PoseGraphError);  // disconnected
   EXPECT_THROW(DOptEvaluator(3, {{0, 1}, {1, 2}}, {1.0}), PoseGraphError);

@@ -48,6 +48,32 @@ Eigen::Matrix3d loopClosureInformation(const LoopClosureConfig& config) {
       .asDiagonal();
 }
 
+double viewOverlap(const Pose2& a, const Pose2& b, double range_m, double fov_rad) {
+  constexpr int kAngles = 32;
+  constexpr int kRings = 16;
+  const double half_b = 0.5 * fov_rad;
+  double inside = 0.0, total = 0.0;
+  for (int i = 0; i < kRings; ++i) {
+    const double r = (i + 0.5) / kRings * range_m;  // ring midpoints; cell area ∝ r
+    for (int j = 0; j < kAngles; ++j) {
+      const double t = a.yaw_rad + ((j + 0.5) / kAngles - 0.5) * fov_rad;
+      const Eigen::Vector2d p = a.xy + r * Eigen::Vector2d(std::cos(t), std::sin(t));
+      const Eigen::Vector2d q = p - b.xy;
+      total += r;
+      if (q.norm() > range_m) continue;
+      if (q.norm() > 1e-12 &&
+          std::abs(wrapAngle(std::atan2(q.y(), q.x()) - b.yaw_rad)) > half_b)
+        continue;
+      inside += r;
+    }
+  }
+  return inside / total;
+}
+
+double viewOverlap(const Pose2& a, const Pose2& b, const LoopClosureConfig& config) {
+  return viewOverlap(a, b, config.view_range_m, config.view_fov_rad);
+}
+
 void AgentGraphConfig::validate() const {
   validateFields(*this, "");
   odometry.validate();
@@ -107,7 +133,7 @@ std::size_t AgentGraph::makeKeyframe(const Pose2& pose) {
   }
   const Eigen::Matrix3d lc_info = loopClosureInformation(config_.loop_closure);
   for (std::size_t c : loops) {
-    connect(c, index, lc_info);
+    connect(c, index, viewOverlap(pose, keyframes_[c].pose, config_.loop_closure) * lc_info);
     ++num_loop_closures_;
   }
   return index;
@@ -140,11 +166,8 @@ std::vector<std::size_t> AgentGraph::loopClosureCandidates(const Pose2& pose,
       if (it == grid_.end()) continue;
       for (std::size_t c : it->second) {
         const Keyframe& k = keyframes_[c];
-        const double dist = (k.pose.xy - pose.xy).norm();
-        if (dist > lc.radius_m || travel_m - k.travel_m < lc.min_travel_m ||
-            std::abs(wrapAngle(k.pose.yaw_rad - pose.yaw_rad)) > lc.max_yaw_diff_rad)
-          continue;
-        found.emplace_back(dist, c);
+        if (!closesLoop(pose, travel_m, k.pose, k.travel_m)) continue;
+        found.emplace_back((k.pose.xy - pose.xy).norm(), c);
       }
     }
   std::sort(found.begin(), found.end());
@@ -154,6 +177,14 @@ std::vector<std::size_t> AgentGraph::loopClosureCandidates(const Pose2& pose,
     out.push_back(c);
   }
   return out;
+}
+
+bool AgentGraph::closesLoop(const Pose2& a, double travel_a_m, const Pose2& b,
+                            double travel_b_m) const {
+  const LoopClosureConfig& lc = config_.loop_closure;
+  return (a.xy - b.xy).norm() <= lc.radius_m && std::abs(travel_a_m - travel_b_m) >= lc.min_travel_m &&
+         std::abs(wrapAngle(a.yaw_rad - b.yaw_rad)) <= lc.max_yaw_diff_rad &&
+         viewOverlap(a, b, lc) >= lc.min_overlap;
 }
 
 }  // namespace dsgx::spectral

@@ -133,7 +133,8 @@ std::vector<Pose2> posesAlongPolyline(const std::vector<Eigen::Vector2d>& waypoi
 
 Branch hallucinate(const AgentGraph& graph, const std::vector<Pose2>& path,
                    const HallucinationConfig& config, const NoveltyFunction& novelty,
-                   const LoopProbabilityFunction& probability) {
+                   const LoopProbabilityFunction& probability,
+                   const MarginalInformationFunction& marginal) {
   config.validate();
   const AgentGraphConfig& ag = graph.config();
   const Keyframe& last = graph.lastKeyframe();
@@ -143,6 +144,10 @@ Branch hallucinate(const AgentGraph& graph, const std::vector<Pose2>& path,
       walkPath(last.pose, path, ag.keyframe_distance_m, ag.keyframe_angle_rad);
   const Eigen::Matrix3d lc_info = loopClosureInformation(ag.loop_closure);
   const double lc_weight = dOptWeight(lc_info);
+  const bool eq_5_3 = config.information_difference && static_cast<bool>(marginal);
+  const std::size_t last_index = branch.base_nodes - 1;
+  const double j_last = eq_5_3 ? marginal(last_index) : 0.0;
+  const double total_nodes = static_cast<double>(branch.base_nodes + predicted.size());
   std::vector<double> travel;  // per predicted node
   for (std::size_t i = 0; i < predicted.size(); ++i) {
     const Pose2& p = predicted[i].pose;
@@ -165,9 +170,7 @@ Branch hallucinate(const AgentGraph& graph, const std::vector<Pose2>& path,
                          graph.keyframes()[c].pose);
     for (std::size_t j = 0; j < i; ++j) {
       const Pose2& q = branch.keyframes[j];
-      if ((q.xy - p.xy).norm() <= ag.loop_closure.radius_m &&
-          travel_p - travel[j] >= ag.loop_closure.min_travel_m &&
-          std::abs(wrapAngle(q.yaw_rad - p.yaw_rad)) <= ag.loop_closure.max_yaw_diff_rad)
+      if (graph.closesLoop(p, travel_p, q, travel[j]))
         found.emplace_back((q.xy - p.xy).norm(), branch.base_nodes + j, q);
     }
     std::sort(found.begin(), found.end(),
@@ -190,8 +193,17 @@ Branch hallucinate(const AgentGraph& graph, const std::vector<Pose2>& path,
       BranchEdge lc;
       lc.from = c;
       lc.to = index;
-      lc.information = (1.0 + sigma) * p_lc * lc_info;
-      lc.weight = (1.0 + sigma) * p_lc * lc_weight;
+      double weight = 0.0;
+      if (eq_5_3 && c < branch.base_nodes) {
+        const double delta_phi = std::abs(j_last - marginal(c));
+        const double psi = static_cast<double>(index - c + 1) / total_nodes;
+        weight = (1.0 + sigma) * p_lc * psi * delta_phi;
+      } else {
+        weight = (1.0 + sigma) * p_lc * viewOverlap(p, pose_c, ag.loop_closure) * lc_weight;
+      }
+      if (!(weight > 0.0)) continue;
+      lc.information = (weight / lc_weight) * lc_info;
+      lc.weight = weight;
       lc.loop_closure = true;
       branch.edges.push_back(lc);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include <Eigen/Cholesky>
@@ -50,6 +51,8 @@ DOptEvaluator::DOptEvaluator(std::size_t num_nodes, EdgeEnds ends,
     : n_(num_nodes) {
   if (n_ == 0) throw PoseGraphError("D-opt of an empty graph");
   if (weights.size() != ends.size()) throw PoseGraphError("one weight per edge is required");
+  for (std::size_t j = 0; j < ends.size(); ++j)
+    if ((ends[j].first == 0) != (ends[j].second == 0)) anchor_degree_ += weights[j];
   if (n_ < 2) return;
   laplacian_.emplace(n_, 1, std::move(ends), SparseCholesky::Mode::kSimplicial);
   laplacian_->setWeights(weights);
@@ -72,7 +75,23 @@ const DOptEvaluator::SparseVector& DOptEvaluator::column(std::size_t node, std::
       .first->second;
 }
 
+double DOptEvaluator::marginalInformation(std::size_t node) {
+  if (node >= n_) throw PoseGraphError("marginal information of node " + std::to_string(node) +
+                                       " of a graph of " + std::to_string(n_) + " nodes");
+  if (node == 0) return anchor_degree_;
+  std::size_t solves = 0;
+  const SparseVector& z = column(node, solves);
+  const double resistance = sparseDot(z, z);
+  return resistance > 0.0 ? 1.0 / resistance : 0.0;
+}
+
 DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges) {
+  return evaluate(extra_nodes, edges, nullptr);
+}
+
+DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges,
+                                   std::vector<double>* new_marginals) {
+  if (new_marginals) new_marginals->assign(extra_nodes, 0.0);
   const std::size_t total = n_ + extra_nodes;
   const Eigen::Index m = static_cast<Eigen::Index>(edges.size());
   DOptUpdate out;
@@ -137,6 +156,12 @@ DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<We
       return out;
     }
     log_det_s = 2.0 * s_llt.matrixLLT().diagonal().array().log().sum();
+    // S is the Schur complement of the existing block, so (L'_r⁻¹) on the new nodes is S⁻¹.
+    if (new_marginals) {
+      const Eigen::MatrixXd s_inv = s_llt.solve(Eigen::MatrixXd::Identity(kn, kn));
+      for (Eigen::Index a = 0; a < kn; ++a)
+        (*new_marginals)[static_cast<std::size_t>(a)] = s_inv(a, a) > 0.0 ? 1.0 / s_inv(a, a) : 0.0;
+    }
   }
   out.log_det_reduced = log_det_ + log_det_h + log_det_s;
   out.log_d_opt = logDOptFromLogDet(total, out.log_det_reduced);

@@ -22,7 +22,11 @@ TrajectoryUtility trajectoryUtility(const AgentGraph& graph, const std::vector<P
                                     const NoveltyFunction& novelty,
                                     const LoopProbabilityFunction& probability) {
   DOptEvaluator evaluator = DOptEvaluator::fromAgentGraph(graph);
-  return trajectoryUtility(evaluator, hallucinate(graph, path, config, novelty, probability));
+  const MarginalInformationFunction marginal = [&evaluator](std::size_t i) {
+    return evaluator.marginalInformation(i);
+  };
+  return trajectoryUtility(evaluator,
+                           hallucinate(graph, path, config, novelty, probability, marginal));
 }
 
 }  // namespace dsgx::spectral

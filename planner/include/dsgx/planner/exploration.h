@@ -15,7 +15,8 @@
 //   "budget"         the simulated navigation time reached budget_s;
 //   "spectral"       the spectral stopping criterion (thesis eq. 5.15) fired — only when
 //                    use_spectral_stop; it is fed every decision with the agent pose graph's
-//                    D-opt and the observed volume (the map-size term; the thesis uses area);
+//                    D-opt and the observed floor area A (places/observed_area.h), as in the
+//                    thesis; every planner, baselines included, stops on the same evidence;
 //   "unreachable"    max_consecutive_failures decisions in a row found no reachable goal;
 //   "interrupted"    the caller's interrupt condition fired (SIGINT/SIGTERM).
 // Decision time is the deciding thread's CPU time (CLOCK_THREAD_CPUTIME_ID), so that runs that

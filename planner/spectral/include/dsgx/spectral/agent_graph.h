@@ -14,14 +14,20 @@
 // variance, d = straight-line distance and Δθ = heading change of the edge.
 //
 // Loop closures (the simulator's stand-in for place recognition, thesis §5.1.1.3 "within 2 m"
-// and "overlapping views"): a new keyframe k closes a loop with an older keyframe c when
+// and "a minimum overlap of 15 % between the area previously sensed from n_c and that sensed
+// from n_p"): a new keyframe k closes a loop with an older keyframe c when
 //   ‖xy_k − xy_c‖ ≤ loop_closure.radius_m,
-//   |wrap(θ_k − θ_c)| ≤ loop_closure.max_yaw_diff_rad  (the two views overlap), and
+//   |wrap(θ_k − θ_c)| ≤ loop_closure.max_yaw_diff_rad  (a cheap pre-filter),
+//   ω = viewOverlap(k, c) ≥ loop_closure.min_overlap     (the two views share ≥ 15 % of k's
+//                                                        view sector, below), and
 //   travel_k − travel_c ≥ loop_closure.min_travel_m    (the robot left and came back: excludes
 //                                                        its neighbours on the same pass and
 //                                                        keyframes of an in-place turn);
 // the max_per_keyframe nearest such c (ties by index) are connected. Relative pose from the
-// (ground-truth) poses, information diag(1/σ_xy², 1/σ_xy², 1/σ_yaw²).
+// (ground-truth) poses, information ω · diag(1/σ_xy², 1/σ_xy², 1/σ_yaw²): a registration
+// over a shared view of share ω constrains the pose as ω independent full-view registrations
+// would (information adds over the shared features), so a barely overlapping closure is
+// weaker than a full re-observation.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -76,7 +82,10 @@ Eigen::Matrix3d odometryInformation(const OdometryNoiseConfig& noise, double dis
 
 struct LoopClosureConfig {
   double radius_m = 2.0;             // thesis §5.1.1.3: "Euclidean distance less than 2 m"
-  double max_yaw_diff_rad = 1.0472;  // views overlap: heading difference ≤ the 60° sensor FoV
+  double max_yaw_diff_rad = 1.0472;  // pre-filter: heading difference ≤ the 60° sensor FoV
+  double min_overlap = 0.15;         // thesis §5.1.1.3: shared share of the view sector
+  double view_range_m = 3.0;         // view sector radius (useful registration range) [m]
+  double view_fov_rad = 1.0472;      // view sector angle (the camera's horizontal FoV) [rad]
   double min_travel_m = 5.0;         // path length between the two keyframes
   int max_per_keyframe = 1;          // nearest candidates connected per new keyframe
   double sigma_xy_m = 0.05;          // loop-closure standard deviations
@@ -87,6 +96,11 @@ struct LoopClosureConfig {
     v.field("radius_m", radius_m, "max distance between loop-closing keyframes", Range{0.01, 100.0});
     v.field("max_yaw_diff_rad", max_yaw_diff_rad, "max heading difference (overlapping views)",
             Range{0.0, 3.14159266});
+    v.field("min_overlap", min_overlap, "min shared share of the view sector", Range{0.0, 1.0});
+    v.field("view_range_m", view_range_m, "view sector radius for the overlap [m]",
+            Range{0.01, 100.0});
+    v.field("view_fov_rad", view_fov_rad, "view sector angle for the overlap [rad]",
+            Range{0.01, 6.2831853});
     v.field("min_travel_m", min_travel_m, "min path length between loop-closing keyframes",
             Range{0.0, 1e6});
     v.field("max_per_keyframe", max_per_keyframe, "loop closures per new keyframe", Range{0, 100});
@@ -96,8 +110,15 @@ struct LoopClosureConfig {
   void validate() const;
 };
 
-// diag(1/σ_xy², 1/σ_xy², 1/σ_yaw²).
+// diag(1/σ_xy², 1/σ_xy², 1/σ_yaw²): the information of a closure over a full shared view.
 Eigen::Matrix3d loopClosureInformation(const LoopClosureConfig& config);
+
+// ω ∈ [0, 1]: the share of a's view sector (apex a.xy, centred on a.yaw_rad, angle fov_rad,
+// radius range_m) that lies inside b's: area(S_a ∩ S_b) / area(S_a), occlusion ignored (the
+// pose graph has no map). Integrated on a fixed area-weighted polar grid of S_a (32 × 16
+// cells), so the error is below 1/32 for sectors that share their apex.
+double viewOverlap(const Pose2& a, const Pose2& b, double range_m, double fov_rad);
+double viewOverlap(const Pose2& a, const Pose2& b, const LoopClosureConfig& config);
 
 struct AgentGraphConfig {
   double keyframe_distance_m = 0.5;
@@ -150,6 +171,8 @@ class AgentGraph {
   // Older keyframes that a keyframe at `pose` with path length `travel_m` would close a loop
   // with (rule above), nearest first; at most loop_closure.max_per_keyframe.
   std::vector<std::size_t> loopClosureCandidates(const Pose2& pose, double travel_m) const;
+  // True when two keyframes satisfy the loop-closure rule (distance, heading, overlap, travel).
+  bool closesLoop(const Pose2& a, double travel_a_m, const Pose2& b, double travel_b_m) const;
 
  private:
   void track(const Pose2& pose);             // travel bookkeeping

@@ -67,6 +67,16 @@ class DOptEvaluator {
   // allowed). log_det_reduced is −∞ when a new node is left unconnected.
   DOptUpdate evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges);
   DOptUpdate evaluate(const Branch& branch);
+  // The same, also giving each new node's marginal information 1 / (L'_r⁻¹)_jj in the
+  // augmented graph (from the Schur complement S: (L'_r⁻¹) restricted to the new nodes = S⁻¹).
+  DOptUpdate evaluate(std::size_t extra_nodes, const std::vector<WeightedEdge>& edges,
+                      std::vector<double>* new_marginals);
+
+  // J_i = 1 / (L_r⁻¹)_ii (the inverse effective resistance between node i and the anchor,
+  // node 0), the node's marginal information in the weighted-Laplacian model (eq. 5.3's ΔΦ,
+  // hallucination.h); the anchor gets its weighted degree, the upper bound of every J_i.
+  // One cached forward solve per node. Throws PoseGraphError for a node out of range.
+  double marginalInformation(std::size_t node);
 
   std::size_t cachedColumns() const { return columns_.size(); }
   void clearCache() { columns_.clear(); }
@@ -76,6 +86,7 @@ class DOptEvaluator {
   const SparseVector& column(std::size_t node, std::size_t& solves);  // L⁻¹ P e_{node−1}
 
   std::size_t n_;
+  double anchor_degree_ = 0.0;                 // Σ of the weights of the anchor's edges
   std::optional<BlockGraphMatrix> laplacian_;  // absent when n < 2
   double log_det_ = 0.0;
   std::unordered_map<std::size_t, SparseVector> columns_;
