@@ -1,5 +1,6 @@
 # The dsgx command-line tool.
 add_executable(dsgx
+  cmd_compare.cc
   cmd_config.cc
   cmd_eval.cc
   cmd_explore.cc
@@ -8,6 +9,10 @@ add_executable(dsgx
   cmd_scene.cc
   cmd_spectral.cc
   cmd_test.cc
+  compare_manifest.cc
+  compare_plots.cc
+  compare_pool.cc
+  compare_table.cc
   config_document.cc
   coverage_plot.cc
   main.cc

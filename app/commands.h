@@ -35,6 +35,7 @@ void registerConfigCommands(CLI::App& root, AppContext& ctx);
 void registerSceneCommands(CLI::App& root, AppContext& ctx);
 void registerSpectralCommands(CLI::App& root, AppContext& ctx);
 void registerExploreCommand(CLI::App& root, AppContext& ctx);
+void registerCompareCommand(CLI::App& root, AppContext& ctx);
 void registerMapCommand(CLI::App& root, AppContext& ctx);
 void registerTestCommand(CLI::App& root, AppContext& ctx);
 void registerRenderCommand(CLI::App& root, AppContext& ctx);

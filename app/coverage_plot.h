@@ -13,4 +13,17 @@ namespace dsgx::app {
 void writeCoveragePlot(const std::vector<builder::CoverageSample>& samples, const std::string& title,
                        const std::filesystem::path& png);
 
+// One run's (or one planner's mean) coverage over simulated time; counts may be fractional
+// (means over seeds).
+struct CoverageCurve {
+  std::string name;  // legend entry
+  std::vector<double> t_s, objects, rooms, observed_volume_m3;
+};
+
+// `dsgx compare`'s DIR/<scene>/coverage.png: objects found, rooms found and observed volume
+// [m³] against simulated time, one panel each, one coloured curve per entry with a legend;
+// panels share the axes across curves. Written atomically.
+void writeCoverageComparison(const std::vector<CoverageCurve>& curves, const std::string& title,
+                             const std::filesystem::path& png);
+
 }  // namespace dsgx::app

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app::registerRenderCommand(root, ctx);
   app::registerMapCommand(root, ctx);
   app::registerExploreCommand(root, ctx);
+  app::registerCompareCommand(root, ctx);
   app::registerEvalCommand(root, ctx);
   app::registerTestCommand(root, ctx);
 

@@ -1,1 +1,23 @@
+# `dsgx compare`: the app's comparison sources are built into these tests directly (the app is
+# an executable, not a library).
+set(_compare_sources
+  ${PROJECT_SOURCE_DIR}/app/compare_manifest.cc
+  ${PROJECT_SOURCE_DIR}/app/compare_plots.cc
+  ${PROJECT_SOURCE_DIR}/app/compare_pool.cc
+  ${PROJECT_SOURCE_DIR}/app/compare_table.cc
+  ${PROJECT_SOURCE_DIR}/app/coverage_plot.cc
+)
+set(_compare_libs dsgx::core dsgx::builder fmt::fmt OpenCV::imgcodecs OpenCV::imgproc)
 
+dsgx_add_test(test_compare
+  SOURCES compare_manifest_test.cc compare_plots_test.cc compare_pool_test.cc
+          compare_table_test.cc ${_compare_sources}
+  LIBS ${_compare_libs})
+target_include_directories(test_compare PRIVATE ${PROJECT_SOURCE_DIR}/app)
+
+dsgx_add_test(test_compare_e2e
+  SOURCES compare_e2e_test.cc ${_compare_sources}
+  LIBS ${_compare_libs})
+target_include_directories(test_compare_e2e PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_compile_definitions(test_compare_e2e PRIVATE DSGX_BIN="$<TARGET_FILE:dsgx>")
+add_dependencies(test_compare_e2e dsgx)

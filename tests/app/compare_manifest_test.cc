@@ -1,0 +1,115 @@
+// The comparison plan: one exact command per (scene, planner, seed) plus the exhaustive tour,
+// the manifest's round trip, and shell quoting checked against a real shell.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "compare_manifest.h"
+#include "compare_test_util.h"
+#include "dsgx/core/error.h"
+
+namespace dsgx::app {
+namespace {
+
+ComparePlanRequest request() {
+  ComparePlanRequest r;
+  r.scenes = {"studio", "/data/my scenes/loft.glb"};
+  r.planners = {"dsg", "random"};
+  r.seeds = 2;
+  r.budget_s = {{"studio", 240.0}, {"/data/my scenes/loft.glb", 1800.0}};
+  r.profile = compareProfile("quick");
+  r.dsgx_exe = "/opt/dsgx/bin/dsgx";
+  r.out_dir = "/tmp/cmp";
+  r.global_args = {"--config", "/etc/my cfg.yaml", "--set", "planner.tsp.seed=3"};
+  return r;
+}
+
+TEST(CompareManifest, PlanHasEveryRunWithItsExactCommand) {
+  const auto runs = planComparison(request());
+  ASSERT_EQ(runs.size(), 2u * (1 + 2 * 2));
+  EXPECT_TRUE(runs[0].exhaustive());
+  EXPECT_EQ(runs[0].out, "studio/exhaustive/0");
+  const std::vector<std::string> head = {"/opt/dsgx/bin/dsgx",
+                                         "--set", "sensor.camera.width_px=320",
+                                         "--set", "sensor.camera.height_px=240",
+                                         "--set", "agent.frame_rate_hz=2",
+                                         "--set", "tour.frame_rate_hz=2",
+                                         "--config", "/etc/my cfg.yaml",
+                                         "--set", "planner.tsp.seed=3"};
+  auto expect = head;
+  expect.insert(expect.end(), {"map", "--scene", "studio", "--tour", "--seed", "0", "--out",
+                               "/tmp/cmp/studio/exhaustive/0"});
+  EXPECT_EQ(runs[0].argv, expect);
+  // studio: exhaustive, dsg 0, dsg 1, random 0, random 1.
+  EXPECT_EQ(runs[2].planner, "dsg");
+  EXPECT_EQ(runs[2].seed, 1u);
+  expect = head;
+  expect.insert(expect.end(), {"explore", "--scene", "studio", "--planner", "dsg", "--seed", "1",
+                               "--budget-s", "240", "--out", "/tmp/cmp/studio/dsg/1"});
+  EXPECT_EQ(runs[2].argv, expect);
+  // A scene file gets its stem as folder; its budget is its own.
+  EXPECT_EQ(runs[5].out, "loft/exhaustive/0");
+  EXPECT_EQ(runs[9].out, "loft/random/1");
+  EXPECT_EQ(runs[9].budget_s, 1800.0);
+  EXPECT_EQ(runs[9].profile, "quick");
+}
+
+TEST(CompareManifest, RoundTrip) {
+  const auto dir = test::freshDir("compare_manifest");
+  const auto runs = planComparison(request());
+  writeManifest(dir, runs);
+  const auto back = readManifest(dir);
+  ASSERT_EQ(back.size(), runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(back[i].toJson(), runs[i].toJson()) << i;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompareManifest, BadManifests) {
+  const auto dir = test::freshDir("compare_manifest_bad");
+  try {
+    readManifest(dir);
+    FAIL() << "no manifest accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--collect"), std::string::npos) << e.what();
+  }
+  const auto good = planComparison(request())[0].toJson().dump();
+  core::writeFileAtomic(dir / kManifestFile, good + "\n{\"scene\": \"studio\"}\n");
+  try {
+    readManifest(dir);
+    FAIL() << "bad line accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.jsonl:2"), std::string::npos) << e.what();
+  }
+  auto escaping = planComparison(request())[0].toJson();
+  escaping["out"] = "../../etc";
+  core::writeFileAtomic(dir / kManifestFile, escaping.dump() + "\n");
+  EXPECT_THROW(readManifest(dir), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompareManifest, ProfilesAndSceneKeys) {
+  EXPECT_EQ(compareProfile("full").budget_s, 1800.0);
+  EXPECT_EQ(compareProfile("full").default_seeds, 3u);
+  EXPECT_FALSE(compareProfile("quick").budget_s);
+  EXPECT_THROW(compareProfile("fast"), InputError);
+  EXPECT_EQ(sceneKey("studio"), "studio");
+  EXPECT_EQ(sceneKey("scenes/x/loft.glb"), "loft");
+}
+
+// The quoted command line, read back by /bin/sh, gives the same arguments.
+TEST(CompareManifest, CommandLineSurvivesTheShell) {
+  CompareRun run;
+  run.argv = {"printf", "%s\\n", "plain", "two words", "it's", "", "$HOME", "a\"b", "*"};
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(run.commandLine().c_str(), "r"), ::pclose);
+  ASSERT_TRUE(pipe);
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, pipe.get())) out += buf;
+  std::string expect;
+  for (std::size_t i = 2; i < run.argv.size(); ++i) expect += run.argv[i] + "\n";
+  EXPECT_EQ(out, expect);
+}
+
+}  // namespace
+}  // namespace dsgx::app
