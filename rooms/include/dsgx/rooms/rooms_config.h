@@ -36,9 +36,9 @@ struct RoomsConfig {
   // [m], ...
   double min_room_persistence_m = 0.20;
   // ... at a passage of at most this clearance (a doorway is at most about 2 x this wide) [m],
-  double max_door_clearance_m = 0.50;
+  double max_door_clearance_m = 0.45;
   // ... with a seed (its own places when it dies) of at least this many places.
-  int min_seed_places = 10;
+  int min_seed_places = 8;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
