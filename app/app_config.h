@@ -22,6 +22,7 @@
 #include "dsgx/planner/dsg_planner.h"
 #include "dsgx/planner/exploration.h"
 #include "dsgx/render/sensor.h"
+#include "dsgx/ssmi/ssmi_planner.h"
 
 namespace dsgx::app {
 
@@ -56,6 +57,7 @@ struct AppConfig {
   eval::EvalConfig eval;
   planner::DsgPlannerConfig planner;
   planner::ExplorationConfig exploration;
+  ssmi::SsmiConfig ssmi;  // the SSMI baseline (`--planner ssmi`)
   OutputConfig output;
 
   template <class V>
@@ -70,6 +72,7 @@ struct AppConfig {
     v.section("eval", eval);
     v.section("planner", planner);
     v.section("exploration", exploration);
+    v.section("ssmi", ssmi);
     v.section("output", output);
   }
 };

@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "dsgx/baselines/mesh_frontier_planner.h"
+#include "dsgx/baselines/random_planner.h"
+#include "dsgx/baselines/voxel_frontier_planner.h"
 #include "dsgx/core/error.h"
+#include "dsgx/mesh/labels.h"
 #include "dsgx/render/sensor.h"
 #include "dsgx/rooms/rooms_config.h"
+#include "dsgx/ssmi/ssmi_planner.h"
 
 namespace dsgx::app {
 
@@ -30,7 +35,7 @@ planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene&
 
 std::vector<std::string> plannerNames() {
   // Baselines add their names here, in the order of the comparison table's columns.
-  return {"dsg"};
+  return {"dsg", "voxel-frontier", "mesh-frontier", "ssmi", "random"};
 }
 
 std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const AppConfig& cfg,
@@ -41,6 +46,37 @@ std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const App
         plannerConfig(cfg, scene, seed), rooms::makeObjectRoomModel(cfg.dsg.rooms, "dsg.rooms"),
         timings);
   // Baselines: one branch each, below.
+  if (name == "voxel-frontier" || name == "mesh-frontier" || name == "random") {
+    // Frontier baselines and the random floor: their own sections, the DSG planner's
+    // navigation, clearance, place graph, camera and TSP (baselines::sharedSetup).
+    const baselines::SharedSetup shared = baselines::sharedSetup(plannerConfig(cfg, scene, seed));
+    baselines::VoxelFrontierConfig vf = cfg.voxel_frontier;
+    vf.views.seed += seed;
+    if (name == "voxel-frontier")
+      return std::make_unique<baselines::VoxelFrontierPlanner>(vf, shared, timings);
+    if (name == "mesh-frontier") {
+      baselines::MeshFrontierConfig mf = cfg.mesh_frontier;
+      mf.seed += seed;
+      return std::make_unique<baselines::MeshFrontierPlanner>(mf, shared, timings);
+    }
+    baselines::RandomPlannerConfig rc = cfg.random_planner;
+    rc.seed += seed;
+    return std::make_unique<baselines::RandomPlanner>(rc, vf, shared, timings);
+  }
+  if (name == "ssmi") {
+    // SSMI: its own section, the DSG planner's navigation, the sensor's camera for its rays.
+    const planner::DsgPlannerConfig p = plannerConfig(cfg, scene, seed);
+    if (cfg.ssmi.octree.num_classes != static_cast<int>(mesh::classCount()))
+      throw InputError(fmt::format("config key 'ssmi.octree.num_classes': {} is not the label "
+                                   "set's {} classes", cfg.ssmi.octree.num_classes, mesh::classCount()));
+    ssmi::SsmiCamera camera;
+    camera.intrinsics = render::Intrinsics::fromConfig(cfg.sensor.camera);
+    camera.max_range_m = cfg.sensor.camera.max_range_m;
+    camera.camera_height_m = cfg.agent.camera_height_m;
+    camera.camera_pitch_rad = cfg.agent.camera_pitch_rad;
+    return std::make_unique<ssmi::SsmiPlanner>(
+        cfg.ssmi, camera, ssmi::SsmiNavigation{p.navigation, p.place_graph, p.clearance}, timings);
+  }
   throw InputError(fmt::format("--planner '{}': unknown planner (available: {})", name,
                                fmt::join(plannerNames(), ", ")));
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "dsgx/dsg/dsgx_layout.h"
 
@@ -41,7 +42,7 @@ FrameTiming MappingSession::processPose(const Eigen::Isometry3d& T_world_sensor,
                                         const AgentPose& robot, double t_s) {
   FrameTiming timing;
   auto t0 = Clock::now();
-  const render::Frame frame = sensor_.render(T_world_sensor, trajectory_.size(), timings_);
+  render::Frame frame = sensor_.render(T_world_sensor, trajectory_.size(), timings_);
   timing.render_s = since(t0);
   t0 = Clock::now();
   const places::FrontEndFrameStats stats = front_end_.processFrame(frame, timings_);
@@ -53,6 +54,7 @@ FrameTiming MappingSession::processPose(const Eigen::Isometry3d& T_world_sensor,
   trajectory_.push_back({t_s, T_world_sensor});
   frame_timings_.push_back(timing);
   last_robot_ = robot;
+  last_frame_ = std::move(frame);
   if (first || t_s >= coverage_.back().t_s + config_.coverage_period_s - 1e-9) sampleCoverage(t_s);
   return timing;
 }

@@ -71,6 +71,7 @@ bool ExplorationLoop::pathBlocked(const EsdfClearance& clearance) const {
 void ExplorationLoop::stepFrame() {
   agent_.step();
   session_.processPose(agent_.cameraPose(), agent_.pose(), agent_.timeS());
+  planner_.observe(session_.lastFrame());
 }
 
 ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
@@ -83,6 +84,7 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
 
   // The first frame from the start pose, then a look-around.
   session_.processPose(agent_.cameraPose(), agent_.pose(), agent_.timeS());
+  planner_.observe(session_.lastFrame());
   if (config_.initial_turn_rad > 0) agent_.turnInPlace(config_.initial_turn_rad);
   bool has_goal = false;
   int failures = 0;

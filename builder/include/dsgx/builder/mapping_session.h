@@ -72,6 +72,9 @@ class MappingSession {
   DsgBuilder& dsg() { return builder_; }
   const DsgBuilder& dsg() const { return builder_; }
   const render::Sensor& sensor() const { return sensor_; }
+  // The frame of the last processPose (empty before the first), for observers of the frames
+  // the front end saw (planner::Planner::observe).
+  const render::Frame& lastFrame() const { return last_frame_; }
   const std::vector<TrajectorySample>& trajectory() const { return trajectory_; }
   const std::vector<CoverageSample>& coverage() const { return coverage_; }
   const std::vector<FrameTiming>& frameTimings() const { return frame_timings_; }
@@ -91,6 +94,7 @@ class MappingSession {
   std::vector<CoverageSample> coverage_;
   std::vector<FrameTiming> frame_timings_;
   AgentPose last_robot_;
+  render::Frame last_frame_;
 };
 
 // The planar robot pose under a camera pose (position projected on the floor plane, heading of

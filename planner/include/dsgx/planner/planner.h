@@ -22,6 +22,9 @@
 namespace dsgx::mesh {
 struct GroundTruth;
 }
+namespace dsgx::render {
+struct Frame;
+}
 
 namespace dsgx::planner {
 
@@ -87,6 +90,10 @@ class Planner {
   // second): true when the goal is no longer worth reaching (e.g. its target was observed on
   // the way), which triggers a new decision. Counted as decision time.
   virtual bool shouldReplan(const PlannerState& state) { return false; }
+  // Called by the loop after every frame the front end integrated, with that frame (its pose
+  // is frame.T_world_sensor): for strategies that keep a map of their own (SSMI's semantic
+  // octree). Not counted as decision time.
+  virtual void observe(const render::Frame& frame) {}
 };
 
 }  // namespace dsgx::planner

@@ -1,0 +1,251 @@
+#include "dsgx/ssmi/ssmi_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "dsgx/core/error.h"
+#include "dsgx/render/frame.h"
+#include "dsgx/ssmi/mutual_information.h"
+
+namespace dsgx::ssmi {
+
+using planner::PlannerStatus;
+using planner::Pose2;
+
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> informationRays(
+    const SsmiCamera& camera, const Pose2& pose, double floor_z_m, int stride, double fraction) {
+  const Eigen::Vector3d position(pose.xy.x(), pose.xy.y(), floor_z_m + camera.camera_height_m);
+  const Eigen::Isometry3d T = render::sensorPose(position, pose.yaw_rad, camera.camera_pitch_rad);
+  const render::Intrinsics& k = camera.intrinsics;
+  const int rows = static_cast<int>(std::ceil(fraction * k.height - 1e-9));
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> rays;
+  for (int v = 0; v < rows; v += stride)
+    for (int u = 0; u < k.width; u += stride)
+      rays.emplace_back(position, T * (k.rayDirection(u, v) * camera.max_range_m));
+  return rays;
+}
+
+SsmiPlanner::SsmiPlanner(const SsmiConfig& config, const SsmiCamera& camera,
+                         const SsmiNavigation& navigation, core::Timings* timings)
+    : config_(config),
+      camera_(camera),
+      navigation_config_(navigation),
+      timings_(timings),
+      octree_((config::validateConfig(config, "ssmi"), config.octree), "ssmi.octree"),
+      place_paths_(navigation.place_graph, timings),
+      navigator_(navigation.navigation, timings) {
+  if (config_.grid_min_height_m >= config_.grid_max_height_m)
+    throw InputError(fmt::format("config key 'ssmi.grid_min_height_m': {} is not below "
+                                 "grid_max_height_m {}", config_.grid_min_height_m,
+                                 config_.grid_max_height_m));
+  if (camera_.intrinsics.width <= 0 || camera_.intrinsics.height <= 0 || camera_.max_range_m <= 0)
+    throw InputError("ssmi: the camera has no pixels or no range");
+}
+
+SsmiPlanner::~SsmiPlanner() = default;
+
+void SsmiPlanner::observe(const render::Frame& frame) {
+  core::ScopedTimer timer(timings_, "ssmi/integrate");
+  const int stride = config_.integration_pixel_stride;
+  const render::Intrinsics& k = frame.intrinsics;
+  const Eigen::Vector3d origin = frame.T_world_sensor.translation();
+  std::vector<RayObservation> rays;
+  rays.reserve(static_cast<std::size_t>((k.width / stride + 1) * (k.height / stride + 1)));
+  for (int v = stride / 2; v < k.height; v += stride)
+    for (int u = stride / 2; u < k.width; u += stride) {
+      const std::size_t i = static_cast<std::size_t>(v) * k.width + u;
+      const float d = frame.depth_m[i];
+      if (!(d > 0.0f)) continue;  // no return (miss, dropout): no information
+      const std::uint16_t cls = frame.class_id[i];
+      if (cls >= octree_.model().num_classes) continue;
+      rays.push_back({origin, frame.T_world_sensor * (k.rayDirection(u, v) * d), true, cls});
+    }
+  octree_.insertRays(rays);
+}
+
+double SsmiPlanner::poseInformation(const Pose2& pose, double floor_z_m, std::size_t* rays) const {
+  double info = 0.0;
+  const auto cast = informationRays(camera_, pose, floor_z_m, config_.mi_pixel_stride,
+                                    config_.mi_image_fraction);
+  const SemanticModel& model = octree_.model();
+  for (const auto& [a, b] : cast) {
+    if (config_.use_rle)
+      info += rayInformation(model, octree_.raySegments(a, b), config_.min_reach_probability);
+    else
+      info += rayInformation(model, octree_.rayCells(a, b), config_.min_reach_probability);
+  }
+  if (rays) *rays += cast.size();
+  return info;
+}
+
+double SsmiPlanner::pathInformation(const std::vector<Eigen::Vector2d>& path, double floor_z_m,
+                                    Pose2& goal, std::size_t& rays) const {
+  double info = 0.0;
+  // Along the path: every pose_spacing_m, heading along the leg (the start excluded: the
+  // robot has seen it).
+  double next = config_.pose_spacing_m, walked = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d d = path[i] - path[i - 1];
+    const double len = d.norm();
+    if (len <= 0) continue;
+    const double yaw = std::atan2(d.y(), d.x());
+    while (next < walked + len - 1e-9) {
+      info += poseInformation({path[i - 1] + d * ((next - walked) / len), yaw}, floor_z_m, &rays);
+      next += config_.pose_spacing_m;
+    }
+    walked += len;
+  }
+  // At the goal: the best of goal_yaw_count headings.
+  goal.xy = path.back();
+  double best = -1.0;
+  for (int k = 0; k < config_.goal_yaw_count; ++k) {
+    const double yaw = -std::numbers::pi + 2.0 * std::numbers::pi * k / config_.goal_yaw_count;
+    const double g = poseInformation({path.back(), yaw}, floor_z_m, &rays);
+    if (g > best) {
+      best = g;
+      goal.yaw_rad = yaw;
+    }
+  }
+  return info + std::max(0.0, best);
+}
+
+bool SsmiPlanner::dropped(const Eigen::Vector2d& goal) const {
+  for (const Spot& s : spots_)
+    if ((s.reached || s.failures >= config_.max_goal_failures) &&
+        (s.xy - goal).norm() <= config_.visited_radius_m)
+      return true;
+  return false;
+}
+
+std::optional<Eigen::Vector2d> SsmiPlanner::snapGoal(const OccupancyGrid2D& grid,
+                                                     const Eigen::Vector2d& centroid,
+                                                     double floor_z_m) const {
+  const double res = grid.resolution_m;
+  const int radius = static_cast<int>(std::ceil(config_.goal_snap_radius_m / res));
+  const Eigen::Vector2d g = (centroid - grid.origin_m) / res;
+  const int r0 = static_cast<int>(std::floor(g.y())), c0 = static_cast<int>(std::floor(g.x()));
+  std::vector<std::pair<double, Eigen::Vector2i>> cells;
+  for (int r = r0 - radius; r <= r0 + radius; ++r)
+    for (int c = c0 - radius; c <= c0 + radius; ++c) {
+      if (r < 0 || c < 0 || r >= grid.cells.rows || c >= grid.cells.cols) continue;
+      if (grid.at(r, c) != kFreeCell) continue;
+      const double d = (grid.cellCenter(r, c) - centroid).norm();
+      if (d <= config_.goal_snap_radius_m) cells.push_back({d, Eigen::Vector2i(r, c)});
+    }
+  std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second.x() != b.second.x() ? a.second.x() < b.second.x() : a.second.y() < b.second.y();
+  });
+  for (const auto& [d, rc] : cells) {
+    const Eigen::Vector2d xy = grid.cellCenter(rc.x(), rc.y());
+    if (clearance_->isFree(xy, floor_z_m)) return xy;
+  }
+  return std::nullopt;
+}
+
+planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
+                                      const planner::TerminationCondition& stop) {
+  core::ScopedTimer timer(timings_, "ssmi/decide");
+  last_ = {};
+  planner::PlanResult result;
+  place_paths_.update(*state.graph);
+  if (clearance_esdf_ != state.esdf || !clearance_) {
+    clearance_ = std::make_unique<planner::EsdfClearance>(state.esdf->layer(), navigation_config_.clearance);
+    clearance_esdf_ = state.esdf;
+  }
+  std::vector<Frontier> frontiers;
+  OccupancyGrid2D grid;
+  {
+    core::ScopedTimer t(timings_, "ssmi/frontiers");
+    grid = projectOctree(octree_, state.floor_z_m, config_.grid_min_height_m, config_.grid_max_height_m);
+    frontiers = findFrontiers(grid, config_.min_frontier_cells, config_.max_frontier_cells);
+  }
+  last_.frontiers = frontiers.size();
+  planner::NavigationMaps maps;
+  maps.places = &place_paths_;
+  maps.clearance = clearance_.get();
+  maps.ground_truth = state.ground_truth;
+  maps.floor_z_m = state.floor_z_m;
+  std::size_t evaluated = 0;
+  for (const Frontier& f : frontiers) {
+    if (static_cast<int>(evaluated) >= config_.max_candidates) break;
+    if (stop && stop()) {
+      result.status = PlannerStatus::kAborted;
+      result.message = "stopped while evaluating frontiers";
+      return result;
+    }
+    const auto goal = snapGoal(grid, f.centroid_m, state.floor_z_m);
+    if (!goal) {
+      ++last_.no_goal;
+      continue;
+    }
+    if (dropped(*goal)) {
+      ++last_.dropped;
+      continue;
+    }
+    ++evaluated;
+    const planner::NavigationResult nav = navigator_.plan(state.robot.xy, *goal, maps);
+    if (!nav.ok()) {
+      ++last_.unreachable;
+      continue;
+    }
+    SsmiCandidate c;
+    c.frontier_centroid = f.centroid_m;
+    c.path = nav.waypoints;
+    c.path_length_m = nav.length_m;
+    {
+      core::ScopedTimer t(timings_, "ssmi/information");
+      c.information_nats = pathInformation(c.path, state.floor_z_m, c.goal, c.rays);
+    }
+    last_.rays += c.rays;
+    c.score = c.information_nats / std::max(c.path_length_m, config_.min_path_length_m);
+    if (c.information_nats >= config_.min_information_nats) last_.candidates.push_back(std::move(c));
+  }
+  std::stable_sort(last_.candidates.begin(), last_.candidates.end(),
+                   [](const SsmiCandidate& a, const SsmiCandidate& b) { return a.score > b.score; });
+  if (last_.candidates.empty()) {
+    const bool unreachable = last_.unreachable > 0;
+    result.status = unreachable ? PlannerStatus::kUnreachable : PlannerStatus::kNoCandidates;
+    result.message = fmt::format(
+        "{} frontiers: {} without a goal, {} near visited goals, {} unreachable, none with "
+        "information >= {:.2f} nats", last_.frontiers, last_.no_goal, last_.dropped,
+        last_.unreachable, config_.min_information_nats);
+    current_goal_.reset();
+    return result;
+  }
+  const SsmiCandidate& best = last_.candidates.front();
+  result.status = PlannerStatus::kGoalFound;
+  result.goal.pose = best.goal;
+  result.goal.utility = best.information_nats;
+  result.path = best.path;
+  for (std::size_t i = 1; i < last_.candidates.size(); ++i)
+    result.tour.push_back({last_.candidates[i].goal, 0, last_.candidates[i].information_nats});
+  result.message = fmt::format(
+      "{} frontiers, {} candidates ({} rays); goal ({:.2f}, {:.2f}) via a {:.1f} m path: "
+      "{:.1f} nats, {:.2f} nats/m", last_.frontiers, last_.candidates.size(), last_.rays,
+      best.goal.xy.x(), best.goal.xy.y(), best.path_length_m, best.information_nats, best.score);
+  current_goal_ = best.goal;
+  return result;
+}
+
+void SsmiPlanner::goalFinished(const planner::PlannerState& state, bool reached) {
+  (void)state;
+  if (!current_goal_) return;
+  Spot* spot = nullptr;
+  for (Spot& s : spots_)
+    if ((s.xy - current_goal_->xy).norm() <= config_.visited_radius_m) spot = &s;
+  if (spot == nullptr) {
+    spots_.push_back({current_goal_->xy, 0, false});
+    spot = &spots_.back();
+  }
+  if (reached)
+    spot->reached = true;
+  else
+    ++spot->failures;
+  current_goal_.reset();
+}
+
+}  // namespace dsgx::ssmi
