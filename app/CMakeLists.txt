@@ -25,7 +25,7 @@ add_executable(dsgx
 configure_file(${PROJECT_SOURCE_DIR}/cmake/build_dir.h.in
                ${CMAKE_BINARY_DIR}/generated/dsgx/build_dir.h @ONLY)
 target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools dsgx::eval
-                                   dsgx::builder dsgx::planner dsgx::ssmi
+                                   dsgx::builder dsgx::planner dsgx::baselines dsgx::ssmi
                                    CLI11::CLI11 fmt::fmt
                                    OpenCV::imgcodecs OpenCV::imgproc)
 dsgx_target_warnings(dsgx)

@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "dsgx/baselines/mesh_frontier_planner.h"
+#include "dsgx/baselines/random_planner.h"
+#include "dsgx/baselines/voxel_frontier_planner.h"
 #include "dsgx/builder/dsg_builder.h"
 #include "dsgx/builder/simulated_agent.h"
 #include "dsgx/eval/eval_config.h"
@@ -57,6 +60,9 @@ struct AppConfig {
   eval::EvalConfig eval;
   planner::DsgPlannerConfig planner;
   planner::ExplorationConfig exploration;
+  baselines::VoxelFrontierConfig voxel_frontier;  // `--planner voxel-frontier` (and random's candidates)
+  baselines::MeshFrontierConfig mesh_frontier;    // `--planner mesh-frontier`
+  baselines::RandomPlannerConfig random_planner;  // `--planner random`
   ssmi::SsmiConfig ssmi;  // the SSMI baseline (`--planner ssmi`)
   OutputConfig output;
 
@@ -72,6 +78,9 @@ struct AppConfig {
     v.section("eval", eval);
     v.section("planner", planner);
     v.section("exploration", exploration);
+    v.section("voxel_frontier", voxel_frontier);
+    v.section("mesh_frontier", mesh_frontier);
+    v.section("random_planner", random_planner);
     v.section("ssmi", ssmi);
     v.section("output", output);
   }

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "dsgx/baselines/mesh_frontier_planner.h"
+#include "dsgx/baselines/random_planner.h"
+#include "dsgx/baselines/voxel_frontier_planner.h"
 #include "dsgx/core/error.h"
 #include "dsgx/mesh/labels.h"
 #include "dsgx/render/sensor.h"
@@ -32,7 +35,7 @@ planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene&
 
 std::vector<std::string> plannerNames() {
   // Baselines add their names here, in the order of the comparison table's columns.
-  return {"dsg", "ssmi"};
+  return {"dsg", "voxel-frontier", "mesh-frontier", "ssmi", "random"};
 }
 
 std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const AppConfig& cfg,
@@ -43,6 +46,23 @@ std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const App
         plannerConfig(cfg, scene, seed), rooms::makeObjectRoomModel(cfg.dsg.rooms, "dsg.rooms"),
         timings);
   // Baselines: one branch each, below.
+  if (name == "voxel-frontier" || name == "mesh-frontier" || name == "random") {
+    // Frontier baselines and the random floor: their own sections, the DSG planner's
+    // navigation, clearance, place graph, camera and TSP (baselines::sharedSetup).
+    const baselines::SharedSetup shared = baselines::sharedSetup(plannerConfig(cfg, scene, seed));
+    baselines::VoxelFrontierConfig vf = cfg.voxel_frontier;
+    vf.views.seed += seed;
+    if (name == "voxel-frontier")
+      return std::make_unique<baselines::VoxelFrontierPlanner>(vf, shared, timings);
+    if (name == "mesh-frontier") {
+      baselines::MeshFrontierConfig mf = cfg.mesh_frontier;
+      mf.seed += seed;
+      return std::make_unique<baselines::MeshFrontierPlanner>(mf, shared, timings);
+    }
+    baselines::RandomPlannerConfig rc = cfg.random_planner;
+    rc.seed += seed;
+    return std::make_unique<baselines::RandomPlanner>(rc, vf, shared, timings);
+  }
   if (name == "ssmi") {
     // SSMI: its own section, the DSG planner's navigation, the sensor's camera for its rays.
     const planner::DsgPlannerConfig p = plannerConfig(cfg, scene, seed);

@@ -1,0 +1,85 @@
+// Voxel-frontier extraction (baselines/frontier_voxels.h) per map update on the office: the map
+// is built through render::Sensor + places::FrontEnd along the first kWarmupFrames frames of
+// the office's ground-truth tour; then, for each of kMeasuredFrames further frames, the
+// incremental update of an extractor that saw every earlier frame, beside a full re-extraction
+// of the same map (the baseline, measured in the same run), and the clustering of the result.
+// Counters (means over the measured frames): incremental_ms, full_ms, full_over_incremental,
+// cluster_ms, frontier_voxels, clusters, blocks_extracted, blocks_total, mismatch (1 if the
+// incremental set ever differed from the full one).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "dsgx/baselines/frontier_voxels.h"
+#include "dsgx/mesh/ground_truth_tour.h"
+#include "dsgx/mesh/scene_io.h"
+#include "dsgx/places/front_end.h"
+#include "dsgx/render/camera.h"
+#include "dsgx/render/sensor.h"
+
+namespace dsgx::baselines {
+namespace {
+
+constexpr int kWarmupFrames = 200;
+constexpr int kMeasuredFrames = 30;
+constexpr double kCameraHeightM = 1.0;
+constexpr double kPitchRad = 0.2;
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void BM_FrontierIncrementalVsFull(benchmark::State& state) {
+  const mesh::Scene scene = mesh::loadScene("office_600", mesh::ImportConfig{});
+  const render::Sensor sensor(scene, render::SensorConfig{});
+  const auto tour = mesh::groundTruthTour(scene.ground_truth, mesh::TourConfig{});
+  const double floor_z = scene.ground_truth.start->position.z();
+  const FrontierConfig config;
+  for (auto _ : state) {
+    places::FrontEnd front_end;
+    FrontierExtractor incremental(config);
+    double inc_ms = 0, full_ms = 0, cluster_ms = 0, voxels = 0, clusters = 0, blocks = 0, total = 0;
+    bool mismatch = false;
+    const int frames = std::min<int>(kWarmupFrames + kMeasuredFrames, static_cast<int>(tour.size()));
+    for (int i = 0; i < frames; ++i) {
+      const auto& p = tour[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d eye(p.xy.x(), p.xy.y(), floor_z + kCameraHeightM);
+      front_end.processFrame(sensor.render(render::sensorPose(eye, p.yaw_rad, kPitchRad),
+                                           static_cast<std::uint64_t>(i)));
+      const auto t_inc = Clock::now();
+      const FrontierUpdateStats s = incremental.update(front_end.map(), floor_z);
+      const double inc = msSince(t_inc);
+      if (i < kWarmupFrames) continue;
+      const std::vector<places::GlobalIndex> inc_voxels = incremental.voxels();
+      const auto t_full = Clock::now();
+      const std::vector<places::GlobalIndex> full = extractAllFrontiers(front_end.map(), config, floor_z);
+      full_ms += msSince(t_full);
+      inc_ms += inc;
+      const auto t_cluster = Clock::now();
+      const auto cl = clusterFrontiers(inc_voxels, front_end.map().geometry(),
+                                       config.max_cluster_voxels, config.min_cluster_voxels);
+      cluster_ms += msSince(t_cluster);
+      voxels += static_cast<double>(inc_voxels.size());
+      clusters += static_cast<double>(cl.size());
+      blocks += static_cast<double>(s.blocks_extracted);
+      total += static_cast<double>(s.blocks_total);
+      mismatch = mismatch || full != inc_voxels;
+    }
+    const double n = frames - kWarmupFrames;
+    state.counters["incremental_ms"] = inc_ms / n;
+    state.counters["full_ms"] = full_ms / n;
+    state.counters["full_over_incremental"] = full_ms / inc_ms;
+    state.counters["cluster_ms"] = cluster_ms / n;
+    state.counters["frontier_voxels"] = voxels / n;
+    state.counters["clusters"] = clusters / n;
+    state.counters["blocks_extracted"] = blocks / n;
+    state.counters["blocks_total"] = total / n;
+    state.counters["mismatch"] = mismatch ? 1 : 0;
+  }
+}
+BENCHMARK(BM_FrontierIncrementalVsFull)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace dsgx::baselines
+BENCHMARK_MAIN();
