@@ -7,6 +7,7 @@ add_executable(dsgx
   cmd_map.cc
   cmd_render.cc
   cmd_scene.cc
+  cmd_serve.cc
   cmd_spectral.cc
   cmd_test.cc
   compare_manifest.cc
@@ -26,6 +27,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/build_dir.h.in
                ${CMAKE_BINARY_DIR}/generated/dsgx/build_dir.h @ONLY)
 target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools dsgx::eval
                                    dsgx::builder dsgx::planner dsgx::baselines dsgx::ssmi
+                                   dsgx::viewer
                                    CLI11::CLI11 fmt::fmt
                                    OpenCV::imgcodecs OpenCV::imgproc)
 dsgx_target_warnings(dsgx)

@@ -41,7 +41,7 @@ function row(list, key, value) {
   if (typeof value === 'string') dd.textContent = value;
   else {
     const pre = document.createElement('pre');
-    pre.textContent = stringifyLossless(value, 1);
+    pre.textContent = stringifyLossless(value, 0);
     dd.appendChild(pre);
   }
   list.append(dt, dd);
