@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
+#include <string_view>
 
 #include <assimp/Importer.hpp>
 #include <assimp/commonMetaData.h>
@@ -207,6 +210,52 @@ LoadedMesh convert(const aiScene& scene, const std::string& extension, const Mes
                    (message.empty() ? std::string("unknown assimp error") : message));
 }
 
+// Assimp 5.2's PLY reader spins forever on a file whose header never ends, and reports an
+// ASCII body cut short only as "no triangles": check both before handing PLY data over.
+// `text` is the file's content (or its first bytes for the header check).
+void checkPly(std::string_view text, const std::string& source) {
+  if (text.substr(0, 3) != "ply") return;
+  const std::size_t end = text.find("end_header");
+  if (end == std::string_view::npos)
+    throw InputError(source + ": truncated PLY header (no end_header line)");
+  std::string_view header = text.substr(0, end);
+  if (header.find("format ascii") == std::string_view::npos) return;
+  // ASCII: one line per element row.
+  std::size_t rows = 0;
+  for (std::size_t pos = 0; (pos = header.find("element ", pos)) != std::string_view::npos;) {
+    pos += 8;
+    const std::size_t eol = header.find('\n', pos);
+    const std::string line(header.substr(pos, eol - pos));
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) continue;
+    try {
+      rows += static_cast<std::size_t>(std::stoull(line.substr(space + 1)));
+    } catch (const std::exception&) {
+      throw InputError(source + ": PLY header line 'element " + line + "' has no row count");
+    }
+  }
+  std::size_t lines = 0;
+  std::size_t pos = text.find('\n', end);
+  while (pos != std::string_view::npos && pos + 1 < text.size()) {
+    const std::size_t next = text.find('\n', pos + 1);
+    const std::string_view line = text.substr(pos + 1, (next == std::string_view::npos ? text.size() : next) - pos - 1);
+    if (line.find_first_not_of(" \t\r") != std::string_view::npos) ++lines;
+    pos = next;
+  }
+  if (lines < rows)
+    throw InputError(source + ": truncated PLY: the header declares " + std::to_string(rows) +
+                     " element rows, the file has " + std::to_string(lines));
+}
+
+void checkPlyFile(const std::filesystem::path& path, const std::string& source) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[3] = {};
+  if (!in.read(magic, 3) || std::string_view(magic, 3) != "ply") return;
+  in.seekg(0);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  checkPly(text, source);
+}
+
 }  // namespace
 
 std::size_t LoadedMesh::triangleCount() const {
@@ -220,6 +269,7 @@ LoadedMesh loadMeshFile(const std::filesystem::path& path, const MeshFrame& fram
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(source + ": file does not exist or is not a regular file");
+  checkPlyFile(path, source);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
@@ -236,6 +286,7 @@ LoadedMesh loadMeshFile(const std::filesystem::path& path, const MeshFrame& fram
 LoadedMesh loadMeshMemory(std::span<const std::byte> data, const std::string& format_hint,
                           const std::string& source_name, const MeshFrame& frame) {
   if (data.empty()) throw InputError(source_name + ": the mesh data is empty");
+  checkPly(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), source_name);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {

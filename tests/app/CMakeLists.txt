@@ -15,9 +15,17 @@ dsgx_add_test(test_compare
   LIBS ${_compare_libs})
 target_include_directories(test_compare PRIVATE ${PROJECT_SOURCE_DIR}/app)
 
+# The real binary end to end; only the manifest and table readers are linked in.
 dsgx_add_test(test_compare_e2e
-  SOURCES compare_e2e_test.cc ${_compare_sources}
-  LIBS ${_compare_libs})
+  SOURCES compare_e2e_test.cc ${PROJECT_SOURCE_DIR}/app/compare_manifest.cc
+          ${PROJECT_SOURCE_DIR}/app/compare_table.cc
+  LIBS dsgx::core fmt::fmt
+  LABELS long)
 target_include_directories(test_compare_e2e PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(test_compare_e2e PRIVATE DSGX_BIN="$<TARGET_FILE:dsgx>")
 add_dependencies(test_compare_e2e dsgx)
+
+# Bad input at the command line: exit code 2 and a message naming the file, line or key.
+dsgx_add_test(test_cli_errors SOURCES cli_errors_test.cc LIBS)
+target_compile_definitions(test_cli_errors PRIVATE DSGX_BIN="$<TARGET_FILE:dsgx>")
+add_dependencies(test_cli_errors dsgx)
