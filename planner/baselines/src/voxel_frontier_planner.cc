@@ -32,7 +32,7 @@ std::vector<FrontierCandidate> VoxelFrontierPlanner::candidates(
   last_.extraction = extractor_.update(*state.map, state.floor_z_m);
   std::vector<places::GlobalIndex> voxels;
   {
-    core::ScopedTimer timer(timings_, "baselines/frontier_cluster");
+    core::ScopedTimer timer(timings_, "baselines/frontier_filter");
     for (const places::GlobalIndex& g : extractor_.voxels()) {
       auto it = visits_.find(g);
       if (it == visits_.end() || it->second < config_.max_visits_per_voxel) voxels.push_back(g);
