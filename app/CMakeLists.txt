@@ -10,6 +10,7 @@ add_executable(dsgx
   cmd_serve.cc
   cmd_spectral.cc
   cmd_test.cc
+  cmd_view.cc
   compare_manifest.cc
   compare_plots.cc
   compare_pool.cc
@@ -26,7 +27,7 @@ add_executable(dsgx
 configure_file(${PROJECT_SOURCE_DIR}/cmake/build_dir.h.in
                ${CMAKE_BINARY_DIR}/generated/dsgx/build_dir.h @ONLY)
 target_link_libraries(dsgx PRIVATE dsgx::core dsgx::mesh dsgx::render dsgx::places dsgx::spectral_tools dsgx::eval
-                                   dsgx::builder dsgx::planner dsgx::baselines dsgx::ssmi
+                                   dsgx::builder dsgx::planner dsgx::baselines dsgx::ssmi dsgx::render_gl
                                    dsgx::viewer
                                    CLI11::CLI11 fmt::fmt
                                    OpenCV::imgcodecs OpenCV::imgproc)

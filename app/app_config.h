@@ -24,6 +24,7 @@
 #include "dsgx/places/front_end.h"
 #include "dsgx/planner/dsg_planner.h"
 #include "dsgx/planner/exploration.h"
+#include "dsgx/render/gl/view_config.h"
 #include "dsgx/render/sensor.h"
 #include "dsgx/ssmi/ssmi_planner.h"
 
@@ -65,6 +66,7 @@ struct AppConfig {
   baselines::RandomPlannerConfig random_planner;  // `--planner random`
   ssmi::SsmiConfig ssmi;  // the SSMI baseline (`--planner ssmi`)
   OutputConfig output;
+  render::gl::ViewConfig view;
 
   template <class V>
   void declare(V& v) {
@@ -83,6 +85,7 @@ struct AppConfig {
     v.section("random_planner", random_planner);
     v.section("ssmi", ssmi);
     v.section("output", output);
+    v.section("view", view);
   }
 };
 

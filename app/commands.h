@@ -40,6 +40,7 @@ void registerMapCommand(CLI::App& root, AppContext& ctx);
 void registerTestCommand(CLI::App& root, AppContext& ctx);
 void registerRenderCommand(CLI::App& root, AppContext& ctx);
 void registerEvalCommand(CLI::App& root, AppContext& ctx);
+void registerViewCommand(CLI::App& root, AppContext& ctx);
 void registerServeCommand(CLI::App& root, AppContext& ctx);
 
 }  // namespace dsgx::app

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app::registerExploreCommand(root, ctx);
   app::registerCompareCommand(root, ctx);
   app::registerEvalCommand(root, ctx);
+  app::registerViewCommand(root, ctx);
   app::registerServeCommand(root, ctx);
   app::registerTestCommand(root, ctx);
 

@@ -90,19 +90,47 @@ void ViewCamera::fitDepthRange(const Eigen::AlignedBox3d& bounds) {
 
 ViewCamera orbitCamera(const Eigen::AlignedBox3d& bounds, double aspect, double fov_y_deg,
                        double azimuth_deg, double elevation_deg, double margin) {
-  ViewCamera cam;
-  cam.fov_y_deg = fov_y_deg;
   const Eigen::AlignedBox3d b =
       bounds.isEmpty() ? Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1)) : bounds;
-  cam.target = b.center();
+  return orbitCamera(corners(b), aspect, fov_y_deg, azimuth_deg, elevation_deg, margin);
+}
+
+ViewCamera orbitCamera(const std::vector<Eigen::Vector3d>& points, double aspect, double fov_y_deg,
+                       double azimuth_deg, double elevation_deg, double margin) {
+  ViewCamera cam;
+  cam.fov_y_deg = fov_y_deg;
+  Eigen::AlignedBox3d b;
+  for (const auto& p : points) b.extend(p);
+  if (b.isEmpty()) b = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
   const double az = azimuth_deg * kDegToRad, el = elevation_deg * kDegToRad;
   const Eigen::Vector3d back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   cam.up = upFor(-back);
   const Eigen::Vector3d right = (-back).cross(cam.up).normalized();
   const double ty = std::tan(0.5 * fov_y_deg * kDegToRad), tx = ty * aspect;
-  // Each corner must lie inside the frustum: |x| <= (D - z) tx / margin, same for y.
+  cam.target = b.center();
   double distance = 0.1;
-  for (const auto& c : corners(b)) {
+  // Fit, then re-aim at the middle of the points' projection and fit again: a few rounds
+  // centre the picture (each round shrinks the off-centre share).
+  for (int round = 0; round < 4; ++round) {
+    // Each point must lie inside the frustum: |x| <= (D - z) tx / margin, same for y.
+    distance = 0.1;
+    for (const auto& c : points) {
+      const Eigen::Vector3d r = c - cam.target;
+      const double z = r.dot(back);
+      distance = std::max({distance, z + std::abs(r.dot(right)) * margin / tx,
+                           z + std::abs(r.dot(cam.up)) * margin / ty});
+    }
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    for (const auto& c : points) {
+      const Eigen::Vector3d r = c - cam.target;
+      const double depth = distance - r.dot(back);
+      x_lo = std::min(x_lo, r.dot(right) / depth), x_hi = std::max(x_hi, r.dot(right) / depth);
+      y_lo = std::min(y_lo, r.dot(cam.up) / depth), y_hi = std::max(y_hi, r.dot(cam.up) / depth);
+    }
+    cam.target += distance * (0.5 * (x_lo + x_hi) * right + 0.5 * (y_lo + y_hi) * cam.up);
+  }
+  distance = 0.1;
+  for (const auto& c : points) {
     const Eigen::Vector3d r = c - cam.target;
     const double z = r.dot(back);
     distance = std::max({distance, z + std::abs(r.dot(right)) * margin / tx,

@@ -294,6 +294,26 @@ Eigen::AlignedBox3d ViewScene::bounds() const {
   return b;
 }
 
+std::vector<Eigen::Vector3d> ViewScene::framingPoints(std::size_t max_mesh_points) const {
+  std::vector<Eigen::Vector3d> out;
+  const std::size_t n = mesh.positions.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + max_mesh_points - 1) / std::max<std::size_t>(max_mesh_points, 1));
+  for (std::size_t i = 0; i < n; i += stride) out.push_back(mesh.positions[i].cast<double>());
+  for (const auto& s : spheres)
+    for (int k = 0; k < 3; ++k)
+      for (const double sign : {-1.0, 1.0}) {
+        Eigen::Vector3d p = s.center.cast<double>();
+        p[k] += sign * s.radius_m;
+        out.push_back(p);
+      }
+  for (const auto& l : lines) {
+    out.push_back(l.a.cast<double>());
+    out.push_back(l.b.cast<double>());
+  }
+  for (const auto& l : labels) out.push_back(l.anchor.cast<double>());
+  return out;
+}
+
 ViewScene buildViewScene(const dsg::SceneGraph& graph, const ViewMesh* mesh,
                          const ViewConfig& config, const LayerSet& layers) {
   ViewScene out;

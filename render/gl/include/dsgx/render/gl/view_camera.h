@@ -4,6 +4,7 @@
 // Pixel coordinates: x to the right, y down, pixel (u, v) covering [u, u + 1) x [v, v + 1).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -34,6 +35,10 @@ struct ViewCamera {
 // A perspective 3/4 view from above: the eye at `azimuth_deg` about world z (0 = +x) and
 // `elevation_deg` above the horizon, far enough that the whole `bounds` fits the image.
 ViewCamera orbitCamera(const Eigen::AlignedBox3d& bounds, double aspect, double fov_y_deg,
+                       double azimuth_deg, double elevation_deg, double margin = 1.05);
+// The same view fit to a set of points (what is drawn, not its box): the aim is shifted so the
+// points' projection is centred, and the eye is as close as lets every point in the image.
+ViewCamera orbitCamera(const std::vector<Eigen::Vector3d>& points, double aspect, double fov_y_deg,
                        double azimuth_deg, double elevation_deg, double margin = 1.05);
 // Top-down orthographic view (image up = world +y) of `bounds`.
 ViewCamera topCamera(const Eigen::AlignedBox3d& bounds, double aspect, double margin = 1.05);

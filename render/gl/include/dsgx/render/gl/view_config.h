@@ -17,9 +17,9 @@ struct LayerHeights {
   double mesh_m = 0.0;
   double objects_m = 0.0;
   double agents_m = 0.0;
-  double places_m = 3.5;
-  double rooms_m = 6.5;
-  double building_m = 9.0;
+  double places_m = 3.0;
+  double rooms_m = 5.0;
+  double building_m = 6.5;
 
   template <class V>
   void declare(V& v) {
@@ -60,9 +60,9 @@ struct ViewConfig {
   int msaa_samples = 8;
   // Camera presets. Orbit: a perspective 3/4 view from above, fit to the graph's bounds.
   double fov_y_deg = 35.0;
-  double orbit_azimuth_deg = -60.0;   // direction the eye sits at, about world z from +x
-  double orbit_elevation_deg = 40.0;  // above the horizon
-  double fit_margin = 1.05;           // framing slack around the bounds (1 = tight)
+  double orbit_azimuth_deg = -70.0;   // direction the eye sits at, about world z from +x
+  double orbit_elevation_deg = 45.0;  // above the horizon
+  double fit_margin = 1.12;           // framing slack around the bounds (1 = tight; labels)
 
   template <class V>
   void declare(V& v) {

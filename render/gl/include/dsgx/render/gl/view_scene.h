@@ -82,6 +82,9 @@ struct ViewScene {
 
   // Bounds of everything drawn (spheres with their radius); empty when nothing is.
   Eigen::AlignedBox3d bounds() const;
+  // Points whose projection frames the picture: sphere extremes, line ends, label anchors and
+  // (at most `max_mesh_points`, evenly strided) mesh vertices.
+  std::vector<Eigen::Vector3d> framingPoints(std::size_t max_mesh_points = 20000) const;
 };
 
 // Throws InputError for a node in a layer the view does not know (not objects/agents, places,
