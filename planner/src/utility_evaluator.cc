@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "dsgx/core/error.h"
@@ -22,9 +23,15 @@ struct UtilityEvaluator::RegionCache {
     double entropy = 0.0;
     std::size_t num_voxels = 0;
   };
+  // One primitive's voxels, keyed by its kind and numbers.
+  struct Primitive {
+    std::array<double, 8> key{};
+    std::vector<detail::VoxelRef> voxels;
+  };
   std::vector<double> key;
   std::vector<bool> blocked;  // per segment
   bool built = false;
+  std::vector<Primitive> primitives;  // the unblocked ones of the last build
   std::vector<Part> parts;
   detail::RegionEntropy result;
 };
@@ -49,9 +56,36 @@ bool syncGeometry(Cache& cache, detail::RegionInput& in, const places::GridGeome
   cache.key = in.key;
   cache.blocked = std::move(blocked);
   cache.built = true;
+  // Primitives that did not change keep their voxel lists.
+  std::vector<Cache::Primitive> old_primitives = std::move(cache.primitives);
+  cache.primitives.clear();
+  const auto add = [&](const std::array<double, 8>& key, const auto& primitive) {
+    for (Cache::Primitive& o : old_primitives)
+      if (o.key == key && !o.voxels.empty()) {
+        cache.primitives.push_back(std::move(o));
+        return;
+      }
+    cache.primitives.push_back({key, detail::primitiveVoxels(primitive, geometry)});
+  };
+  for (const detail::Sphere& p : in.region.spheres)
+    add({0, p.centre.x(), p.centre.y(), p.centre.z(), p.radius_m, 0, 0, 0}, p);
+  for (const detail::Segment& p : in.region.segments)
+    if (!p.blocked) add({1, p.a.x(), p.a.y(), p.a.z(), p.b.x(), p.b.y(), p.b.z(), p.radius_m}, p);
+  for (const detail::Shell& p : in.region.shells)
+    add({2, p.lo.x(), p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z(), p.thickness_m}, p);
+  std::vector<const std::vector<detail::VoxelRef>*> lists;
+  for (const Cache::Primitive& p : cache.primitives) lists.push_back(&p.voxels);
+  // Parts whose voxels did not change keep their partial sums (both lists sorted by block).
+  std::vector<Cache::Part> old = std::move(cache.parts);
   cache.parts.clear();
-  for (detail::BlockVoxels& v : detail::regionVoxels(in.region, geometry))
-    cache.parts.push_back({std::move(v), 0, 0.0, 0});
+  auto o = old.begin();
+  for (detail::BlockVoxels& v : detail::unionByBlock(lists)) {
+    while (o != old.end() && o->voxels.block < v.block) ++o;
+    if (o != old.end() && o->voxels.block == v.block && o->voxels.linear == v.linear)
+      cache.parts.push_back(std::move(*o));
+    else
+      cache.parts.push_back({std::move(v), 0, 0.0, 0});
+  }
   return true;
 }
 
@@ -191,6 +225,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
     ++stats.regions;
     const bool rebuilt = syncGeometry(*cache, in, layer.geometry(), *blocks_);
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
+    if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
     stats.voxels_visited += visited;
     kept[in.id] = std::move(cache);

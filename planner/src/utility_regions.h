@@ -4,6 +4,7 @@
 // objects), and the entropy of the occupancy voxels they contain. Private to planner/src.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -61,15 +62,23 @@ struct RegionEntropy {
 // Occupancy probability of a voxel's log-odds.
 double occupancyProbability(const places::OccupancyVoxel& voxel);
 
-// The voxels of a region that lie in one block: linear indices (GridGeometry::linear),
-// increasing.
+// A voxel as (its block, its linear index in the block: GridGeometry::linear); sorted by
+// block, then index.
+using VoxelRef = std::pair<places::BlockIndex, std::uint32_t>;
+
+// The voxels whose centre lies in one primitive, sorted. Only the voxels near the primitive
+// are tested (its bounding box; a segment slab by slab along its dominant axis).
+std::vector<VoxelRef> primitiveVoxels(const Sphere& sphere, const places::GridGeometry& geometry);
+std::vector<VoxelRef> primitiveVoxels(const Segment& segment, const places::GridGeometry& geometry);
+std::vector<VoxelRef> primitiveVoxels(const Shell& shell, const places::GridGeometry& geometry);
+
+// The voxels of a region that lie in one block: linear indices, increasing.
 struct BlockVoxels {
   places::BlockIndex block;
   std::vector<std::uint32_t> linear;
 };
 
-// Every voxel whose centre lies in the region (blocked segments excluded), grouped by block,
-// blocks sorted. Only the voxels in each primitive's bounding box are tested.
-std::vector<BlockVoxels> regionVoxels(const Region& region, const places::GridGeometry& geometry);
+// The union of sorted voxel lists, grouped by block (blocks sorted).
+std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists);
 
 }  // namespace dsgx::planner::detail

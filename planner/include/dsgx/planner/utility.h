@@ -102,6 +102,7 @@ struct Candidate {
 struct UtilityUpdateStats {
   std::size_t regions = 0;             // place and object regions in the graph
   std::size_t regions_recomputed = 0;  // of which recomputed from voxels this update
+  std::size_t regions_rebuilt = 0;     // of which whose voxel lists were rebuilt (geometry)
   std::size_t voxels_visited = 0;      // voxels read by the recomputation
   std::size_t blocks_recomputed = 0;   // occupancy blocks whose voxel codes were recomputed
 };
