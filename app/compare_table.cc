@@ -226,8 +226,10 @@ RunResult readRunResult(const fs::path& dir, const CompareRun& run) {
   if (reason.empty() && r.summary.value("stop_reason", std::string()) == "interrupted")
     reason = "interrupted";
   if (!reason.empty()) {
+    // The log's last line says why a process failed; after a clean exit it is only the summary.
+    const bool process_failed = !exitFailure(run_dir).empty() || !fs::exists(run_dir / kRunStatusFile);
     const std::string last = lastLogLine(run_dir / kRunLogFile);
-    if (!last.empty() && reason != "interrupted") reason += ": " + last;
+    if (process_failed && !last.empty() && reason != "interrupted") reason += ": " + last;
     r.reason = reason;
     return r;
   }
