@@ -73,11 +73,50 @@ double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x
 
 }  // namespace
 
+namespace {
+
+Eigen::Vector2d cellCentre(const mesh::NavigableFootprint& fp, std::size_t c) {
+  const auto w = static_cast<std::size_t>(fp.width);
+  return fp.origin + Eigen::Vector2d(static_cast<double>(c % w) + 0.5,
+                                     static_cast<double>(c / w) + 0.5) * fp.resolution_m;
+}
+
+std::vector<Eigen::Vector2d> sampleCells(const mesh::NavigableFootprint& fp,
+                                         const std::vector<std::size_t>& cells, std::size_t n,
+                                         std::uint64_t seed);
+
+}  // namespace
+
 std::vector<Eigen::Vector2d> samplePathPoints(const mesh::NavigableFootprint& fp, std::size_t n,
                                               std::uint64_t seed) {
   std::vector<std::size_t> cells;
   for (std::size_t i = 0; i < fp.cells.size(); ++i)
     if (fp.cells[i]) cells.push_back(i);
+  return sampleCells(fp, cells, n, seed);
+}
+
+std::vector<Eigen::Vector2d> samplePathPoints(const mesh::GroundTruth& gt, std::size_t n,
+                                              std::uint64_t seed) {
+  const mesh::NavigableFootprint& fp = gt.footprint;
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < fp.cells.size(); ++i) {
+    if (!fp.cells[i]) continue;
+    const Eigen::Vector2d c = cellCentre(fp, i);
+    for (const mesh::GtRoom& r : gt.rooms)
+      if (r.counted && mesh::pointInPolygon(r.polygon, c)) {
+        cells.push_back(i);
+        break;
+      }
+  }
+  if (cells.empty()) return samplePathPoints(fp, n, seed);
+  return sampleCells(fp, cells, n, seed);
+}
+
+namespace {
+
+std::vector<Eigen::Vector2d> sampleCells(const mesh::NavigableFootprint& fp,
+                                         const std::vector<std::size_t>& cells, std::size_t n,
+                                         std::uint64_t seed) {
   std::vector<Eigen::Vector2d> pts;
   if (cells.empty()) return pts;
   std::mt19937_64 rng(seed);
@@ -89,8 +128,6 @@ std::vector<Eigen::Vector2d> samplePathPoints(const mesh::NavigableFootprint& fp
   }
   return pts;
 }
-
-namespace {
 
 // Places whose sphere contains p seen from above (horizontal distance <= radius), with the
 // horizontal distance.
@@ -155,7 +192,7 @@ PlaceMetrics evaluatePlaces(const dsg::SceneGraph& graph, const mesh::GroundTrut
                !gt.footprint.navigable(c.head<2>());
   m.outside_fraction = detail::ratio(outside, m.count);
 
-  const auto pts = samplePathPoints(gt.footprint, 2 * static_cast<std::size_t>(cfg.path_pairs), cfg.seed);
+  const auto pts = samplePathPoints(gt, 2 * static_cast<std::size_t>(cfg.path_pairs), cfg.seed);
   m.path_pairs = pts.size() / 2;
   std::size_t found = 0;
   double total_m = 0.0;

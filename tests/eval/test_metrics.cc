@@ -223,6 +223,27 @@ TEST(PlaceMetrics, PathsAcrossAGap) {
   EXPECT_EQ(evaluatePlaces(s.graph, mesh::GroundTruth{}, cfg).path_pairs, 0u);
 }
 
+TEST(PlaceMetrics, PathPointsLieInCountedRoomsOnly) {
+  GapScene s = gapScene();
+  mesh::GtRoom left, right;
+  left.polygon = {{0, 0}, {1.5, 0}, {1.5, 1}, {0, 1}};
+  right.polygon = {{2.5, 0}, {4, 0}, {4, 1}, {2.5, 1}};
+  right.counted = false;  // e.g. a terrace: not a room of the metrics
+  s.gt.rooms = {left, right};
+  const auto pts = samplePathPoints(s.gt, 400, 42);
+  ASSERT_EQ(pts.size(), 400u);
+  for (const auto& p : pts) EXPECT_LT(p.x(), 1.5 + 1e-9);
+  EvalConfig cfg;
+  cfg.seed = 42;
+  // The left chain is connected: every pair of points in the counted room is joined.
+  EXPECT_DOUBLE_EQ(evaluatePlaces(s.graph, s.gt, cfg).paths_found, 1.0);
+  // With both rooms counted, the gap splits half the pairs again.
+  s.gt.rooms[1].counted = true;
+  const double both = evaluatePlaces(s.graph, s.gt, cfg).paths_found;
+  EXPECT_GT(both, 0.35);
+  EXPECT_LT(both, 0.65);
+}
+
 // GT: chair, table, sofa in A (explored), bed in B (not explored), lamp in E.
 mesh::GroundTruth objectTruth() {
   mesh::GroundTruth gt = fiveRooms();

@@ -87,5 +87,10 @@ ObjectMetrics evaluateObjects(const dsg::SceneGraph& graph, const mesh::GroundTr
 // 2k and 2k + 1. Empty when the footprint has no navigable cell.
 std::vector<Eigen::Vector2d> samplePathPoints(const mesh::NavigableFootprint& footprint,
                                               std::size_t count, std::uint64_t seed);
+// The same over the navigable cells whose centre lies in a counted room's floor polygon (only
+// counted rooms enter the metrics: an outdoor terrace or an unnamed store room does not), or
+// over the whole footprint when no counted room covers a navigable cell.
+std::vector<Eigen::Vector2d> samplePathPoints(const mesh::GroundTruth& gt, std::size_t count,
+                                              std::uint64_t seed);
 
 }  // namespace dsgx::eval
