@@ -334,9 +334,10 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
 bool DsgPlanner::shouldReplan(const PlannerState& state) {
   if (!current_goal_) return false;
   core::ScopedTimer timer(timings_, "planner/should_replan");
-  utility_.update(*state.graph, *state.map, timings_);
-  const EntityUtility* e = utility_.findEntity(current_goal_->target);
-  return e == nullptr || e->own_utility <= config_.utility.epsilon;
+  // Only the goal's own region is brought up to date (the next plan() updates everything).
+  const std::optional<double> own =
+      utility_.currentOwnUtility(*state.graph, *state.map, current_goal_->target);
+  return !own || *own <= config_.utility.epsilon;
 }
 
 void DsgPlanner::goalFinished(const PlannerState& state, bool reached) {

@@ -237,6 +237,36 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   return stats;
 }
 
+std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph& graph,
+                                                         const places::VoxelMap& map,
+                                                         dsg::NodeId id) {
+  const dsg::Node* node = graph.findNode(id);
+  if (node == nullptr || !(layout::isPlace(id) || layout::isObject(id))) return std::nullopt;
+  std::optional<detail::RegionInput> input;
+  if (layout::isPlace(id)) {
+    // The place's segments depend on its neighbours: build every place's input (cheap, no
+    // voxels) and keep the one asked for.
+    for (detail::RegionInput& in : detail::placeRegions(graph, detail::placeIds(graph), config_))
+      if (in.id == id) input = std::move(in);
+  } else {
+    input = detail::objectRegion(*node, config_);
+  }
+  if (!input) return std::nullopt;
+  const auto& layer = map.occupancy();
+  const detail::VoxelInterest interest{config_.free_probability_max,
+                                       config_.occupied_probability_min,
+                                       config_.unobserved_at_frontier_only};
+  std::shared_ptr<RegionCache>& cache = regions_[id];
+  if (!cache) cache = std::make_shared<RegionCache>();
+  // No endUpdate(): the other regions' block entries stay cached for the next full update.
+  blocks_->beginUpdate(layer);
+  syncGeometry(*cache, *input, layer.geometry(), *blocks_);
+  evaluate(*cache, *blocks_, interest);
+  const double entropy = cache->result.entropy;
+  if (layout::isPlace(id)) return config_.w_geometric_places * entropy;
+  return config_.w_geometric_objects * entropy + objectSemanticEntropy(graph, *node);
+}
+
 void UtilityEvaluator::aggregate(const dsg::SceneGraph& graph,
                                  const std::vector<dsg::NodeId>& places,
                                  const std::vector<dsg::NodeId>& objects) {

@@ -521,6 +521,40 @@ TEST(Utility, FrontierAcrossABlockFaceIsIncremental) {
   EXPECT_EQ(eval.update(g, map).regions_recomputed, 0u);
 }
 
+// The replan poll's one-entity evaluation equals a full update, after the map and the graph
+// changed, and leaves the next full update exact.
+TEST(Utility, CurrentOwnUtilityOfOneEntityEqualsAFullUpdate) {
+  places::VoxelMap map(mapConfig());
+  dsg::SceneGraph g;
+  const dsg::NodeId p1 = addPlace(g, 1, centre(5, 5, 5), 0.35);
+  const dsg::NodeId p2 = addPlace(g, 2, centre(12, 5, 5), 0.3);
+  const dsg::NodeId o = addObject(g, 1, {0.2, 1.0, 0.2}, {0.4, 1.3, 0.5}, {{"chair", 0.7}, {"table", 0.3}});
+  g.addEdge(p1, o);
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 9; ++j) setVoxel(map, {i, j, 5}, -2.0f);
+  UtilityConfig c;
+  c.edge_max_length_m = 1.0;  // p1 and p2 share a potential-edge segment
+  UtilityEvaluator eval(c);
+  eval.update(g, map);
+  // The map grows and p2 moves; only the asked-for entities are recomputed.
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 12; ++j) setVoxel(map, {i, j, 6}, j % 3 == 0 ? 0.3f : -2.5f);
+  g.findNode(p2)->as<dsg::PlaceNodeAttributes>()->position = centre(11, 6, 5);
+  UtilityEvaluator fresh(c);
+  fresh.update(g, map);
+  for (const dsg::NodeId id : {p1, p2, o}) {
+    const std::optional<double> own = eval.currentOwnUtility(g, map, id);
+    ASSERT_TRUE(own.has_value());
+    EXPECT_EQ(*own, fresh.getEntity(id).own_utility) << dsg::NodeSymbol(id).str();
+  }
+  EXPECT_FALSE(eval.currentOwnUtility(g, map, dsg::NodeSymbol(layout::kPlacePrefix, 99)));
+  EXPECT_FALSE(eval.currentOwnUtility(g, map, addRoom(g, 1, {{"kitchen", 1.0}})));
+  // The next full update agrees with a fresh evaluator everywhere.
+  fresh.update(g, map);
+  eval.update(g, map);
+  for (const auto& [id, e] : fresh.entities()) EXPECT_EQ(eval.getEntity(id).utility, e.utility);
+}
+
 TEST(UtilityConfig, RejectsBadInput) {
   UtilityConfig zero;
   zero.w_geometric_places = 0.0;

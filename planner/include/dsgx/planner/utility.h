@@ -39,6 +39,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -134,6 +135,13 @@ class UtilityEvaluator {
                             core::Timings* timings = nullptr);
   // Forgets every cached region: the next update recomputes everything.
   void reset();
+
+  // The own utility of one place or object from the current graph and map, recomputing only
+  // that entity's region (through the same caches, so it equals what update() would give it;
+  // entities() is not changed). For the planner's replan poll (~1 Hz while travelling), which
+  // needs only the current goal. nullopt when the node is not a place or object of the graph.
+  std::optional<double> currentOwnUtility(const dsg::SceneGraph& graph,
+                                          const places::VoxelMap& map, dsg::NodeId id);
 
   // Values per node (places, objects, rooms, buildings), sorted by id.
   const std::map<dsg::NodeId, EntityUtility>& entities() const { return entities_; }
