@@ -1,13 +1,17 @@
 include(GoogleTest)
-# dsgx_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, discovered by CTest.
+# dsgx_add_test(NAME SOURCES... LIBS ... [LABELS ...] [ENVIRONMENT VAR=value ...]): one
+# GoogleTest binary, discovered by CTest; ENVIRONMENT overrides variables for its tests.
 function(dsgx_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   dsgx_target_warnings(${name})
   set(_props TIMEOUT 600)
   if(T_LABELS)
     list(APPEND _props LABELS "${T_LABELS}")
+  endif()
+  if(T_ENVIRONMENT)
+    list(APPEND _props ENVIRONMENT "${T_ENVIRONMENT}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
 endfunction()
