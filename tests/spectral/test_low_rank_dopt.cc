@@ -161,6 +161,48 @@ TEST(LowRankDOpt, MarginalInformationIsTheInverseResistanceToTheAnchor) {
   EXPECT_THROW(ev.marginalInformation(c.n), PoseGraphError);
 }
 
+// Dense weighted Laplacian of n nodes with the given edges.
+Eigen::MatrixXd denseLaplacian(std::size_t n, const EdgeEnds& ends, const std::vector<double>& w) {
+  const auto dim = static_cast<Eigen::Index>(n);
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(dim, dim);
+  for (std::size_t j = 0; j < ends.size(); ++j) {
+    const auto a = static_cast<Eigen::Index>(ends[j].first);
+    const auto b = static_cast<Eigen::Index>(ends[j].second);
+    l(a, a) += w[j];
+    l(b, b) += w[j];
+    l(a, b) -= w[j];
+    l(b, a) -= w[j];
+  }
+  return l;
+}
+
+TEST(LowRankDOpt, NewNodeMarginalsAreTheAugmentedInverseDiagonal) {
+  // Branches with closures to existing nodes, to the anchor, chords among new nodes and edges
+  // among existing nodes: S⁻¹ equals the new nodes' block of the dense (L'_r)⁻¹.
+  for (std::uint64_t seed = 3; seed <= 8; ++seed) {
+    const RandomCase c = randomCase(seed, 30 + seed, 2 + seed);
+    EdgeEnds all = c.ends;
+    std::vector<double> w = c.weights;
+    for (const WeightedEdge& e : c.edges) {
+      all.emplace_back(e.from, e.to);
+      w.push_back(e.weight);
+    }
+    const std::size_t total = c.n + c.extra;
+    const auto m = static_cast<Eigen::Index>(total) - 1;
+    const Eigen::MatrixXd inv = denseLaplacian(total, all, w).bottomRightCorner(m, m).inverse();
+    DOptEvaluator ev(c.n, c.ends, c.weights);
+    std::vector<double> marginals;
+    const DOptUpdate u = ev.evaluate(c.extra, c.edges, &marginals);
+    ASSERT_EQ(marginals.size(), c.extra);
+    for (std::size_t a = 0; a < c.extra; ++a) {
+      const auto r = static_cast<Eigen::Index>(c.n + a) - 1;
+      EXPECT_NEAR(marginals[a], 1.0 / inv(r, r), 1e-9 / inv(r, r)) << seed << " node " << a;
+    }
+    const double ref = refactorizedLogDetReduced(c.n, c.ends, c.weights, c.extra, c.edges);
+    EXPECT_LE(std::abs(u.log_det_reduced - ref), 1e-9 * std::abs(ref)) << seed;
+  }
+}
+
 TEST(LowRankDOpt, RejectsBadInput) {
   EXPECT_THROW(DOptEvaluator(3, {{0, 1}}, {1.0}), PoseGraphError);  // disconnected
   EXPECT_THROW(DOptEvaluator(3, {{0, 1}, {1, 2}}, {1.0}), PoseGraphError);

@@ -1,6 +1,7 @@
 #include "dsgx/spectral/low_rank_dopt.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -18,23 +19,19 @@ namespace {
 
 constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
 
+// The incidence of one new edge, split into its existing (reduced, anchor dropped) and its new
+// rows; an edge has at most two ends, so no allocation.
 struct Incidence {
-  std::vector<std::pair<std::size_t, double>> existing;  // (reduced node + 1, sign), anchor skipped
-  std::vector<std::pair<std::size_t, double>> added;     // (new node − n, sign)
+  struct End {
+    std::size_t node = 0;  // existing: node index (> 0); new: node − n
+    double sign = 0.0;
+    Eigen::Index slot = 0;  // existing only: position among the touched nodes
+  };
+  std::array<End, 2> existing{};
+  std::array<End, 2> added{};
+  std::size_t num_existing = 0;
+  std::size_t num_added = 0;
 };
-
-// Dot product of two sparse vectors with ascending indices.
-double sparseDot(const std::vector<std::pair<int, double>>& a,
-                 const std::vector<std::pair<int, double>>& b) {
-  double sum = 0.0;
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (a[i].first < b[j].first) ++i;
-    else if (b[j].first < a[i].first) ++j;
-    else sum += a[i++].second * b[j++].second;
-  }
-  return sum;
-}
 
 }  // namespace
 
@@ -81,7 +78,8 @@ double DOptEvaluator::marginalInformation(std::size_t node) {
   if (node == 0) return anchor_degree_;
   std::size_t solves = 0;
   const SparseVector& z = column(node, solves);
-  const double resistance = sparseDot(z, z);
+  double resistance = 0.0;  // (L_r⁻¹)_ii = ‖z_i‖²
+  for (const auto& entry : z) resistance += entry.second * entry.second;
   return resistance > 0.0 ? 1.0 / resistance : 0.0;
 }
 
@@ -93,60 +91,114 @@ DOptUpdate DOptEvaluator::evaluate(std::size_t extra_nodes, const std::vector<We
                                    std::vector<double>* new_marginals) {
   if (new_marginals) new_marginals->assign(extra_nodes, 0.0);
   const std::size_t total = n_ + extra_nodes;
-  const Eigen::Index m = static_cast<Eigen::Index>(edges.size());
   DOptUpdate out;
   out.nodes = total;
-  // Incidence of each new edge, split into existing (reduced) and new rows.
+  // Incidence of each new edge; "coupled" edges are those with an existing non-anchor end.
+  // Only they give nonzero rows of G (an uncoupled edge's row of U_E is zero), so H and K are
+  // block diagonal: H = diag(H_c, I), K = diag(W_c^½ H_c⁻¹ W_c^½, W_u), and the dense work is
+  // on the coupled edges only (the closures and the branch's first odometry edge).
   std::vector<Incidence> inc(edges.size());
+  std::vector<std::size_t> touched;
+  std::vector<std::size_t> coupled;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     const WeightedEdge& e = edges[j];
     if (e.from >= total || e.to >= total || e.from == e.to)
       throw PoseGraphError("candidate edge with invalid end nodes");
     if (!std::isfinite(e.weight) || e.weight < 0.0)
       throw PoseGraphError("candidate edge weight must be finite and non-negative");
+    Incidence& i = inc[j];
     for (const auto& [node, sign] : {std::pair{e.from, 1.0}, std::pair{e.to, -1.0}}) {
-      if (node >= n_) inc[j].added.emplace_back(node - n_, sign);
-      else if (node > 0) inc[j].existing.emplace_back(node, sign);
+      if (node >= n_) i.added[i.num_added++] = {node - n_, sign, 0};
+      else if (node > 0) i.existing[i.num_existing++] = {node, sign, 0};
     }
+    for (std::size_t a = 0; a < i.num_existing; ++a) touched.push_back(i.existing[a].node);
+    if (i.num_existing > 0) coupled.push_back(j);
   }
-  // G = U_Eᵀ L_r⁻¹ U_E = (L⁻¹ P U_E)ᵀ (L⁻¹ P U_E) from the cached sparse z_u.
-  std::vector<std::size_t> touched;
-  for (const Incidence& i : inc)
-    for (const auto& [x, sx] : i.existing) touched.push_back(x);
   std::sort(touched.begin(), touched.end());
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (const std::size_t j : coupled)
+    for (std::size_t a = 0; a < inc[j].num_existing; ++a) {
+      Incidence::End& end = inc[j].existing[a];
+      end.slot = std::lower_bound(touched.begin(), touched.end(), end.node) - touched.begin();
+    }
+  // (L_r⁻¹) among the touched nodes = ZᵀZ, Z = [z_u] (the cached sparse columns L⁻¹ P e_u)
+  // scattered into a dense block over the union of their elimination-tree paths.
   const Eigen::Index t = static_cast<Eigen::Index>(touched.size());
-  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(t, t);  // (L_r⁻¹) among touched nodes
-  for (Eigen::Index a = 0; a < t; ++a)
-    for (Eigen::Index b = 0; b <= a; ++b)
-      inv(a, b) = inv(b, a) = sparseDot(column(touched[a], out.new_solves),
-                                        column(touched[b], out.new_solves));
-  auto slot = [&](std::size_t x) {
-    return std::lower_bound(touched.begin(), touched.end(), x) - touched.begin();
-  };
-  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m, m);
-  for (Eigen::Index l = 0; l < m; ++l)
-    for (const auto& [y, sy] : inc[l].existing)
-      for (Eigen::Index j = 0; j <= l; ++j)
-        for (const auto& [x, sx] : inc[j].existing) g(j, l) += sx * sy * inv(slot(x), slot(y));
-  const Eigen::MatrixXd g_full = g.selfadjointView<Eigen::Upper>();
-  Eigen::VectorXd w_half(m);
-  for (Eigen::Index j = 0; j < m; ++j) w_half[j] = std::sqrt(edges[j].weight);
-  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(m, m) +
-                            w_half.asDiagonal() * g_full * w_half.asDiagonal();
+  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(t, t);
+  if (t > 0) {
+    std::vector<const SparseVector*> cols(touched.size());
+    for (std::size_t a = 0; a < touched.size(); ++a)
+      cols[a] = &column(touched[a], out.new_solves);
+    if (row_of_.size() != n_ - 1) row_of_.assign(n_ - 1, -1);
+    std::vector<int> rows;
+    for (const SparseVector* z : cols)
+      for (const auto& entry : *z)
+        if (row_of_[static_cast<std::size_t>(entry.first)] < 0) {
+          row_of_[static_cast<std::size_t>(entry.first)] = static_cast<int>(rows.size());
+          rows.push_back(entry.first);
+        }
+    Eigen::MatrixXd z = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), t);
+    for (Eigen::Index a = 0; a < t; ++a)
+      for (const auto& [pivot, value] : *cols[static_cast<std::size_t>(a)])
+        z(row_of_[static_cast<std::size_t>(pivot)], a) = value;
+    for (const int pivot : rows) row_of_[static_cast<std::size_t>(pivot)] = -1;
+    inv.noalias() = z.transpose() * z;
+  }
+  // G_c = U_Eᵀ L_r⁻¹ U_E on the coupled edges, H_c = I + W_c^½ G_c W_c^½.
+  const Eigen::Index mc = static_cast<Eigen::Index>(coupled.size());
+  Eigen::VectorXd w_half(mc);
+  for (Eigen::Index p = 0; p < mc; ++p)
+    w_half[p] = std::sqrt(edges[coupled[static_cast<std::size_t>(p)]].weight);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Identity(mc, mc);
+  for (Eigen::Index p = 0; p < mc; ++p) {
+    const Incidence& ip = inc[coupled[static_cast<std::size_t>(p)]];
+    for (Eigen::Index q = 0; q <= p; ++q) {
+      const Incidence& iq = inc[coupled[static_cast<std::size_t>(q)]];
+      double g = 0.0;
+      for (std::size_t a = 0; a < ip.num_existing; ++a)
+        for (std::size_t b = 0; b < iq.num_existing; ++b) {
+          const Incidence::End& x = ip.existing[a];
+          const Incidence::End& y = iq.existing[b];
+          g += x.sign * y.sign * inv(x.slot, y.slot);
+        }
+      h(p, q) += w_half[p] * g * w_half[q];
+      h(q, p) = h(p, q);
+    }
+  }
   const Eigen::LLT<Eigen::MatrixXd> h_llt(h);
   if (h_llt.info() != Eigen::Success) throw PoseGraphError("low-rank update: H is not SPD");
   const double log_det_h = 2.0 * h_llt.matrixLLT().diagonal().array().log().sum();
-  // S = U_N K U_Nᵀ with K = W^½ H⁻¹ W^½.
-  const Eigen::MatrixXd k =
-      w_half.asDiagonal() * h_llt.solve(Eigen::MatrixXd(w_half.asDiagonal()));
+  // S = U_N K U_Nᵀ: uncoupled edges add w_j a_N a_Nᵀ, coupled ones K_c = W_c^½ H_c⁻¹ W_c^½.
   const Eigen::Index kn = static_cast<Eigen::Index>(extra_nodes);
   Eigen::MatrixXd s = Eigen::MatrixXd::Zero(kn, kn);
-  for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index l = 0; l < m; ++l)
-      for (const auto& [a, sa] : inc[j].added)
-        for (const auto& [b, sb] : inc[l].added)
-          s(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) += sa * sb * k(j, l);
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    const Incidence& i = inc[j];
+    if (i.num_existing > 0) continue;
+    for (std::size_t a = 0; a < i.num_added; ++a)
+      for (std::size_t b = 0; b < i.num_added; ++b) {
+        const Incidence::End& x = i.added[a];
+        const Incidence::End& y = i.added[b];
+        s(static_cast<Eigen::Index>(x.node), static_cast<Eigen::Index>(y.node)) +=
+            x.sign * y.sign * edges[j].weight;
+      }
+  }
+  if (mc > 0) {
+    const Eigen::MatrixXd k =
+        w_half.asDiagonal() * h_llt.solve(Eigen::MatrixXd(w_half.asDiagonal()));
+    for (Eigen::Index p = 0; p < mc; ++p) {
+      const Incidence& ip = inc[coupled[static_cast<std::size_t>(p)]];
+      for (Eigen::Index q = 0; q < mc; ++q) {
+        const Incidence& iq = inc[coupled[static_cast<std::size_t>(q)]];
+        for (std::size_t a = 0; a < ip.num_added; ++a)
+          for (std::size_t b = 0; b < iq.num_added; ++b) {
+            const Incidence::End& x = ip.added[a];
+            const Incidence::End& y = iq.added[b];
+            s(static_cast<Eigen::Index>(x.node), static_cast<Eigen::Index>(y.node)) +=
+                x.sign * y.sign * k(p, q);
+          }
+      }
+    }
+  }
   double log_det_s = 0.0;
   if (kn > 0) {
     const Eigen::LLT<Eigen::MatrixXd> s_llt(s);

@@ -90,6 +90,7 @@ class DOptEvaluator {
   std::optional<BlockGraphMatrix> laplacian_;  // absent when n < 2
   double log_det_ = 0.0;
   std::unordered_map<std::size_t, SparseVector> columns_;
+  std::vector<int> row_of_;  // scratch of evaluate(): pivot → row of the dense block, −1 between calls
 };
 
 // Baseline: log det L'_r of the augmented graph by building and factorising it from scratch
