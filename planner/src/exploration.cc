@@ -41,6 +41,7 @@ PlannerState ExplorationLoop::state() const {
   s.esdf = &session_.frontEnd().esdf();
   s.ground_truth = ground_truth_;
   s.agent_graph = &session_.dsg().agentGraph();
+  s.mesh = &session_.frontEnd().meshIntegrator();
   s.robot = {agent_.pose().xy, agent_.pose().yaw_rad};
   s.floor_z_m = agent_.floorZ();
   s.sim_time_s = agent_.timeS();

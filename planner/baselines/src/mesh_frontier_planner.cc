@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -59,13 +60,12 @@ places::GlobalIndex MeshFrontierPlanner::keyOf(const Eigen::Vector3d& p) const {
           static_cast<int>(std::floor(p.z() / voxel_size_m_))};
 }
 
-IndexedMesh MeshFrontierPlanner::currentMesh(const places::VoxelMap& map) {
-  core::ScopedTimer timer(timings_, "baselines/mesh_update");
-  if (meshed_map_ != &map) mesher_.clear();
-  meshed_map_ = &map;
-  voxel_size_m_ = map.geometry().voxel_size_m;
-  mesher_.update(map);
-  const places::SemanticMesh m = mesher_.weldedMesh();
+IndexedMesh MeshFrontierPlanner::currentMesh(const planner::PlannerState& state) {
+  core::ScopedTimer timer(timings_, "baselines/mesh_weld");
+  if (state.mesh == nullptr)
+    throw std::logic_error("mesh-frontier planner: the planner state carries no mesh");
+  voxel_size_m_ = state.map->geometry().voxel_size_m;
+  const places::SemanticMesh m = state.mesh->weldedMesh();
   IndexedMesh out;
   out.vertices.reserve(m.vertices.size());
   for (const auto& v : m.vertices) out.vertices.push_back(v.cast<double>());
@@ -110,7 +110,7 @@ planner::PlanResult MeshFrontierPlanner::plan(const planner::PlannerState& state
   core::ScopedTimer timer(timings_, "baselines/mesh_frontier_decide");
   current_keys_.clear();
   navigation_.sync(state);
-  IndexedMesh mesh = currentMesh(*state.map);
+  IndexedMesh mesh = currentMesh(state);
   std::vector<MeshFrontierCluster> clusters;
   {
     core::ScopedTimer t(timings_, "baselines/mesh_frontier_extract");

@@ -16,6 +16,7 @@
 
 #include "dsgx/dsg/scene_graph.h"
 #include "dsgx/places/esdf_integrator.h"
+#include "dsgx/places/mesh_integrator.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/spectral/agent_graph.h"
 
@@ -42,14 +43,16 @@ struct Viewpoint {
 };
 
 // What a planner may read when deciding. Pointers are never null except `ground_truth`,
-// which is set only in the `ground_truth` navigation mode, and `agent_graph` (the robot's
-// pose graph, for the trajectory term), null when the loop keeps none.
+// which is set only in the `ground_truth` navigation mode, `agent_graph` (the robot's
+// pose graph, for the trajectory term), null when the loop keeps none, and `mesh` (the front
+// end's reconstructed mesh, current after every meshing frame), null when none is kept.
 struct PlannerState {
   const dsg::SceneGraph* graph = nullptr;
   const places::VoxelMap* map = nullptr;
   const places::EsdfIntegrator* esdf = nullptr;
   const mesh::GroundTruth* ground_truth = nullptr;
   const spectral::AgentGraph* agent_graph = nullptr;
+  const places::MeshIntegrator* mesh = nullptr;
   Pose2 robot;
   double floor_z_m = 0.0;        // floor height under the robot [m]
   double sim_time_s = 0.0;       // simulated time since the start [s]

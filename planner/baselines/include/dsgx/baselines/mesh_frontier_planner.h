@@ -1,8 +1,8 @@
 #pragma once
 // The mesh-frontier baseline (the thesis's "cost-utility" agent). Per decision:
-//  1. the mesh: marching cubes of the current TSDF by a MeshIntegrator of the planner's own,
-//     re-meshing only blocks whose TSDF changed since the last decision — the same algorithm
-//     and result as the front end's mesh (PlannerState carries the map, not the mesh);
+//  1. the mesh: the front end's reconstructed mesh (PlannerState::mesh, the same mesh every
+//     planner's run writes as mesh.ply), welded — it is shared, not rebuilt, so the baseline's
+//     decision time holds only its own work;
 //  2. frontier points: vertices on boundary edges of the mesh welded within weld_epsilon_m
 //     (mesh_frontier.h; the deviation from the thesis's "vertices in one triangle" is explained
 //     there), at min_height_m..max_height_m above the floor;
@@ -29,7 +29,6 @@
 #include "dsgx/core/config.h"
 #include "dsgx/core/timing.h"
 #include "dsgx/places/index.h"
-#include "dsgx/places/mesh_integrator.h"
 #include "dsgx/planner/planner.h"
 
 namespace dsgx::baselines {
@@ -98,7 +97,7 @@ class MeshFrontierPlanner : public planner::Planner {
   const MeshFrontierConfig& config() const { return config_; }
 
  private:
-  IndexedMesh currentMesh(const places::VoxelMap& map);
+  IndexedMesh currentMesh(const planner::PlannerState& state);
   std::optional<planner::Pose2> viewpointFor(const MeshFrontierCluster& cluster,
                                              const planner::PlannerState& state);
   places::GlobalIndex keyOf(const Eigen::Vector3d& p) const;
@@ -106,8 +105,6 @@ class MeshFrontierPlanner : public planner::Planner {
   MeshFrontierConfig config_;
   core::Timings* timings_;
   BaselineNavigation navigation_;
-  places::MeshIntegrator mesher_;
-  const places::VoxelMap* meshed_map_ = nullptr;
   double voxel_size_m_ = 0.1;
   std::map<places::GlobalIndex, int> visits_;
   std::vector<places::GlobalIndex> current_keys_;
