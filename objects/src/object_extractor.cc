@@ -48,6 +48,22 @@ double distanceToBlock(const places::GridGeometry& g, const BlockIndex& b, const
   return (p.cwiseMax(lo).cwiseMin(hi) - p).norm();
 }
 
+// Distance between two axis-aligned boxes (0 when they touch or overlap) [m].
+double boxGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).norm();
+}
+
+// Share of the footprint (x-y rectangle) of `a` inside the footprint of `b`; a footprint
+// without area counts by its extent along the other axis.
+double footprintShare(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Eigen::AlignedBox2d fa(a.min().head<2>(), a.max().head<2>());
+  const Eigen::AlignedBox2d fb(b.min().head<2>(), b.max().head<2>());
+  const Eigen::AlignedBox2d i = fa.intersection(fb);
+  if (i.isEmpty()) return 0.0;
+  const double area = fa.volume();
+  return area > 0 ? i.volume() / area : 1.0;
+}
+
 Voxels unite(const Voxels& a, const Voxels& b) {
   Voxels out;
   out.reserve(a.size() + b.size());
@@ -83,6 +99,21 @@ void ObjectExtractor::checkGrid(const places::VoxelMap& map) {
     throw InputError("objects: the voxel map's grid (voxel " + std::to_string(g.voxel_size_m) +
                      " m, " + std::to_string(g.voxels_per_side) +
                      " per block side) differs from the one this extractor was fed first");
+}
+
+bool ObjectExtractor::shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_voxels,
+                                  std::uint16_t a_class, const Eigen::AlignedBox3d& b,
+                                  std::size_t b_voxels, std::uint16_t b_class) const {
+  if (containment(a, b) >= config_.merge_containment_ratio) return true;
+  // A fragment: same class, close, and much smaller than the object it lies beside.
+  if (a_class != b_class || config_.fragment_gap_m <= 0.0) return false;
+  const double small = static_cast<double>(std::min(a_voxels, b_voxels));
+  const double large = static_cast<double>(std::max(a_voxels, b_voxels));
+  if (small > config_.fragment_max_ratio * large || boxGap(a, b) > config_.fragment_gap_m)
+    return false;
+  const Eigen::AlignedBox3d& smaller = a_voxels <= b_voxels ? a : b;
+  const Eigen::AlignedBox3d& larger = a_voxels <= b_voxels ? b : a;
+  return footprintShare(smaller, larger) >= config_.fragment_min_footprint_overlap;
 }
 
 double ObjectExtractor::maxExtentM(std::uint16_t class_id) const {
@@ -296,7 +327,8 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       std::optional<dsg::NodeId> other;
       for (const auto& [oid, ovoxels] : pending.voxels)
         if (oid != id && (config_.merge_across_classes || pending.classes.at(oid) == cls) &&
-            containment(voxelCubesAabb(ovoxels, g), box) >= config_.merge_containment_ratio) {
+            shouldMerge(voxelCubesAabb(ovoxels, g), ovoxels.size(), pending.classes.at(oid), box,
+                        voxels.size(), cls)) {
           other = oid;
           break;
         }
@@ -305,7 +337,8 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
           if (oid != id && !pending.voxels.count(oid) && !pending.removed.count(oid) &&
               !pending.merged.count(oid) &&
               (config_.merge_across_classes || o.summary.class_id == cls) &&
-              containment(o.summary.aabb, box) >= config_.merge_containment_ratio) {
+              shouldMerge(o.summary.aabb, o.voxels.size(), o.summary.class_id, box, voxels.size(),
+                          cls)) {
             other = oid;
             break;
           }

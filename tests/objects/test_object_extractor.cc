@@ -342,6 +342,49 @@ TEST(ObjectExtractor, ObjectsWhoseBoxesContainEachOtherMerge) {
   }
 }
 
+// A table top (10 x 6 voxels at z = 7) and a 9-voxel piece of class `piece` spanning x in
+// [x0, x0 + 2], y = 2, z in [z0, z0 + 2]: a leg seen below the top past an occluder.
+std::size_t objectsWithPiece(Cls piece, int x0, int z0, bool incremental = false) {
+  places::VoxelMap map;
+  dsg::SceneGraph graph;
+  ObjectExtractor extractor;
+  for (int x = 0; x < 10; ++x)
+    for (int y = 0; y < 6; ++y) paint(map, {x, y, 7}, cls("table"));
+  if (incremental) extractor.update(map, graph, {0.5, 0.3, 0.7});
+  for (int x = x0; x <= x0 + 2; ++x)
+    for (int z = z0; z <= z0 + 2; ++z) paint(map, {x, 2, z}, piece);
+  if (incremental)
+    extractor.update(map, graph, {0.5, 0.3, 0.7});
+  else
+    extractor.updateAll(map, graph);
+  return objectIds(graph).size();
+}
+
+TEST(ObjectExtractor, FragmentsJoinTheObjectAboveOrBelowThem) {
+  // Box gap 0.2 m (z 2..4 below z 7), footprint inside the top's: one table.
+  EXPECT_EQ(objectsWithPiece(cls("table"), 1, 2), 1u);
+  EXPECT_EQ(objectsWithPiece(cls("table"), 1, 2, /*incremental=*/true), 1u);
+  // Beside the top (footprint outside it), 0.2 m away: two objects, as chairs at a table.
+  EXPECT_EQ(objectsWithPiece(cls("table"), 12, 5), 2u);
+  // Too far below (0.5 m gap), or of another class: two objects.
+  EXPECT_EQ(objectsWithPiece(cls("table"), 1, -1), 2u);
+  EXPECT_EQ(objectsWithPiece(cls("chair"), 1, 2), 2u);
+  // The rule switched off.
+  {
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectsConfig cfg;
+    cfg.fragment_gap_m = 0.0;
+    ObjectExtractor extractor(cfg);
+    for (int x = 0; x < 10; ++x)
+      for (int y = 0; y < 6; ++y) paint(map, {x, y, 7}, cls("table"));
+    for (int x = 1; x <= 3; ++x)
+      for (int z = 2; z <= 4; ++z) paint(map, {x, 2, z}, cls("table"));
+    extractor.updateAll(map, graph);
+    EXPECT_EQ(objectIds(graph).size(), 2u);
+  }
+}
+
 TEST(ObjectExtractor, MinPointsAndMaxExtentFilterClusters) {
   places::VoxelMap map;
   paintCore(map, cls("box"));                                   // 27 voxels, 0.3 m

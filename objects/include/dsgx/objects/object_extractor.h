@@ -15,8 +15,9 @@
 // observation), a cluster that no object matches and whose box is contained in an object's
 // box joins it, any other becomes a new node, and a reclustered object that no cluster matches
 // lost its support and is removed. Objects whose boxes contain each other
-// (merge_containment_ratio) then merge into the smaller id. Objects never seen changing again
-// keep their nodes. Iteration is in sorted order throughout: the same frames give the same
+// (merge_containment_ratio), and fragments beside a much larger object of their class
+// (fragment_gap_m, fragment_max_ratio), then merge into the smaller id. Objects never seen
+// changing again keep their nodes. Iteration is in sorted order throughout: the same frames give the same
 // graph.
 //
 // Node ids are 'O' symbols counting up from the first index free in the graph. The extractor
@@ -105,6 +106,11 @@ class ObjectExtractor {
                                               const Eigen::Vector3d* sensor_m) const;
   void markSeen(const places::VoxelMap& map, const std::vector<places::BlockIndex>& blocks);
   double maxExtentM(std::uint16_t class_id) const;
+  // Whether two objects (boxes, voxel counts, classes) merge: their boxes contain each other
+  // (merge_containment_ratio), or one is a fragment of the other (fragment_gap_m,
+  // fragment_max_ratio; same class only).
+  bool shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_voxels, std::uint16_t a_class,
+                   const Eigen::AlignedBox3d& b, std::size_t b_voxels, std::uint16_t b_class) const;
   void commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
               ObjectUpdateStats& stats, core::Timings* timings);
   void searchOwedBoxes(dsg::SceneGraph& graph, ObjectUpdateStats& stats, core::Timings* timings);

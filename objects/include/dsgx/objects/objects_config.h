@@ -49,6 +49,16 @@ struct ObjectsConfig {
   // fraction of the smaller box's volume ("boxes contain each other").
   double merge_containment_ratio = 0.8;
   bool merge_across_classes = false;  // when false only objects of one class merge
+  // A fragment joins an object of its class: an occluder (a stool before a table, a chair
+  // before a sofa) cuts one object into pieces above and below each other, e.g. a table top
+  // and its legs. Two objects of one class merge when their axis-aligned boxes are at most
+  // fragment_gap_m apart, the smaller has at most fragment_max_ratio of the larger's voxels,
+  // and at least fragment_min_footprint_overlap of the smaller's footprint (its box seen from
+  // above) lies in the larger's: objects side by side, as chairs at a table, stay apart.
+  // fragment_gap_m = 0 disables.
+  double fragment_gap_m = 0.3;
+  double fragment_max_ratio = 1.0;
+  double fragment_min_footprint_overlap = 0.3;
 
   // --- Attributes -----------------------------------------------------------------------
   // Classes whose mean probability is below this are folded into "other" in the
@@ -86,6 +96,12 @@ struct ObjectsConfig {
     v.field("merge_containment_ratio", merge_containment_ratio,
             "share of the smaller box inside the other for a merge", Range{0.0, 1.0});
     v.field("merge_across_classes", merge_across_classes, "objects of different classes may merge");
+    v.field("fragment_gap_m", fragment_gap_m, "largest box gap of a fragment and its object",
+            Range{0.0, 10.0});
+    v.field("fragment_max_ratio", fragment_max_ratio,
+            "largest voxel-count ratio of a fragment to its object", Range{0.0, 1.0});
+    v.field("fragment_min_footprint_overlap", fragment_min_footprint_overlap,
+            "share of a fragment's footprint inside its object's", Range{0.0, 1.0});
     v.field("min_listed_probability", min_listed_probability,
             "classes below this mean probability are folded into 'other'", Range{0.0, 1.0});
     v.field("attach_to_places", attach_to_places, "give each object its nearest place as parent");

@@ -1,0 +1,281 @@
+// Object-layer diagnostic on a bundled scene: maps the exhaustive ground-truth tour with the
+// exploration sensor (the `dsgx map --tour` defaults: camera 1.0 m high pitched 0.2 rad down,
+// 0.0025 z² depth noise, 0.5 % dropout, 10 % per-object label confusion), extracts the objects
+// in one batch (ObjectExtractor::updateAll, what the session's finish does) and scores them as
+// eval/ does (same class, centroids ≤ 0.5 m, optimal one-to-one). Then it explains the errors:
+//   every false positive: the nearest GT object of its class (matched to another node:
+//     "duplicate"; unmatched but too far: "offset"), else the GT object of another class whose
+//     box holds its centre ("wrong class"), else "no GT object";
+//   every missed GT object: pixels of its instance the tour saw within the integration range,
+//     the object-surface voxels in its box by MAP class, and the nearest node of its class.
+//
+// Usage: objects_diagnose SCENE [--seed N] [--max-frames N] [--set objects.key=value ...]
+//        [--tour.key=value via --set tour.key=value] [--quiet]
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include "dsgx/core/config.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/eval/assignment.h"
+#include "dsgx/mesh/ground_truth_tour.h"
+#include "dsgx/mesh/labels.h"
+#include "dsgx/mesh/scene_io.h"
+#include "dsgx/objects/object_extractor.h"
+#include "dsgx/objects/surface_voxels.h"
+#include "dsgx/places/voxel_map.h"
+#include "dsgx/render/sensor.h"
+
+namespace dsgx::objects {
+namespace {
+
+struct Options {
+  std::string scene;
+  std::uint64_t seed = 0;
+  std::size_t max_frames = std::numeric_limits<std::size_t>::max();
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+struct Found {
+  dsg::NodeId id;
+  std::string cls;
+  Eigen::Vector3d centre;
+  std::size_t points;
+  Eigen::Vector3d size;
+  Eigen::AlignedBox3d aabb;
+};
+
+// Distance between two boxes (0 when they touch or overlap) [m].
+double boxGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).norm();
+}
+
+bool insideBox(const mesh::OrientedBox& b, const Eigen::Vector3d& p, double margin_m) {
+  const Eigen::Vector3d local = b.rotation.transpose() * (p - b.center);
+  return (local.cwiseAbs() - b.half_extents_m).maxCoeff() <= margin_m;
+}
+
+int run(const Options& opt) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  const mesh::Scene scene = mesh::loadScene(opt.scene, mesh::ImportConfig{});
+  const mesh::GroundTruth& gt = scene.ground_truth;
+
+  // Configs: objects and tour sections, overridable with --set.
+  nlohmann::json doc = {{"objects", config::dumpConfig(ObjectsConfig{})},
+                        {"tour", config::dumpConfig(mesh::TourConfig{})},
+                        {"agent", {{"camera_height_m", 1.0}, {"camera_pitch_rad", 0.2}}}};
+  for (const auto& s : opt.sets) config::applyOverride(doc, s);
+  ObjectsConfig ocfg;
+  config::loadConfig(ocfg, doc["objects"], "objects");
+  mesh::TourConfig tcfg;
+  config::loadConfig(tcfg, doc["tour"], "tour");
+  // The app's agent defaults (builder::AgentConfig).
+  const double camera_height_m = doc["agent"]["camera_height_m"].get<double>();
+  const double camera_pitch_rad = doc["agent"]["camera_pitch_rad"].get<double>();
+
+  render::SensorConfig scfg;
+  scfg.noise.depth_noise_coeff_per_m = 0.0025;
+  scfg.noise.dropout_probability = 0.005;
+  scfg.noise.label_confusion_probability = 0.10;
+  scfg.noise.seed = opt.seed;
+  const render::Sensor sensor(scene, scfg);
+  const auto tour = mesh::groundTruthTour(gt, tcfg);
+  const double floor_z = gt.start->position.z();
+  places::VoxelMap map;
+  const double max_range = map.config().max_integration_range_m;
+  std::map<std::uint32_t, std::size_t> seen_pixels;
+  const std::size_t frames = std::min(tour.size(), opt.max_frames);
+  for (std::size_t i = 0; i < frames; ++i) {
+    const Eigen::Vector3d eye(tour[i].xy.x(), tour[i].xy.y(), floor_z + camera_height_m);
+    const render::Frame f =
+        sensor.render(render::sensorPose(eye, tour[i].yaw_rad, camera_pitch_rad - tour[i].tilt_up_rad), i);
+    for (std::size_t p = 0; p < f.pixelCount(); ++p)
+      if (f.instance_id[p] != 0 && f.depth_m[p] > 0 && f.depth_m[p] <= max_range)
+        ++seen_pixels[f.instance_id[p]];
+    map.integrate(f);
+  }
+
+  dsg::SceneGraph graph;
+  ObjectExtractor extractor(ocfg);
+  extractor.updateAll(map, graph);
+  std::vector<Found> found;
+  for (const auto& [id, o] : extractor.objects()) {
+    const dsg::Node* node = graph.findNode(id);
+    const auto* a = node ? node->as<dsg::ObjectNodeAttributes>() : nullptr;
+    if (!a) continue;
+    found.push_back({id, a->name, a->bounding_box.center, o.summary.num_points, o.summary.aabb.sizes(),
+                     o.summary.aabb});
+  }
+
+  // Matching as eval/ does it.
+  const double kMatch = 0.5;
+  std::map<std::string, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> by_class;
+  for (std::size_t i = 0; i < found.size(); ++i) by_class[found[i].cls].first.push_back(i);
+  for (std::size_t j = 0; j < gt.objects.size(); ++j) by_class[gt.objects[j].class_name].second.push_back(j);
+  std::vector<long> match_of_found(found.size(), -1), match_of_gt(gt.objects.size(), -1);
+  double total = 0;
+  std::size_t matched = 0;
+  for (const auto& [name, sides] : by_class) {
+    const auto& [l, r] = sides;
+    if (l.empty() || r.empty()) continue;
+    eval::CostMatrix cost(l.size(), std::vector<std::optional<double>>(r.size()));
+    for (std::size_t a = 0; a < l.size(); ++a)
+      for (std::size_t b = 0; b < r.size(); ++b) {
+        const double d = (found[l[a]].centre - gt.objects[r[b]].centroid).norm();
+        if (d <= kMatch) cost[a][b] = d;
+      }
+    for (const auto& [a, b] : eval::optimalAssignment(cost)) {
+      match_of_found[l[a]] = static_cast<long>(r[b]);
+      match_of_gt[r[b]] = static_cast<long>(l[a]);
+      total += *cost[a][b];
+      ++matched;
+    }
+  }
+  fmt::print("{}: {} frames, {} objects, {} GT, {} matched: precision {:.3f} coverage {:.3f} "
+             "mean error {:.3f} m\n",
+             opt.scene, frames, found.size(), gt.objects.size(), matched,
+             found.empty() ? 0.0 : double(matched) / found.size(),
+             double(matched) / gt.objects.size(), matched ? total / matched : 0.0);
+  if (opt.quiet) return 0;
+
+  // Matched errors, worst first.
+  std::vector<std::pair<double, std::size_t>> errs;
+  for (std::size_t i = 0; i < found.size(); ++i)
+    if (match_of_found[i] >= 0)
+      errs.push_back({(found[i].centre - gt.objects[match_of_found[i]].centroid).norm(), i});
+  std::sort(errs.rbegin(), errs.rend());
+  fmt::print("-- matched, largest errors\n");
+  for (std::size_t k = 0; k < std::min<std::size_t>(errs.size(), 12); ++k) {
+    const Found& f = found[errs[k].second];
+    const auto& g = gt.objects[match_of_found[errs[k].second]];
+    const Eigen::Vector3d d = f.centre - g.centroid;
+    fmt::print("  {:14s} {:5.3f} m  d=({:+.2f},{:+.2f},{:+.2f}) size ({:.2f},{:.2f},{:.2f}) vs GT "
+               "({:.2f},{:.2f},{:.2f}) {}\n",
+               f.cls, errs[k].first, d.x(), d.y(), d.z(), f.size.x(), f.size.y(), f.size.z(),
+               2 * g.box.half_extents_m.x(), 2 * g.box.half_extents_m.y(),
+               2 * g.box.half_extents_m.z(), g.name);
+  }
+
+  fmt::print("-- false positives\n");
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (match_of_found[i] >= 0) continue;
+    const Found& f = found[i];
+    std::string cause = "no GT object";
+    double best = std::numeric_limits<double>::infinity();
+    long near = -1;
+    for (std::size_t j = 0; j < gt.objects.size(); ++j)
+      if (gt.objects[j].class_name == f.cls) {
+        const double d = (gt.objects[j].centroid - f.centre).norm();
+        if (d < best) best = d, near = static_cast<long>(j);
+      }
+    if (near >= 0 && best <= kMatch)
+      cause = fmt::format("duplicate of GT '{}' ({:.2f} m)", gt.objects[near].name, best);
+    else if (near >= 0 && best <= 1.5)
+      cause = fmt::format("offset from GT '{}' ({:.2f} m, {})", gt.objects[near].name, best,
+                          match_of_gt[near] >= 0 ? "matched" : "unmatched");
+    else
+      for (const auto& g : gt.objects)
+        if (insideBox(g.box, f.centre, 0.1)) {
+          cause = fmt::format("wrong class: inside GT {} '{}'", g.class_name, g.name);
+          break;
+        }
+    double gap = std::numeric_limits<double>::infinity();
+    long other = -1;
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (k != i && found[k].cls == f.cls && boxGap(found[k].aabb, f.aabb) < gap)
+        gap = boxGap(found[k].aabb, f.aabb), other = static_cast<long>(k);
+    const std::string neighbour =
+        other < 0 ? std::string("none")
+                  : fmt::format("gap {:.2f} m to {} pts ({})", gap, found[other].points,
+                                match_of_found[other] >= 0 ? "matched" : "unmatched");
+    fmt::print("  {:14s} pts {:4d} size ({:.2f},{:.2f},{:.2f}) at ({:.2f},{:.2f},{:.2f}): {}; same class {}\n",
+               f.cls, f.points, f.size.x(), f.size.y(), f.size.z(), f.centre.x(), f.centre.y(),
+               f.centre.z(), cause, neighbour);
+  }
+
+  fmt::print("-- same-class node pairs within 0.4 m (box gap)\n");
+  for (std::size_t i = 0; i < found.size(); ++i)
+    for (std::size_t k = i + 1; k < found.size(); ++k) {
+      if (found[i].cls != found[k].cls) continue;
+      const double gap = boxGap(found[i].aabb, found[k].aabb);
+      if (gap > 0.4) continue;
+      auto status = [&](std::size_t n) {
+        return match_of_found[n] >= 0
+                   ? fmt::format("{} pts matched {:.2f} m", found[n].points,
+                                 (found[n].centre - gt.objects[match_of_found[n]].centroid).norm())
+                   : fmt::format("{} pts FP", found[n].points);
+      };
+      Eigen::AlignedBox3d u = found[i].aabb;
+      u.extend(found[k].aabb);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& g : gt.objects)
+        if (g.class_name == found[i].cls) best = std::min(best, (g.centroid - u.center()).norm());
+      fmt::print("  {:14s} gap {:.2f}: {} | {} | union centre to nearest GT {:.2f} m\n", found[i].cls, gap,
+                 status(i), status(k), best);
+    }
+
+  fmt::print("-- missed GT objects\n");
+  const SurfaceFilter filter(ocfg, map);
+  std::vector<SurfaceVoxel> surface;
+  for (const auto& b : map.semantics().sortedBlockIndices()) filter.collect(map, b, surface);
+  for (std::size_t j = 0; j < gt.objects.size(); ++j) {
+    if (match_of_gt[j] >= 0) continue;
+    const auto& g = gt.objects[j];
+    std::map<std::string, std::size_t> voxels;
+    for (const SurfaceVoxel& s : surface)
+      if (insideBox(g.box, map.geometry().centerOf(s.index), 0.05))
+        ++voxels[std::string(mesh::className(mesh::ClassId{s.class_id}))];
+    std::string vs;
+    for (const auto& [c, n] : voxels) vs += fmt::format("{}:{} ", c, n);
+    double best = std::numeric_limits<double>::infinity();
+    long near = -1;
+    for (std::size_t i = 0; i < found.size(); ++i)
+      if (found[i].cls == g.class_name) {
+        const double d = (found[i].centre - g.centroid).norm();
+        if (d < best) best = d, near = static_cast<long>(i);
+      }
+    const auto px = seen_pixels.count(g.instance) ? seen_pixels.at(g.instance) : 0;
+    const Eigen::Vector3d size = 2 * g.box.half_extents_m;
+    fmt::print("  {:14s} '{}' at ({:.2f},{:.2f},{:.2f}) size ({:.2f},{:.2f},{:.2f}) px {} | voxels {}| "
+               "nearest node {}\n",
+               g.class_name, g.name, g.centroid.x(), g.centroid.y(), g.centroid.z(), size.x(),
+               size.y(), size.z(), px, vs,
+               near >= 0 ? fmt::format("{:.2f} m ({} pts, {})", best, found[near].points,
+                                       match_of_found[near] >= 0 ? "matched" : "unmatched")
+                         : std::string("none"));
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace dsgx::objects
+
+int main(int argc, char** argv) {
+  dsgx::objects::Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seed" && i + 1 < argc) opt.seed = std::stoull(argv[++i]);
+    else if (a == "--max-frames" && i + 1 < argc) opt.max_frames = std::stoull(argv[++i]);
+    else if (a == "--set" && i + 1 < argc) opt.sets.push_back(argv[++i]);
+    else if (a == "--quiet") opt.quiet = true;
+    else opt.scene = a;
+  }
+  if (opt.scene.empty()) {
+    std::fprintf(stderr, "usage: objects_diagnose SCENE [--seed N] [--max-frames N] [--set k=v]\n");
+    return 2;
+  }
+  try {
+    return dsgx::objects::run(opt);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "objects_diagnose: %s\n", e.what());
+    return 2;
+  }
+}
