@@ -88,11 +88,16 @@ class TourBuilder {
   TourBuilder(const TourConfig& c, TourPose start) : cfg_(c) { poses_.push_back(start); }
   const TourPose& last() const { return poses_.back(); }
   void turnTo(double yaw) { turnBy(angleDiff(yaw, last().yaw_rad)); }
-  void turnBy(double angle) {
+  void turnBy(double angle, double tilt_up_rad = 0.0) {
     const double step = cfg_.turn_rate_rad_s / cfg_.frame_rate_hz;
     const int n = static_cast<int>(std::ceil(std::abs(angle) / step - 1e-9));
     const TourPose from = last();
-    for (int i = 1; i <= n; ++i) push(from.xy, from.yaw_rad + angle * i / n);
+    for (int i = 1; i <= n; ++i) push(from.xy, from.yaw_rad + angle * i / n, tilt_up_rad);
+  }
+  // The turn at a room's viewpoint: level, then (look_up_rad > 0) tilted up.
+  void lookAround() {
+    turnBy(cfg_.turn_in_place_rad);
+    if (cfg_.look_up_rad > 0.0) turnBy(cfg_.turn_in_place_rad, cfg_.look_up_rad);
   }
   void follow(const std::vector<Eigen::Vector2d>& path) {
     const double step = cfg_.speed_m_s / cfg_.frame_rate_hz;
@@ -109,8 +114,9 @@ class TourBuilder {
   std::vector<TourPose> take() { return std::move(poses_); }
 
  private:
-  void push(const Eigen::Vector2d& xy, double yaw) {
-    poses_.push_back({poses_.back().t_s + 1.0 / cfg_.frame_rate_hz, xy, std::remainder(yaw, 2 * M_PI)});
+  void push(const Eigen::Vector2d& xy, double yaw, double tilt_up_rad = 0.0) {
+    poses_.push_back({poses_.back().t_s + 1.0 / cfg_.frame_rate_hz, xy,
+                      std::remainder(yaw, 2 * M_PI), tilt_up_rad});
   }
   TourConfig cfg_;
   std::vector<TourPose> poses_;
@@ -151,10 +157,10 @@ std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& c
   const auto& fp = gt.footprint;
   std::vector<Eigen::Vector2d> targets;
   for (const auto& room : gt.rooms)
-    if (room.counted)
+    if (room.counted || config.visit_uncounted_rooms)
       if (auto p = roomViewpoint(fp, room)) targets.push_back(*p);
   TourBuilder tour(config, {0.0, gt.start->position.head<2>(), gt.start->yaw_rad});
-  tour.turnBy(config.turn_in_place_rad);
+  tour.lookAround();
   std::vector<bool> visited(targets.size(), false);
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const auto here = cellOf(fp, tour.last().xy);
@@ -174,7 +180,7 @@ std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& c
     if (best < 0) break;  // the rest are unreachable
     visited[best] = true;
     tour.follow(simplify(footprintPath(fp, tour.last().xy, targets[best])));
-    tour.turnBy(config.turn_in_place_rad);
+    tour.lookAround();
   }
   return tour.take();
 }

@@ -26,7 +26,7 @@ TEST(GroundTruthTour, VisitsEveryReachableRoomWithinSpeedLimits) {
     EXPECT_LE(std::abs(std::remainder(tour[i].yaw_rad - tour[i - 1].yaw_rad, 2 * M_PI)), max_turn) << i;
   }
   for (const auto& room : gt.rooms) {
-    if (!room.counted) continue;
+    if (!room.counted && !cfg.visit_uncounted_rooms) continue;
     bool has_cell = false;
     for (int y = 0; y < gt.footprint.height && !has_cell; ++y)
       for (int x = 0; x < gt.footprint.width && !has_cell; ++x)
@@ -38,6 +38,37 @@ TEST(GroundTruthTour, VisitsEveryReachableRoomWithinSpeedLimits) {
     for (const auto& p : tour) visited = visited || pointInPolygon(room.polygon, p.xy);
     EXPECT_TRUE(visited) << "room " << room.id << " (" << room.label << ") not visited";
   }
+}
+
+TEST(GroundTruthTour, LooksUpInPlaceAfterEachLevelTurn) {
+  const auto bundled = findBundledScene("studio");
+  if (!bundled) GTEST_SKIP() << "bundled scene studio is missing (scripts/make-bundled-scenes)";
+  const GroundTruth gt = readGroundTruth(bundled->ground_truth);
+  TourConfig cfg;
+  cfg.look_up_rad = 0.4;
+  const auto tour = groundTruthTour(gt, cfg);
+  // Runs of tilted poses: each in place, every pose tilted by look_up_rad, turning a full
+  // turn_in_place_rad, right after a level pose at the same place.
+  const int per_turn = static_cast<int>(
+      std::ceil(cfg.turn_in_place_rad / (cfg.turn_rate_rad_s / cfg.frame_rate_hz) - 1e-9));
+  std::size_t runs = 0;
+  for (std::size_t i = 1; i < tour.size(); ++i) {
+    if (tour[i].tilt_up_rad == 0.0 || tour[i - 1].tilt_up_rad != 0.0) continue;
+    ++runs;
+    std::size_t j = i;
+    while (j < tour.size() && tour[j].tilt_up_rad != 0.0) {
+      EXPECT_DOUBLE_EQ(tour[j].tilt_up_rad, cfg.look_up_rad);
+      EXPECT_LT((tour[j].xy - tour[i - 1].xy).norm(), 1e-12);
+      ++j;
+    }
+    EXPECT_EQ(static_cast<int>(j - i), per_turn);
+  }
+  cfg.look_up_rad = 0.0;
+  const auto level = groundTruthTour(gt, cfg);
+  for (const auto& p : level) EXPECT_EQ(p.tilt_up_rad, 0.0);
+  // One tilted turn at the start and at each visited room's viewpoint.
+  EXPECT_GE(runs, 2u);
+  EXPECT_EQ(tour.size() - level.size(), runs * static_cast<std::size_t>(per_turn));
 }
 
 TEST(GroundTruthTour, PathAvoidsNonNavigableCellsAndFailsWhenUnreachable) {
