@@ -148,6 +148,9 @@ void BM_Replay(benchmark::State& state, const std::string& file) {
   state.counters["laplacian_s"] = s.time_laplacian_s;
   state.counters["fim_sparse_s"] = s.time_fim_sparse_s;
   state.counters["ratio"] = s.time_fim_sparse_s / s.time_laplacian_s;
+  state.counters["laplacian_cpu_s"] = s.cpu_laplacian_s;
+  state.counters["fim_sparse_cpu_s"] = s.cpu_fim_sparse_s;
+  state.counters["ratio_cpu"] = s.sparse_speedup_cpu;
 }
 BENCHMARK_CAPTURE(BM_Replay, mit, "MIT.g2o")->Name("Replay/mit")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Replay, fr079, "FR079.g2o")->Name("Replay/fr079")->Unit(benchmark::kSecond)->Iterations(1);

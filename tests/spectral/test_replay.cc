@@ -65,6 +65,17 @@ TEST(Replay, WritesOutputs) {
     EXPECT_TRUE(s["criteria"][key].contains("median_error_pct")) << key;
   EXPECT_EQ(s["nodes"], 40);
   EXPECT_TRUE(s["time_reduction"].is_number());
+  // CPU times: the sums of the steps', and their ratio.
+  double cpu_l = 0.0, cpu_f = 0.0;
+  for (const ReplayStep& st : r.steps) {
+    EXPECT_GE(st.cpu_laplacian_s, 0.0);
+    cpu_l += st.cpu_laplacian_s;
+    cpu_f += st.cpu_fim_sparse_s;
+  }
+  EXPECT_DOUBLE_EQ(s["cpu_laplacian_s"].get<double>(), cpu_l);
+  EXPECT_DOUBLE_EQ(s["cpu_fim_sparse_s"].get<double>(), cpu_f);
+  ASSERT_GT(cpu_l, 0.0);
+  EXPECT_NEAR(s["sparse_over_laplacian_cpu"].get<double>(), cpu_f / cpu_l, 1e-12 * cpu_f / cpu_l);
   std::ifstream png(dir / "criteria.png", std::ios::binary);
   char magic[4] = {};
   png.read(magic, 4);

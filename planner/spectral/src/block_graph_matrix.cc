@@ -17,39 +17,52 @@ BlockGraphMatrix::BlockGraphMatrix(std::size_t num_nodes, int block, EdgeEnds en
   blocks_.assign(ends_.size() * b_ * b_, 0.0);
   if (n_ < 2) return;
   // Reduced node r = node − 1. Column block q holds rows of the neighbours p < q, then q.
+  // The neighbour lists are one counting-sorted array (no per-node allocation): pattern
+  // construction is a per-step cost of the replay on both paths.
   const std::size_t nr = n_ - 1;
-  std::vector<std::vector<int>> lower(nr);
-  for (const auto& [i, k] : ends_) {
-    if (i == 0 || k == 0) continue;
-    const int p = static_cast<int>(std::min(i, k)) - 1, q = static_cast<int>(std::max(i, k)) - 1;
-    lower[q].push_back(p);
+  std::vector<int> start(nr + 1, 0);
+  for (const auto& [i, k] : ends_)
+    if (i != 0 && k != 0) ++start[std::max(i, k)];  // column q = max − 1, counted at q + 1
+  for (std::size_t q = 0; q < nr; ++q) start[q + 1] += start[q];
+  std::vector<int> lower(static_cast<std::size_t>(start[nr]));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& [i, k] : ends_)
+      if (i != 0 && k != 0)
+        lower[static_cast<std::size_t>(fill[std::max(i, k) - 1]++)] =
+            static_cast<int>(std::min(i, k)) - 1;
   }
-  for (auto& l : lower) {
-    std::sort(l.begin(), l.end());
-    l.erase(std::unique(l.begin(), l.end()), l.end());
+  // Sort and deduplicate each column's neighbours in place; count[q] = distinct neighbours.
+  std::vector<int> count(nr, 0);
+  for (std::size_t q = 0; q < nr; ++q) {
+    const auto first = lower.begin() + start[q], last = lower.begin() + start[q + 1];
+    std::sort(first, last);
+    count[q] = static_cast<int>(std::unique(first, last) - first);
   }
   const std::size_t dim = nr * b_;
   col_ptr_.assign(dim + 1, 0);
   for (std::size_t q = 0; q < nr; ++q)
     for (int c = 0; c < b_; ++c) {
       const std::size_t col = q * b_ + c;
-      col_ptr_[col + 1] = col_ptr_[col] + static_cast<int>(lower[q].size()) * b_ + c + 1;
+      col_ptr_[col + 1] = col_ptr_[col] + count[q] * b_ + c + 1;
     }
   row_idx_.resize(col_ptr_.back());
   for (std::size_t q = 0; q < nr; ++q)
     for (int c = 0; c < b_; ++c) {
       int pos = col_ptr_[q * b_ + c];
-      for (int p : lower[q])
-        for (int r = 0; r < b_; ++r) row_idx_[pos++] = p * b_ + r;
+      for (int l = start[q]; l < start[q] + count[q]; ++l)
+        for (int r = 0; r < b_; ++r) row_idx_[pos++] = lower[static_cast<std::size_t>(l)] * b_ + r;
       for (int r = 0; r <= c; ++r) row_idx_[pos++] = static_cast<int>(q) * b_ + r;
     }
   edge_offdiag_rank_.assign(ends_.size(), -1);
   for (std::size_t j = 0; j < ends_.size(); ++j) {
     const auto [i, k] = ends_[j];
     if (i == 0 || k == 0) continue;
-    const int p = static_cast<int>(std::min(i, k)) - 1, q = static_cast<int>(std::max(i, k)) - 1;
+    const int p = static_cast<int>(std::min(i, k)) - 1;
+    const std::size_t q = std::max(i, k) - 1;
+    const auto first = lower.begin() + start[q];
     edge_offdiag_rank_[j] =
-        static_cast<int>(std::lower_bound(lower[q].begin(), lower[q].end(), p) - lower[q].begin());
+        static_cast<int>(std::lower_bound(first, first + count[q], p) - first);
   }
   values_.assign(row_idx_.size(), 0.0);
   mode_ = mode;

@@ -9,6 +9,9 @@
 #include "dsgx/spectral/pose_graph.h"
 
 namespace dsgx::spectral {
+namespace {
+constexpr double kDgks = 0.70710678118654752;  // 1/√2
+}  // namespace
 
 void LanczosConfig::validate() const {
   if (max_iterations < 1) throw PoseGraphError("lanczos.max_iterations must be >= 1");
@@ -45,13 +48,19 @@ LanczosResult lanczos(const LinearOperator& op, Eigen::Index n, EigenTarget targ
   };
   for (Eigen::Index k = 0; k < kMax; ++k) {
     op(basis.col(k), w);
-    // Three-term recurrence and full reorthogonalisation in one projection, done twice;
-    // the diagonal entry v_kᵀ A v_k accumulates both passes' components along v_k.
-    alpha[k] = 0.0;
+    // Three-term recurrence, then full reorthogonalisation against the whole basis: one
+    // projection, repeated only when it removed more than 1 − 1/√2 of w (the DGKS "twice is
+    // enough" test), which after the recurrence is rare. The diagonal entry v_kᵀ A v_k
+    // accumulates every pass's component along v_k.
+    if (k > 0) w.noalias() -= beta[k - 1] * basis.col(k - 1);
+    alpha[k] = basis.col(k).dot(w);
+    w.noalias() -= alpha[k] * basis.col(k);
     for (int pass = 0; pass < 2; ++pass) {
+      const double before = w.norm();
       const Eigen::VectorXd h = basis.leftCols(k + 1).transpose() * w;
       w.noalias() -= basis.leftCols(k + 1) * h;
       alpha[k] += h[k];
+      if (w.norm() > kDgks * before) break;
     }
     beta[k] = w.norm();
     const Eigen::Index m = k + 1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numeric>
 
 #include "dsgx/spectral/fim.h"
@@ -14,6 +15,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double relErrorPct(double estimate, double reference) {
@@ -54,6 +61,8 @@ ReplaySummary summarize(const std::vector<ReplayStep>& steps) {
     eet.push_back(relErrorPct(st.laplacian.e_tilde, st.fim_sparse.e_tilde));
     s.time_laplacian_s += st.time_laplacian_s;
     s.time_fim_sparse_s += st.time_fim_sparse_s;
+    s.cpu_laplacian_s += st.cpu_laplacian_s;
+    s.cpu_fim_sparse_s += st.cpu_fim_sparse_s;
     if (std::isfinite(st.time_fim_dense_s)) {
       ++s.dense_steps;
       s.time_fim_dense_s += st.time_fim_dense_s;
@@ -75,6 +84,7 @@ ReplaySummary summarize(const std::vector<ReplayStep>& steps) {
     s.max_sparse_dense_rel_diff = maxDiff;
   }
   if (s.time_laplacian_s > 0) s.sparse_speedup = s.time_fim_sparse_s / s.time_laplacian_s;
+  if (s.cpu_laplacian_s > 0) s.sparse_speedup_cpu = s.cpu_fim_sparse_s / s.cpu_laplacian_s;
   return s;
 }
 
@@ -112,15 +122,19 @@ ReplayResult replay(const PoseGraph& input, const ReplayConfig& config,
     }
     st.edges = ends.size();
     auto t0 = Clock::now();
+    double cpu0 = processCpuSeconds();
     for (std::size_t j = firstNew; j < phi.size(); ++j) weights.append(phi[j]);
     LaplacianEstimator lap(st.nodes, ends, config.spectral.lanczos);
     st.laplacian = lap.estimate(weights);
     st.time_laplacian_s = since(t0);
+    st.cpu_laplacian_s = processCpuSeconds() - cpu0;
     t0 = Clock::now();
+    cpu0 = processCpuSeconds();
     BlockGraphMatrix y(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kSupernodal);
     y.setBlocks(phi);
     st.fim_sparse = sparseCriteria(y, config.spectral);
     st.time_fim_sparse_s = since(t0);
+    st.cpu_fim_sparse_s = processCpuSeconds() - cpu0;
     if (config.dense_stride > 0 && (s % config.dense_stride == 0 || s + 1 == total)) {
       t0 = Clock::now();
       BlockGraphMatrix yd(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kNone);

@@ -84,7 +84,7 @@ std::string stepsCsv(const std::vector<ReplayStep>& steps) {
   out << "step,nodes,edges";
   for (const char* path : {"laplacian", "fim_sparse", "fim_dense"})
     for (const char* c : {"T", "D", "E", "Etilde", "A"}) out << ',' << c << '_' << path;
-  out << ",time_laplacian_s,time_fim_sparse_s,time_fim_dense_s\n";
+  out << ",time_laplacian_s,time_fim_sparse_s,time_fim_dense_s,cpu_laplacian_s,cpu_fim_sparse_s\n";
   for (const ReplayStep& s : steps) {
     out << s.step << ',' << s.nodes << ',' << s.edges;
     for (const Criteria* c : {&s.laplacian, &s.fim_sparse, &s.fim_dense})
@@ -94,7 +94,7 @@ std::string stepsCsv(const std::vector<ReplayStep>& steps) {
       }
     out << ',' << s.time_laplacian_s << ',' << s.time_fim_sparse_s << ',';
     csvValue(out, s.time_fim_dense_s);
-    out << '\n';
+    out << ',' << s.cpu_laplacian_s << ',' << s.cpu_fim_sparse_s << '\n';
   }
   return out.str();
 }
@@ -114,6 +114,9 @@ nlohmann::json summaryJson(const ReplaySummary& s) {
   j["dense_steps"] = s.dense_steps;
   j["time_reduction"] = s.time_reduction ? nlohmann::json(*s.time_reduction) : nlohmann::json();
   j["sparse_over_laplacian_time"] = number(s.sparse_speedup);
+  j["cpu_laplacian_s"] = s.cpu_laplacian_s;
+  j["cpu_fim_sparse_s"] = s.cpu_fim_sparse_s;
+  j["sparse_over_laplacian_cpu"] = number(s.sparse_speedup_cpu);
   j["max_sparse_dense_rel_diff"] = number(s.max_sparse_dense_rel_diff);
   j["optimizer"] = {{"initial_cost", s.optimizer.initial_cost},
                     {"final_cost", s.optimizer.final_cost},

@@ -35,9 +35,13 @@ struct ReplayStep {
   std::size_t nodes = 0;  // step + 1
   std::size_t edges = 0;
   Criteria laplacian, fim_sparse, fim_dense;  // fim_dense NaN when the dense path did not run
-  double time_laplacian_s = 0.0;
+  double time_laplacian_s = 0.0;   // wall time
   double time_fim_sparse_s = 0.0;
   double time_fim_dense_s = kNotComputed;
+  // Process CPU time (all threads, CHOLMOD's OpenMP workers included) of the same sections:
+  // on a shared, oversubscribed machine wall times include the time other processes ran.
+  double cpu_laplacian_s = 0.0;
+  double cpu_fim_sparse_s = 0.0;
 };
 
 struct CriterionSummary {
@@ -54,6 +58,9 @@ struct ReplaySummary {
   std::size_t dense_steps = 0;
   std::optional<double> time_reduction;  // 1 − Σ t_L / Σ t_dense over the dense steps
   double sparse_speedup = kNotComputed;  // Σ t_sparse / Σ t_L over all steps
+  double cpu_laplacian_s = 0.0;          // cumulative process CPU times
+  double cpu_fim_sparse_s = 0.0;
+  double sparse_speedup_cpu = kNotComputed;  // Σ cpu_sparse / Σ cpu_L over all steps
   double max_sparse_dense_rel_diff = kNotComputed;  // consistency of the two FIM paths
   OptimizerReport optimizer;
 };
