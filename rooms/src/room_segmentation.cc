@@ -332,18 +332,19 @@ struct FilterEdge {
 std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
                                                       const RoomsConfig& config,
                                                       double* seed_level_m) {
-  const double floor_m = config.min_dilation_m;
   const auto min_size = static_cast<std::size_t>(config.min_seed_places);
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < places.size(); ++i)
-    if (places.distances_m[i] >= floor_m) order.push_back(i);
+  // Every place and edge enters (no floor): a component joined to the rest only through a
+  // passage narrower than any threshold of the sweep is judged like any other, instead of
+  // being a room because it never dies.
+  std::vector<std::size_t> order(places.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return places.distances_m[a] > places.distances_m[b];
   });
   std::vector<FilterEdge> edges;
   for (std::size_t i = 0; i < places.size(); ++i)
     for (const auto& n : places.adjacency[i])
-      if (n.index > i && n.clearance_m >= floor_m) edges.push_back({n.clearance_m, i, n.index});
+      if (n.index > i) edges.push_back({n.clearance_m, i, n.index});
   std::stable_sort(edges.begin(), edges.end(), [](const FilterEdge& x, const FilterEdge& y) {
     return x.clearance_m > y.clearance_m;
   });
@@ -352,13 +353,24 @@ std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
   std::map<std::size_t, FiltrationComponent> comps;  // by root
   std::vector<std::vector<std::size_t>> seeds;
   double lowest = std::numeric_limits<double>::infinity();
+  // A seed taken at a death is the component's own places above the saddle (places as low
+  // as the passage are the passage; growth assigns them), and it needs min_seed_places of
+  // them, also for the component a room dies into: the few places a component holds when a
+  // room joins it are no room of their own (they stay its own, and it may take its seed
+  // later when it has more). `level` is the saddle, or -inf for a component that never dies.
   auto takeSeed = [&](FiltrationComponent& c, double level) {
-    if (c.seed || c.own.empty()) return;
-    std::sort(c.own.begin(), c.own.end());
+    if (c.seed) return;
+    std::vector<std::size_t> seed;
+    for (std::size_t i : c.own)
+      if (places.distances_m[i] > level) seed.push_back(i);
+    if (seed.size() < min_size) return;
+    std::sort(seed.begin(), seed.end());
+    double lowest_place = std::numeric_limits<double>::infinity();
+    for (std::size_t i : seed) lowest_place = std::min(lowest_place, places.distances_m[i]);
     c.seed = seeds.size();
-    seeds.push_back(std::move(c.own));
+    seeds.push_back(std::move(seed));
     c.own.clear();
-    lowest = std::min(lowest, level);
+    lowest = std::min(lowest, std::isfinite(level) ? level : lowest_place);
   };
   // Higher peak first; equal peaks: the lower place index is the elder.
   auto elder = [&](std::size_t pa, std::size_t pb) {
@@ -388,8 +400,8 @@ std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
   }
   for (; next < order.size(); ++next)
     comps[order[next]] = {order[next], {order[next]}, std::nullopt};
-  for (auto& [root, c] : comps)
-    if (!c.seed && c.own.size() >= min_size) takeSeed(c, floor_m);
+  // Components that never die are the connected components of the places graph.
+  for (auto& [root, c] : comps) takeSeed(c, -std::numeric_limits<double>::infinity());
   if (seed_level_m) *seed_level_m = lowest;
   // Ordered by their smallest place index, as componentsAbove orders them.
   std::sort(seeds.begin(), seeds.end(),

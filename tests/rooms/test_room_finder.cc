@@ -49,7 +49,9 @@ TEST(RoomFinder, TwoRoomsJoinedByADoorway) {
   ASSERT_EQ(t.graph.numNodes(dsg::layout::kRoomLayer), 2u);
   EXPECT_EQ(stats.unassigned_places, 0u);
   ASSERT_TRUE(stats.threshold_m);
-  EXPECT_GT(*stats.threshold_m, 0.2);  // above the doorway's clearance
+  // The default rule (persistence) cuts both rooms at the doorway: its clearance is the level
+  // of the seeds (their places lie above it).
+  EXPECT_DOUBLE_EQ(*stats.threshold_m, 0.2);
   const NodeId ra = *finder.findRoomOf(t.a[0]);
   const NodeId rb = *finder.findRoomOf(t.b[0]);
   ASSERT_NE(ra, rb);
@@ -163,6 +165,74 @@ TEST(RoomFinder, EdgeClearanceCutsRoomsAtADoorwayTheEndsDoNotShow) {
   RoomFinder finder(config);
   EXPECT_EQ(finder.update(g).num_rooms, 2u);
   EXPECT_NE(finder.findRoomOf(a[0]), finder.findRoomOf(b[0]));
+}
+
+// A 4 m x 4 m hall and, beside it, a strip of free space 0.2 m apart in x whose middle column
+// has clearance `peak_m`, joined to the hall by one edge of clearance 0.25 m (narrower than
+// any threshold of the sweep, which starts at 0.30 m).
+struct HallAndStrip {
+  dsg::SceneGraph graph;
+  std::vector<NodeId> hall, strip;
+};
+
+HallAndStrip hallAndStrip(double width_m) {
+  HallAndStrip t;
+  t.hall = test::addBoxPlaces(t.graph, Box{0, 0, 4, 4}, 0.5, 0.25, 0);
+  t.strip = test::addBoxPlaces(t.graph, Box{4.5, 0, 4.5 + width_m, 4}, 0.2, 0.2, 100);
+  dsg::EdgeAttributes e;
+  e.weighted = true;
+  e.weight = 0.25;
+  // From (3.75, 1.75) to the strip's place nearest (middle, 2.0), on its widest column.
+  const Eigen::Vector3d target(4.5 + 0.5 * width_m, 2.0, 1.0);
+  const NodeId mid = *std::min_element(t.strip.begin(), t.strip.end(), [&](NodeId x, NodeId y) {
+    return (t.graph.getNode(x).attributes().position - target).norm() <
+           (t.graph.getNode(y).attributes().position - target).norm();
+  });
+  t.graph.addEdge(t.hall[3 * 8 + 7], mid, e);
+  return t;
+}
+
+TEST(RoomFinder, PersistenceJudgesPassagesNarrowerThanTheSweep) {
+  // A nook 0.8 m wide (peak 0.4 m) rises 0.15 m above its 0.25 m passage: furniture, part of
+  // the hall, although the passage is below min_dilation_m. A room 1.2 m wide (peak 0.6 m)
+  // behind the same passage rises 0.35 m: a room behind a narrow door.
+  for (const auto& [width, rooms] : {std::pair{0.8, 1u}, std::pair{1.2, 2u}}) {
+    SCOPED_TRACE("width " + std::to_string(width));
+    HallAndStrip t = hallAndStrip(width);
+    RoomFinder finder;
+    const RoomUpdateStats stats = finder.update(t.graph);
+    EXPECT_EQ(stats.num_rooms, rooms);
+    EXPECT_EQ(stats.unassigned_places, 0u);
+    const auto hall = finder.findRoomOf(t.hall[0]);
+    for (NodeId p : t.strip) EXPECT_EQ(finder.findRoomOf(p) == hall, rooms == 1u);
+  }
+}
+
+TEST(RoomFinder, PersistenceGivesNoRoomToTheFewPlacesARoomDiesInto) {
+  // A bathroom opens (0.4 m) onto a vestibule of two wide places that opens (0.3 m) onto a
+  // hall. The bathroom dies into the vestibule first; two places are no room: two rooms.
+  dsg::SceneGraph g;
+  const auto hall = test::addBoxPlaces(g, Box{0, 0, 4, 4}, 0.5, 0.25, 0);
+  const auto bath = test::addBoxPlaces(g, Box{7, 0, 9.5, 3}, 0.5, 0.25, 100);
+  const NodeId v0 = test::addPlace(g, 200, {5.0, 1.75, 1.0}, 1.0);
+  const NodeId v1 = test::addPlace(g, 201, {6.0, 1.75, 1.0}, 1.0);
+  test::connectPlaces(g, v0, v1);
+  auto link = [&](NodeId a, NodeId b, double clearance) {
+    dsg::EdgeAttributes e;
+    e.weighted = true;
+    e.weight = clearance;
+    g.addEdge(a, b, e);
+  };
+  link(hall[3 * 8 + 7], v0, 0.3);
+  link(v1, bath[1 * 5 + 1], 0.4);  // (7.75, 1.25), clearance 0.75
+  RoomFinder finder;
+  EXPECT_EQ(finder.update(g).num_rooms, 2u);
+  EXPECT_NE(finder.findRoomOf(hall[0]), finder.findRoomOf(bath[0]));
+  for (NodeId v : {v0, v1}) {
+    ASSERT_TRUE(finder.findRoomOf(v));
+    EXPECT_TRUE(finder.findRoomOf(v) == finder.findRoomOf(hall[0]) ||
+                finder.findRoomOf(v) == finder.findRoomOf(bath[0]));
+  }
 }
 
 TEST(RoomFinder, DeterministicWhateverTheInsertionOrder) {

@@ -20,13 +20,15 @@ struct RoomsConfig {
   // Surviving components with fewer places are not rooms (clutter, a wide spot in a corridor).
   int min_room_places = 3;
   // Which threshold of the sweep segments the rooms:
+  //  "persistence":     (default) no single threshold: each room is cut where it dies in the
+  //                     filtration (persistentSeeds in room_segmentation.h);
   //  "most_components": the largest component count held for >= min_plateau_steps
   //                     consecutive thresholds (its lowest threshold);
   //  "longest_plateau": the count held for the most consecutive thresholds (ties: more
-  //                     components), Hydra's "stable" choice;
-  //  "persistence":     no single threshold: each room is cut where it dies in the
-  //                     filtration (persistentSeeds in room_segmentation.h).
-  std::string plateau_rule = "most_components";
+  //                     components), Hydra's "stable" choice.
+  // The sweep rules need a count that holds over several thresholds; on a sparse or partial
+  // places graph it rarely does, and one component then seeds one room for the whole map.
+  std::string plateau_rule = "persistence";
   int min_plateau_steps = 3;
   // Furniture can split one room into two cores at the chosen threshold; a doorway instead
   // joins cores that rise well above it. Adjacent rooms whose weaker core peaks less than
