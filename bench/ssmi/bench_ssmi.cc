@@ -3,7 +3,8 @@
 // (SsmiPlanner::observe). Each iteration evaluates the poses of the whole tour (every tour pose
 // with 8 headings, the published rays: every 50th pixel of the top half) twice, on
 // run-length-encoded octree segments and per cell, and candidate paths (3 m straight legs from
-// every tenth tour pose, along the path every 1 m + 8 goal headings) the same two ways.
+// every tenth tour pose; the published pose sampling: the goal pose, heading of the last leg,
+// plus one every pose_spacing_m back) the same two ways.
 // Counters: rle_rays_per_s, cell_rays_per_s, rle_speedup (per-cell time / RLE time),
 // rle_paths_per_s, cell_paths_per_s, max_rel_diff (|I_rle - I_cell| / I_cell, a check),
 // integrate_ms (per frame), leaves. Times are the thread's CPU time. max_rel_diff is not 0

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <random>
 
 #include <fmt/format.h>
 
@@ -20,11 +20,14 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> informationRays(
   const Eigen::Vector3d position(pose.xy.x(), pose.xy.y(), floor_z_m + camera.camera_height_m);
   const Eigen::Isometry3d T = render::sensorPose(position, pose.yaw_rad, camera.camera_pitch_rad);
   const render::Intrinsics& k = camera.intrinsics;
-  const int rows = static_cast<int>(std::ceil(fraction * k.height - 1e-9));
+  const long rows = static_cast<long>(std::floor(fraction * k.height + 1e-9));
+  const long pixels = rows * k.width;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> rays;
-  for (int v = 0; v < rows; v += stride)
-    for (int u = 0; u < k.width; u += stride)
-      rays.emplace_back(position, T * (k.rayDirection(u, v) * camera.max_range_m));
+  rays.reserve(static_cast<std::size_t>((pixels + stride - 1) / stride));
+  for (long i = 0; i < pixels; i += stride) {
+    const int u = static_cast<int>(i % k.width), v = static_cast<int>(i / k.width);
+    rays.emplace_back(position, T * (k.rayDirection(u, v) * camera.max_range_m));
+  }
   return rays;
 }
 
@@ -83,40 +86,40 @@ double SsmiPlanner::poseInformation(const Pose2& pose, double floor_z_m, std::si
 
 double SsmiPlanner::pathInformation(const std::vector<Eigen::Vector2d>& path, double floor_z_m,
                                     Pose2& goal, std::size_t& rays) const {
-  double info = 0.0;
-  // Along the path: every pose_spacing_m, heading along the leg (the start excluded: the
-  // robot has seen it).
-  double next = config_.pose_spacing_m, walked = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
+  goal.xy = path.back();
+  goal.yaw_rad = 0.0;
+  // The goal's heading: its last leg of non-zero length.
+  for (std::size_t i = path.size(); i-- > 1;) {
     const Eigen::Vector2d d = path[i] - path[i - 1];
+    if (d.norm() > 0) {
+      goal.yaw_rad = std::atan2(d.y(), d.x());
+      break;
+    }
+  }
+  double info = poseInformation(goal, floor_z_m, &rays);
+  // Back from the goal every pose_spacing_m, heading along the leg (the robot's own position,
+  // the path's start, is not a pose: it has seen it).
+  double next = config_.pose_spacing_m, walked = 0.0;
+  for (std::size_t i = path.size(); i-- > 1;) {
+    const Eigen::Vector2d d = path[i - 1] - path[i];  // backwards
     const double len = d.norm();
     if (len <= 0) continue;
-    const double yaw = std::atan2(d.y(), d.x());
+    const double yaw = std::atan2(-d.y(), -d.x());  // the direction of travel
     while (next < walked + len - 1e-9) {
-      info += poseInformation({path[i - 1] + d * ((next - walked) / len), yaw}, floor_z_m, &rays);
+      info += poseInformation({path[i] + d * ((next - walked) / len), yaw}, floor_z_m, &rays);
       next += config_.pose_spacing_m;
     }
     walked += len;
   }
-  // At the goal: the best of goal_yaw_count headings.
-  goal.xy = path.back();
-  double best = -1.0;
-  for (int k = 0; k < config_.goal_yaw_count; ++k) {
-    const double yaw = -std::numbers::pi + 2.0 * std::numbers::pi * k / config_.goal_yaw_count;
-    const double g = poseInformation({path.back(), yaw}, floor_z_m, &rays);
-    if (g > best) {
-      best = g;
-      goal.yaw_rad = yaw;
-    }
-  }
-  return info + std::max(0.0, best);
+  return info;
 }
 
-bool SsmiPlanner::dropped(const Eigen::Vector2d& goal) const {
-  for (const Spot& s : spots_)
-    if ((s.reached || s.failures >= config_.max_goal_failures) &&
-        (s.xy - goal).norm() <= config_.visited_radius_m)
-      return true;
+bool SsmiPlanner::blacklisted(const Eigen::Vector2d& goal, double sim_time_s) const {
+  for (const FailedGoal& f : failed_) {
+    if ((f.xy - goal).norm() > config_.blacklist_radius_m) continue;
+    if (f.failures >= config_.max_goal_failures) return true;
+    if (sim_time_s < f.last_failure_s + config_.blacklist_retry_s) return true;
+  }
   return false;
 }
 
@@ -146,10 +149,38 @@ std::optional<Eigen::Vector2d> SsmiPlanner::snapGoal(const OccupancyGrid2D& grid
   return std::nullopt;
 }
 
+std::optional<SsmiCandidate> SsmiPlanner::failsafeGoal(const planner::PlannerState& state,
+                                                        const OccupancyGrid2D& grid,
+                                                        const planner::NavigationMaps& maps) {
+  std::vector<Eigen::Vector2i> free;
+  for (int r = 0; r < grid.cells.rows; ++r)
+    for (int c = 0; c < grid.cells.cols; ++c)
+      if (grid.at(r, c) == kFreeCell) free.emplace_back(r, c);
+  if (free.empty()) return std::nullopt;
+  std::mt19937_64 rng(config_.seed * 0x9E3779B97F4A7C15ull + state.decision_index);
+  std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+  for (int k = 0; k < config_.failsafe_samples; ++k) {
+    const Eigen::Vector2i rc = free[pick(rng)];
+    const Eigen::Vector2d xy = grid.cellCenter(rc.x(), rc.y());
+    if (!clearance_->isFree(xy, state.floor_z_m)) continue;
+    const planner::NavigationResult nav = navigator_.plan(state.robot.xy, xy, maps);
+    if (!nav.ok() || nav.length_m <= config_.min_candidate_path_m) continue;
+    SsmiCandidate c;
+    c.frontier_centroid = xy;
+    c.path = nav.waypoints;
+    c.path_length_m = nav.length_m;
+    c.information_nats = pathInformation(c.path, state.floor_z_m, c.goal, c.rays);
+    c.score = c.information_nats / std::max(c.path_length_m, config_.min_path_length_m);
+    return c;
+  }
+  return std::nullopt;
+}
+
 planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
                                       const planner::TerminationCondition& stop) {
   core::ScopedTimer timer(timings_, "ssmi/decide");
   last_ = {};
+  current_goal_.reset();
   planner::PlanResult result;
   place_paths_.update(*state.graph);
   if (clearance_esdf_ != state.esdf || !clearance_) {
@@ -164,6 +195,11 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
     frontiers = findFrontiers(grid, config_.min_frontier_cells, config_.max_frontier_cells);
   }
   last_.frontiers = frontiers.size();
+  if (frontiers.empty()) {
+    result.status = PlannerStatus::kNoCandidates;
+    result.message = "the map has no frontier left";
+    return result;
+  }
   planner::NavigationMaps maps;
   maps.places = &place_paths_;
   maps.clearance = clearance_.get();
@@ -171,7 +207,7 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
   maps.floor_z_m = state.floor_z_m;
   std::size_t evaluated = 0;
   for (const Frontier& f : frontiers) {
-    if (static_cast<int>(evaluated) >= config_.max_candidates) break;
+    if (config_.max_candidates > 0 && static_cast<int>(evaluated) >= config_.max_candidates) break;
     if (stop && stop()) {
       result.status = PlannerStatus::kAborted;
       result.message = "stopped while evaluating frontiers";
@@ -182,14 +218,18 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
       ++last_.no_goal;
       continue;
     }
-    if (dropped(*goal)) {
-      ++last_.dropped;
+    if (blacklisted(*goal, state.sim_time_s)) {
+      ++last_.blacklisted;
       continue;
     }
     ++evaluated;
     const planner::NavigationResult nav = navigator_.plan(state.robot.xy, *goal, maps);
     if (!nav.ok()) {
       ++last_.unreachable;
+      continue;
+    }
+    if (nav.length_m <= config_.min_candidate_path_m) {
+      ++last_.too_close;
       continue;
     }
     SsmiCandidate c;
@@ -206,15 +246,23 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
   }
   std::stable_sort(last_.candidates.begin(), last_.candidates.end(),
                    [](const SsmiCandidate& a, const SsmiCandidate& b) { return a.score > b.score; });
+  const std::string counts = fmt::format(
+      "{} frontiers: {} without a goal, {} blacklisted, {} unreachable, {} at the robot",
+      last_.frontiers, last_.no_goal, last_.blacklisted, last_.unreachable, last_.too_close);
   if (last_.candidates.empty()) {
-    const bool unreachable = last_.unreachable > 0;
-    result.status = unreachable ? PlannerStatus::kUnreachable : PlannerStatus::kNoCandidates;
-    result.message = fmt::format(
-        "{} frontiers: {} without a goal, {} near visited goals, {} unreachable, none with "
-        "information >= {:.2f} nats", last_.frontiers, last_.no_goal, last_.dropped,
-        last_.unreachable, config_.min_information_nats);
-    current_goal_.reset();
-    return result;
+    std::optional<SsmiCandidate> failsafe;
+    if (config_.failsafe_random_goal) {
+      core::ScopedTimer t(timings_, "ssmi/failsafe");
+      failsafe = failsafeGoal(state, grid, maps);
+    }
+    if (!failsafe) {
+      result.status = PlannerStatus::kUnreachable;
+      result.message = counts + (config_.failsafe_random_goal ? "; no fail-safe cell reachable" : "");
+      return result;
+    }
+    last_.failsafe = true;
+    last_.rays += failsafe->rays;
+    last_.candidates.push_back(std::move(*failsafe));
   }
   const SsmiCandidate& best = last_.candidates.front();
   result.status = PlannerStatus::kGoalFound;
@@ -224,28 +272,33 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
   for (std::size_t i = 1; i < last_.candidates.size(); ++i)
     result.tour.push_back({last_.candidates[i].goal, 0, last_.candidates[i].information_nats});
   result.message = fmt::format(
-      "{} frontiers, {} candidates ({} rays); goal ({:.2f}, {:.2f}) via a {:.1f} m path: "
-      "{:.1f} nats, {:.2f} nats/m", last_.frontiers, last_.candidates.size(), last_.rays,
-      best.goal.xy.x(), best.goal.xy.y(), best.path_length_m, best.information_nats, best.score);
+      "{}; {} ({} rays): goal ({:.2f}, {:.2f}) via a {:.1f} m path: {:.1f} nats, {:.2f} nats/m",
+      counts, last_.failsafe ? "no candidate, fail-safe random cell" :
+                               fmt::format("{} candidates", last_.candidates.size()),
+      last_.rays, best.goal.xy.x(), best.goal.xy.y(), best.path_length_m, best.information_nats,
+      best.score);
   current_goal_ = best.goal;
   return result;
 }
 
+bool SsmiPlanner::shouldReplan(const planner::PlannerState& state) {
+  return current_goal_ && (state.robot.xy - current_goal_->xy).norm() <= config_.goal_check_radius_m;
+}
+
 void SsmiPlanner::goalFinished(const planner::PlannerState& state, bool reached) {
-  (void)state;
   if (!current_goal_) return;
-  Spot* spot = nullptr;
-  for (Spot& s : spots_)
-    if ((s.xy - current_goal_->xy).norm() <= config_.visited_radius_m) spot = &s;
-  if (spot == nullptr) {
-    spots_.push_back({current_goal_->xy, 0, false});
-    spot = &spots_.back();
-  }
-  if (reached)
-    spot->reached = true;
-  else
-    ++spot->failures;
+  const Eigen::Vector2d goal = current_goal_->xy;
   current_goal_.reset();
+  if (reached || (state.robot.xy - goal).norm() <= config_.goal_check_radius_m) return;
+  FailedGoal* failed = nullptr;
+  for (FailedGoal& f : failed_)
+    if ((f.xy - goal).norm() <= config_.blacklist_radius_m) failed = &f;
+  if (failed == nullptr) {
+    failed_.push_back({goal, 0, 0.0});
+    failed = &failed_.back();
+  }
+  ++failed->failures;
+  failed->last_failure_s = state.sim_time_s;
 }
 
 }  // namespace dsgx::ssmi
