@@ -401,7 +401,9 @@ std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
   for (; next < order.size(); ++next)
     comps[order[next]] = {order[next], {order[next]}, std::nullopt};
   // Components that never die are the connected components of the places graph.
-  for (auto& [root, c] : comps) takeSeed(c, -std::numeric_limits<double>::infinity());
+  const auto min_isolated = static_cast<std::size_t>(config.min_isolated_room_places);
+  for (auto& [root, c] : comps)
+    if (sets.size(root) >= min_isolated) takeSeed(c, -std::numeric_limits<double>::infinity());
   if (seed_level_m) *seed_level_m = lowest;
   // Ordered by their smallest place index, as componentsAbove orders them.
   std::sort(seeds.begin(), seeds.end(),

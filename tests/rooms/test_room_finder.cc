@@ -235,6 +235,24 @@ TEST(RoomFinder, PersistenceGivesNoRoomToTheFewPlacesARoomDiesInto) {
   }
 }
 
+TEST(RoomFinder, PersistenceLeavesSmallPlacesFragmentsWithoutARoom) {
+  // A hall, a 3 x 4 patch of 12 places and a 6 x 6 room of 36 places, none linked: the patch
+  // is below min_isolated_room_places (30) and keeps no room, the room is one on its own.
+  dsg::SceneGraph g;
+  const auto hall = test::addBoxPlaces(g, Box{0, 0, 4, 4}, 0.5, 0.25, 0);
+  const auto patch = test::addBoxPlaces(g, Box{6, 0, 7.5, 2}, 0.5, 0.25, 100);
+  const auto room = test::addBoxPlaces(g, Box{10, 0, 13, 3}, 0.5, 0.25, 200);
+  ASSERT_EQ(patch.size(), 12u);
+  ASSERT_EQ(room.size(), 36u);
+  RoomFinder finder;
+  const RoomUpdateStats stats = finder.update(g);
+  EXPECT_EQ(stats.num_rooms, 2u);
+  EXPECT_EQ(stats.unassigned_places, patch.size());
+  for (NodeId p : patch) EXPECT_FALSE(finder.findRoomOf(p));
+  ASSERT_TRUE(finder.findRoomOf(room[0]));
+  EXPECT_NE(finder.findRoomOf(room[0]), finder.findRoomOf(hall[0]));
+}
+
 TEST(RoomFinder, DeterministicWhateverTheInsertionOrder) {
   TwoRooms t1 = twoRooms();
   // The same graph built in reverse node order.

@@ -41,6 +41,11 @@ struct RoomsConfig {
   double max_door_clearance_m = 0.45;
   // ... with a seed (its own places when it dies) of at least this many places.
   int min_seed_places = 8;
+  // Rule "persistence": a connected component of the places graph (it never dies) that holds
+  // no room yet is a room of its own only with at least this many places; smaller ones are
+  // fragments the places layer left apart (a few places seen through a window, a patch of a
+  // room cut off from the rest) and keep no room.
+  int min_isolated_room_places = 30;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
@@ -76,6 +81,9 @@ struct RoomsConfig {
             "persistence rule: passages with more clearance never cut rooms, m", Range{0.0, 10.0});
     v.field("min_seed_places", min_seed_places,
             "persistence rule: least places of a room's seed", Range{1, 100000});
+    v.field("min_isolated_room_places", min_isolated_room_places,
+            "persistence rule: least places of a places-graph component that is a room alone",
+            Range{1, 100000});
     v.field("resegment_every_n_updates", resegment_every_n_updates,
             "full filtration every n updates (1 = every update)", Range{1, 1000000});
     v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",
