@@ -261,10 +261,14 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
     for (std::size_t i = 0; i < n; ++i)
       problem.utility[i + 1] = std::max(0.0, samples[i].viewpoint.utility + gains[i]);
     constexpr double kUnreachableCost = 1e4;
+    std::vector<std::optional<dsg::NodeId>> attached;  // each pose's place, found once
+    for (const Pose2& p : poses) attached.push_back(place_paths_.attach(p.xy));
     for (std::size_t a = 0; a <= n; ++a)
       for (std::size_t b = 0; b <= n; ++b) {
         if (a == b) continue;
-        const auto leg = place_paths_.leg(poses[a].xy, poses[b].xy);
+        const auto leg = attached[a] && attached[b]
+                             ? place_paths_.leg(poses[a].xy, *attached[a], poses[b].xy, *attached[b])
+                             : std::nullopt;
         problem.cost(a, b) =
             leg ? legCost(leg->length_m, poses[a].yaw_rad, leg->depart_yaw_rad, leg->arrive_yaw_rad,
                           poses[b].yaw_rad, config_.tsp.turn_weight_m_per_rad)

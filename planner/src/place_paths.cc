@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -106,6 +107,7 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
       std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.alive; }));
   stats_.edges = edge_length_.size();
   stats_.trees_invalidated += dropped;
+  rebuildGrid();
   return dropped;
 }
 
@@ -124,7 +126,110 @@ double PlaceGraphPaths::treeDist(const Tree& t, int slot) const {
   return static_cast<std::size_t>(slot) < t.dist.size() ? t.dist[static_cast<std::size_t>(slot)] : kInf;
 }
 
+namespace {
+
+std::int64_t cellKey(int ix, int iy) {
+  return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
+}
+
+int cellIndex(double v) { return static_cast<int>(std::floor(v / PlaceGraphPaths::kGridCellM)); }
+
+}  // namespace
+
+void PlaceGraphPaths::rebuildGrid() {
+  grid_.clear();
+  max_radius_m_ = 0.0;
+  grid_lo_ = Eigen::Vector2i::Constant(std::numeric_limits<int>::max());
+  grid_hi_ = Eigen::Vector2i::Constant(std::numeric_limits<int>::min());
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    const Slot& s = slots_[k];
+    if (!s.alive) continue;
+    const int ix = cellIndex(s.place.xy.x()), iy = cellIndex(s.place.xy.y());
+    grid_[cellKey(ix, iy)].push_back(static_cast<int>(k));
+    grid_lo_ = grid_lo_.cwiseMin(Eigen::Vector2i(ix, iy));
+    grid_hi_ = grid_hi_.cwiseMax(Eigen::Vector2i(ix, iy));
+    if (s.place.radius_m > max_radius_m_) max_radius_m_ = s.place.radius_m;
+  }
+}
+
+template <class F>
+void PlaceGraphPaths::forEachNear(const Eigen::Vector2d& xy, double reach_m, F&& f) const {
+  if (grid_.empty()) return;
+  const auto clampedCell = [](double v, int lo, int hi) {
+    const double c = std::floor(v / kGridCellM);
+    if (!(c > lo)) return lo;  // also NaN
+    return c < hi ? static_cast<int>(c) : hi;
+  };
+  const int x0 = clampedCell(xy.x() - reach_m, grid_lo_.x(), grid_hi_.x());
+  const int x1 = clampedCell(xy.x() + reach_m, grid_lo_.x(), grid_hi_.x());
+  const int y0 = clampedCell(xy.y() - reach_m, grid_lo_.y(), grid_hi_.y());
+  const int y1 = clampedCell(xy.y() + reach_m, grid_lo_.y(), grid_hi_.y());
+  const double cells = (static_cast<double>(x1) - x0 + 1) * (static_cast<double>(y1) - y0 + 1);
+  if (cells > static_cast<double>(grid_.size())) {  // fewer occupied cells than in range
+    for (const auto& [key, list] : grid_) {
+      const int ix = static_cast<int>(key >> 32);
+      const int iy = static_cast<int>(static_cast<std::uint32_t>(key & 0xFFFFFFFF));
+      if (ix < x0 || ix > x1 || iy < y0 || iy > y1) continue;
+      for (int slot : list) f(slot);
+    }
+    return;
+  }
+  for (int ix = x0; ix <= x1; ++ix)
+    for (int iy = y0; iy <= y1; ++iy) {
+      const auto it = grid_.find(cellKey(ix, iy));
+      if (it == grid_.end()) continue;
+      for (int slot : it->second) f(slot);
+    }
+}
+
 std::optional<dsg::NodeId> PlaceGraphPaths::attach(const Eigen::Vector2d& xy) const {
+  // Inside a sphere: d <= radius <= max radius; near: d - radius <= max_attach_distance_m.
+  int inside = -1, near = -1;
+  double inside_d = kInf, near_gap = kInf;
+  forEachNear(xy, max_radius_m_ + config_.max_attach_distance_m, [&](int slot) {
+    const PathPlace& p = slots_[static_cast<std::size_t>(slot)].place;
+    const double d = (p.xy - xy).norm();
+    if (d <= p.radius_m && (d < inside_d || (d == inside_d && slot < inside))) {
+      inside = slot;
+      inside_d = d;
+    }
+    const double gap = d - p.radius_m;
+    if (gap < near_gap || (gap == near_gap && slot < near)) {
+      near = slot;
+      near_gap = gap;
+    }
+  });
+  if (inside >= 0) return slots_[static_cast<std::size_t>(inside)].place.id;
+  if (near >= 0 && near_gap <= config_.max_attach_distance_m)
+    return slots_[static_cast<std::size_t>(near)].place.id;
+  return std::nullopt;
+}
+
+bool PlaceGraphPaths::inFreeSpace(const Eigen::Vector2d& xy, dsg::NodeId exclude) const {
+  bool found = false;
+  forEachNear(xy, max_radius_m_, [&](int slot) {
+    const PathPlace& p = slots_[static_cast<std::size_t>(slot)].place;
+    if (!found && p.id != exclude && (p.xy - xy).norm() <= p.radius_m) found = true;
+  });
+  return found;
+}
+
+double PlaceGraphPaths::freeSpaceGap(const Eigen::Vector2d& xy) const {
+  if (grid_.empty()) return kInf;
+  // A place beyond max radius + t has a gap > t: once the gap found is <= t it is the least.
+  const double span = kGridCellM * ((grid_hi_ - grid_lo_).cast<double>().norm() + 2.0);
+  for (double t = kGridCellM;; t *= 4.0) {
+    double gap = kInf;
+    forEachNear(xy, max_radius_m_ + t, [&](int slot) {
+      const PathPlace& p = slots_[static_cast<std::size_t>(slot)].place;
+      gap = std::min(gap, (p.xy - xy).norm() - p.radius_m);
+    });
+    if (gap <= t) return gap;
+    if (t > span + (xy - kGridCellM * grid_lo_.cast<double>()).norm()) return gap;  // all read
+  }
+}
+
+std::optional<dsg::NodeId> PlaceGraphPaths::scanAttach(const Eigen::Vector2d& xy) const {
   const Slot* inside = nullptr;
   const Slot* near = nullptr;
   double inside_d = kInf, near_gap = kInf;
@@ -146,13 +251,13 @@ std::optional<dsg::NodeId> PlaceGraphPaths::attach(const Eigen::Vector2d& xy) co
   return std::nullopt;
 }
 
-bool PlaceGraphPaths::inFreeSpace(const Eigen::Vector2d& xy, dsg::NodeId exclude) const {
+bool PlaceGraphPaths::scanInFreeSpace(const Eigen::Vector2d& xy, dsg::NodeId exclude) const {
   for (const Slot& s : slots_)
     if (s.alive && s.place.id != exclude && (s.place.xy - xy).norm() <= s.place.radius_m) return true;
   return false;
 }
 
-double PlaceGraphPaths::freeSpaceGap(const Eigen::Vector2d& xy) const {
+double PlaceGraphPaths::scanFreeSpaceGap(const Eigen::Vector2d& xy) const {
   double gap = kInf;
   for (const Slot& s : slots_)
     if (s.alive) gap = std::min(gap, (s.place.xy - xy).norm() - s.place.radius_m);

@@ -141,16 +141,52 @@ void BlockInterestCache::endUpdate() {
   last_local_ = nullptr;
 }
 
-void markBlockedSegments(Region& region, const places::GridGeometry& g,
-                         BlockInterestCache& cache) {
+namespace {
+
+bool stillHolds(const SegmentCheck& check, const BlockInterestCache& cache) {
+  for (const auto& [block, generation] : check.blocks)
+    if (cache.generationOf(block) != generation) return false;
+  return true;
+}
+
+}  // namespace
+
+void markBlockedSegments(Region& region, const places::GridGeometry& g, BlockInterestCache& cache,
+                         std::vector<SegmentCheck>& checks) {
+  std::vector<SegmentCheck> old = std::move(checks);
+  checks.clear();
+  checks.reserve(region.segments.size());
+  std::size_t hint = 0;  // the segments usually come in the previous call's order
   for (Segment& s : region.segments) {
+    SegmentCheck* reuse = nullptr;
+    for (std::size_t k = 0; k < old.size() && reuse == nullptr; ++k) {
+      SegmentCheck& c = old[(hint + k) % old.size()];
+      if (c.a == s.a && c.b == s.b && !c.blocks.empty()) {
+        if (stillHolds(c, cache)) reuse = &c;
+        hint = (hint + k + 1) % old.size();
+        break;
+      }
+    }
+    if (reuse != nullptr) {
+      s.blocked = reuse->blocked;
+      checks.push_back(std::move(*reuse));
+      reuse->blocks.clear();  // used once
+      continue;
+    }
+    SegmentCheck c{s.a, s.b, false, {}};
     const double len = (s.b - s.a).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * g.voxel_size_m))));
     s.blocked = false;
     for (int i = 0; i <= steps && !s.blocked; ++i) {
       const Eigen::Vector3d x = s.a + (s.b - s.a) * (static_cast<double>(i) / steps);
-      s.blocked = cache.settledOccupied(g.globalIndexOf(x));
+      const places::GlobalIndex voxel = g.globalIndexOf(x);
+      const BlockIndex block = g.blockOf(voxel);
+      if (c.blocks.empty() || !(c.blocks.back().first == block))
+        c.blocks.emplace_back(block, cache.generationOf(block));
+      s.blocked = cache.settledOccupied(voxel);
     }
+    c.blocked = s.blocked;
+    checks.push_back(std::move(c));
   }
 }
 

@@ -10,7 +10,10 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dsgx/places/layer.h"
 #include "dsgx/places/voxels.h"
@@ -45,6 +48,8 @@ class BlockInterestCache {
   const Entry& entry(const places::BlockIndex& b);
   // Whether the voxel is observed with p >= occupied_min.
   bool settledOccupied(const places::GlobalIndex& g);
+  // The block's Block::generation in the layer of this update (a constant when absent).
+  std::uint64_t generationOf(const places::BlockIndex& b) const;
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).
   void endUpdate();
   void clear();
@@ -59,7 +64,6 @@ class BlockInterestCache {
     std::uint64_t used = 0;
   };
   const Local& local(const places::BlockIndex& b);
-  std::uint64_t generationOf(const places::BlockIndex& b) const;
 
   VoxelInterest interest_;
   const OccupancyLayer* layer_ = nullptr;
@@ -73,9 +77,21 @@ class BlockInterestCache {
   const Local* last_local_ = nullptr;
 };
 
+// What decided one segment's `blocked` flag: its ends, the flag, and the blocks its samples
+// read (in sampling order) with the generations they had. While those generations hold, the
+// same samples read the same flags, so the check stands without sampling again.
+struct SegmentCheck {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  bool blocked = false;
+  std::vector<std::pair<places::BlockIndex, std::uint64_t>> blocks;
+};
+
 // Marks the segments whose centre line (sampled every quarter voxel) crosses a settled
-// occupied voxel.
+// occupied voxel. `checks` holds the region's checks of the previous call (one whose ends
+// equal a segment's and whose blocks are unchanged gives its flag) and receives this call's,
+// one per segment.
 void markBlockedSegments(Region& region, const places::GridGeometry& geometry,
-                         BlockInterestCache& cache);
+                         BlockInterestCache& cache, std::vector<SegmentCheck>& checks);
 
 }  // namespace dsgx::planner::detail

@@ -30,6 +30,7 @@ struct UtilityEvaluator::RegionCache {
   };
   std::vector<double> key;
   std::vector<bool> blocked;  // per segment
+  std::vector<detail::SegmentCheck> checks;  // what decided `blocked`, per segment
   bool built = false;
   std::vector<Primitive> primitives;  // the unblocked ones of the last build
   std::vector<Part> parts;
@@ -50,7 +51,7 @@ std::vector<bool> blockedFlags(const detail::Region& region) {
 // Rebuilds the voxel lists when the geometry changed; returns whether it did.
 bool syncGeometry(Cache& cache, detail::RegionInput& in, const places::GridGeometry& geometry,
                   detail::BlockInterestCache& blocks) {
-  detail::markBlockedSegments(in.region, geometry, blocks);
+  detail::markBlockedSegments(in.region, geometry, blocks, cache.checks);
   std::vector<bool> blocked = blockedFlags(in.region);
   if (cache.built && cache.key == in.key && cache.blocked == blocked) return false;
   cache.key = in.key;
@@ -210,11 +211,14 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   const detail::VoxelInterest interest{config_.free_probability_max,
                                        config_.occupied_probability_min,
                                        config_.unobserved_at_frontier_only};
+  core::ScopedTimer inputs_timer(timings, "planner/utility_inputs");
   const std::vector<dsg::NodeId> places = detail::placeIds(graph);
   const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
   std::vector<detail::RegionInput> inputs = detail::placeRegions(graph, places, config_);
   for (dsg::NodeId id : objects) inputs.push_back(detail::objectRegion(graph.getNode(id), config_));
+  inputs_timer.stop();
 
+  core::ScopedTimer regions_timer(timings, "planner/utility_regions");
   UtilityUpdateStats stats;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
   blocks_->beginUpdate(layer);
@@ -233,6 +237,8 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   blocks_->endUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
   regions_ = std::move(kept);
+  regions_timer.stop();
+  core::ScopedTimer aggregate_timer(timings, "planner/utility_aggregate");
   aggregate(graph, places, objects);
   return stats;
 }
@@ -244,10 +250,8 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   if (node == nullptr || !(layout::isPlace(id) || layout::isObject(id))) return std::nullopt;
   std::optional<detail::RegionInput> input;
   if (layout::isPlace(id)) {
-    // The place's segments depend on its neighbours: build every place's input (cheap, no
-    // voxels) and keep the one asked for.
-    for (detail::RegionInput& in : detail::placeRegions(graph, detail::placeIds(graph), config_))
-      if (in.id == id) input = std::move(in);
+    // The place's segments depend on its neighbours (a scan of their centres, no voxels).
+    input = detail::placeRegion(graph, detail::placeIds(graph), id, config_);
   } else {
     input = detail::objectRegion(*node, config_);
   }

@@ -124,6 +124,36 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
   return out;
 }
 
+std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
+                                       const std::vector<dsg::NodeId>& places, dsg::NodeId id,
+                                       const UtilityConfig& config) {
+  const auto it = std::lower_bound(places.begin(), places.end(), id);
+  if (it == places.end() || *it != id) return std::nullopt;
+  const auto centreOf = [&](dsg::NodeId p) {
+    return graph.getNode(p).as<dsg::PlaceNodeAttributes>()->position;
+  };
+  const auto& attrs = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+  const Eigen::Vector3d centre = attrs.position;
+  const double radius = attrs.distance + config.sphere_margin_m;
+  RegionInput in;
+  in.id = id;
+  if (radius >= 0.0) in.region.spheres.push_back({centre, radius});
+  append(in.key, centre);
+  in.key.push_back(radius);
+  const double max_len = config.edge_max_length_m;
+  if (max_len <= 0.0) return in;
+  // Every place within edge_max_length_m, in id order: placeRegions' hash cells hold them all.
+  const double max2 = max_len * max_len;
+  for (dsg::NodeId other : places) {
+    if (other == id) continue;
+    const Eigen::Vector3d c = centreOf(other);
+    if ((c - centre).squaredNorm() > max2) continue;
+    in.region.segments.push_back({centre, c, config.edge_tube_radius_m, false});
+    append(in.key, c);
+  }
+  return in;
+}
+
 RegionInput objectRegion(const dsg::Node& object, const UtilityConfig& config) {
   auto [lo, hi] = objectBox(object);
   const std::string cls = mostProbableClass(classProbabilities(object));

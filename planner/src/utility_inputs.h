@@ -2,6 +2,7 @@
 // What the utility reads from the scene graph (utility.h): the regions of interest of places
 // and objects, and objects' class distributions. Private to planner/src.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& graph);
 std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& places,
                                       const UtilityConfig& config);
+// The same for the one place `id` of `places` (a scan of the others for its segments: what
+// placeRegions gives it, without building every place's region); nullopt when `id` is not in
+// `places`.
+std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
+                                       const std::vector<dsg::NodeId>& places, dsg::NodeId id,
+                                       const UtilityConfig& config);
 // Shell around the object's box (metadata "aabb", else its bounding box, else its position),
 // grown to the size prior of its most probable class.
 RegionInput objectRegion(const dsg::Node& object, const UtilityConfig& config);

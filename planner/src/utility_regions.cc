@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace dsgx::planner::detail {
 namespace {
@@ -57,6 +58,33 @@ void addVoxels(const Box& box, const GridGeometry& g, Inside&& inside,
         const places::GlobalIndex v(x, y, z);
         if (!inside(g.centerOf(v))) continue;
         out.emplace_back(g.blockOf(v), static_cast<std::uint32_t>(g.linear(g.voxelOf(v))));
+      }
+}
+
+// The same, generated in (block, linear) order: blocks in index order, then each block's part
+// of the box z, y, x (increasing linear index). Each voxel is visited once, so the output is
+// sorted and unique without a sort.
+template <class Inside>
+void addVoxelsSorted(const Box& box, const GridGeometry& g, Inside&& inside,
+                     std::vector<VoxelRef>& out) {
+  const Eigen::Vector3i lo = (box.lo / g.voxel_size_m).array().floor().cast<int>() - 1;
+  const Eigen::Vector3i hi = (box.hi / g.voxel_size_m).array().floor().cast<int>() + 1;
+  const int n = g.voxels_per_side;
+  const BlockIndex blo = g.blockOf({lo.x(), lo.y(), lo.z()});
+  const BlockIndex bhi = g.blockOf({hi.x(), hi.y(), hi.z()});
+  for (int bx = blo.x; bx <= bhi.x; ++bx)
+    for (int by = blo.y; by <= bhi.y; ++by)
+      for (int bz = blo.z; bz <= bhi.z; ++bz) {
+        const BlockIndex b(bx, by, bz);
+        const Eigen::Vector3i b0(bx * n, by * n, bz * n);
+        const Eigen::Vector3i v0 = lo.cwiseMax(b0), v1 = hi.cwiseMin(b0 + Eigen::Vector3i::Constant(n - 1));
+        for (int z = v0.z(); z <= v1.z(); ++z)
+          for (int y = v0.y(); y <= v1.y(); ++y)
+            for (int x = v0.x(); x <= v1.x(); ++x) {
+              if (!inside(g.centerOf(places::GlobalIndex(x, y, z)))) continue;
+              const places::VoxelIndex v(x - b0.x(), y - b0.y(), z - b0.z());
+              out.emplace_back(b, static_cast<std::uint32_t>(g.linear(v)));
+            }
       }
 }
 
@@ -127,8 +155,8 @@ std::vector<VoxelRef> sortedUnique(std::vector<VoxelRef> v) {
 
 std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geometry) {
   std::vector<VoxelRef> out;
-  addVoxels(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
-  return sortedUnique(std::move(out));
+  addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
+  return out;
 }
 
 std::vector<VoxelRef> primitiveVoxels(const Segment& s, const GridGeometry& geometry) {
@@ -139,20 +167,29 @@ std::vector<VoxelRef> primitiveVoxels(const Segment& s, const GridGeometry& geom
 
 std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geometry) {
   std::vector<VoxelRef> out;
-  addVoxels(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
-  return sortedUnique(std::move(out));
+  addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
+  return out;
 }
 
 std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists) {
-  std::vector<VoxelRef> all;
-  std::size_t total = 0;
-  for (const auto* l : lists) total += l->size();
-  all.reserve(total);
-  for (const auto* l : lists) {
-    const auto middle = static_cast<std::ptrdiff_t>(all.size());
-    all.insert(all.end(), l->begin(), l->end());
-    std::inplace_merge(all.begin(), all.begin() + middle, all.end());
+  // Balanced pairwise merging (each voxel is moved log2(lists) times, not once per list).
+  std::vector<std::vector<VoxelRef>> level;
+  level.reserve(lists.size());
+  for (const auto* l : lists) level.push_back(*l);
+  while (level.size() > 1) {
+    std::vector<std::vector<VoxelRef>> next;
+    next.reserve((level.size() + 1) / 2);
+    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
+      std::vector<VoxelRef> merged;
+      merged.reserve(level[i].size() + level[i + 1].size());
+      std::set_union(level[i].begin(), level[i].end(), level[i + 1].begin(), level[i + 1].end(),
+                     std::back_inserter(merged));
+      next.push_back(std::move(merged));
+    }
+    if (level.size() % 2) next.push_back(std::move(level.back()));
+    level = std::move(next);
   }
+  std::vector<VoxelRef> all = level.empty() ? std::vector<VoxelRef>{} : std::move(level.front());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   std::vector<BlockVoxels> out;
   for (const auto& [block, linear] : all) {

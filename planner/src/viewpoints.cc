@@ -51,19 +51,21 @@ ViewpointSampler::ViewpointSampler(ViewpointConfig config, const PlaceGraphPaths
   if (!free_space_) throw InputError("viewpoints: the free-space (places) graph is required");
   if (config_.min_range_m >= config_.max_range_m)
     throw InputError("config key 'viewpoints.min_range_m': must be below viewpoints.max_range_m");
+  const double th = config_.camera_pitch_rad;
+  const double a = 0.5 * config_.horizontal_fov_deg * M_PI / 180.0;
+  const double b = 0.5 * config_.vertical_fov_deg * M_PI / 180.0;
+  trig_ = {std::sin(th), std::cos(th), std::sin(a), std::sin(b), std::cos(b)};
 }
 
 // Radius of the largest sphere about the target centre that is wholly in view from horizontal
 // distance h (camera facing the centre in yaw, pitched down by camera_pitch_rad): the smallest
 // signed distance from the centre to the four side planes, the near plane and the far sphere.
 double ViewpointSampler::inViewRadius(double h, double dz) const {
-  const double th = config_.camera_pitch_rad;
-  const double a = 0.5 * config_.horizontal_fov_deg * M_PI / 180.0;
-  const double b = 0.5 * config_.vertical_fov_deg * M_PI / 180.0;
-  const double forward = h * std::cos(th) - dz * std::sin(th);  // along the optical axis
-  const double up = h * std::sin(th) + dz * std::cos(th);       // camera-frame vertical
-  const double side = forward * std::sin(a);                    // lateral offset is zero
-  const double vertical = forward * std::sin(b) - std::abs(up) * std::cos(b);
+  const Trig& t = trig_;
+  const double forward = h * t.cos_pitch - dz * t.sin_pitch;  // along the optical axis
+  const double up = h * t.sin_pitch + dz * t.cos_pitch;       // camera-frame vertical
+  const double side = forward * t.sin_half_h;                 // lateral offset is zero
+  const double vertical = forward * t.sin_half_v - std::abs(up) * t.cos_half_v;
   const double near = forward - config_.min_range_m;
   const double far = config_.max_range_m - std::hypot(h, dz);
   return std::min({side, vertical, near, far});

@@ -172,6 +172,54 @@ TEST(PlaceGraphPaths, AttachAndTourProblem) {
   EXPECT_DOUBLE_EQ(p.utility[1], 2.0);
 }
 
+// The grid-indexed point queries against a scan of every place (ties and far points included),
+// before and after places move, vanish and appear.
+TEST(PlaceGraphPaths, GridQueriesEqualAScanOfEveryPlace) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coord(-2.0, 14.0), radius(0.0, 2.5);
+  dsg::SceneGraph g;
+  for (std::size_t i = 0; i < 300; ++i) {
+    // Every 10th place on a 0.5 m lattice with radius 0.5: equal distances, ties by slot.
+    const bool lattice = i % 10 == 0;
+    const Eigen::Vector3d p = lattice ? Eigen::Vector3d(0.5 * (i % 7), 0.5 * (i % 5), 1.0)
+                                      : Eigen::Vector3d(coord(rng), coord(rng), 1.0);
+    testing::addPlace(g, testing::placeId(i), p, lattice ? 0.5 : radius(rng));
+  }
+  PlaceGraphConfig config;
+  config.max_attach_distance_m = 1.5;
+  PlaceGraphPaths paths(config);
+  std::uniform_real_distribution<double> query(-8.0, 20.0);
+  std::size_t inside = 0, attached = 0;
+  for (int round = 0; round < 3; ++round) {
+    paths.update(g);
+    for (int q = 0; q < 3000; ++q) {
+      const Eigen::Vector2d xy = q % 5 == 0 ? Eigen::Vector2d(0.25 * (q % 9), 0.25 * (q % 11))
+                                            : Eigen::Vector2d(query(rng), query(rng));
+      const dsg::NodeId exclude = q % 3 == 0 ? testing::placeId(static_cast<std::size_t>(q) % 300) : 0;
+      ASSERT_EQ(paths.attach(xy), paths.scanAttach(xy)) << xy.transpose();
+      ASSERT_EQ(paths.inFreeSpace(xy, exclude), paths.scanInFreeSpace(xy, exclude)) << xy.transpose();
+      ASSERT_EQ(paths.freeSpaceGap(xy), paths.scanFreeSpaceGap(xy)) << xy.transpose();
+      inside += paths.scanInFreeSpace(xy) ? 1 : 0;
+      attached += paths.scanAttach(xy) ? 1 : 0;
+    }
+    for (std::size_t i = round; i < 300; i += 4) {  // move, remove, add
+      if (i % 3 == 0) {
+        g.removeNode(testing::placeId(i));
+      } else if (auto* n = g.findNode(testing::placeId(i))) {
+        n->attributes().position.x() += 3.0;
+      }
+      testing::addPlace(g, testing::placeId(1000 + i + 300 * static_cast<std::size_t>(round)),
+                        {coord(rng), coord(rng), 1.0}, radius(rng));
+    }
+  }
+  EXPECT_GT(inside, 1000u);            // the queries meet both answers
+  EXPECT_GT(attached, inside + 500u);  // and the attach distance matters
+  EXPECT_LT(attached, 9000u);
+  PlaceGraphPaths empty(config);
+  EXPECT_EQ(empty.freeSpaceGap({0, 0}), kInf);
+  EXPECT_FALSE(empty.attach({0, 0}));
+}
+
 TEST(EsdfClearance, MatchesTheAnalyticRoom) {
   const AnalyticRoom room(true);
   const EsdfClearance clear(room.esdf->layer(), ClearanceConfig{});

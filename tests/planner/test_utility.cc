@@ -473,6 +473,35 @@ TEST_F(UtilityRandom, IncrementalEqualsFullRecompute) {
   EXPECT_EQ(incremental.findEntity(dsg::NodeSymbol('O', 2)), nullptr);
 }
 
+// Segment checks are kept while the blocks they read keep their generation: voxels on the
+// places' centre lines turn occupied and free again, round after round, and the incremental
+// evaluator stays bit-identical to a fresh one and to brute force (blocking both ways).
+TEST_F(UtilityRandom, SegmentChecksFollowTheMap) {
+  UtilityEvaluator incremental(config_);
+  incremental.update(graph_, map_);
+  std::mt19937 rng(5);
+  const auto ids = graph_.nodeIds(dsg::layout::kPlaceLayer);
+  int blocked_changes = 0;
+  for (int round = 0; round < 8; ++round) {
+    const auto& pa = graph_.getNode(ids[rng() % ids.size()]).attributes().position;
+    const auto& pb = graph_.getNode(ids[rng() % ids.size()]).attributes().position;
+    const Eigen::Vector3d x = pa + (pb - pa) * (0.25 + 0.5 * (rng() % 100) / 100.0);
+    const GlobalIndex gi = map_.geometry().globalIndexOf(x);
+    setVoxel(map_, {gi.x, gi.y, gi.z}, round % 2 ? -2.0f : 3.5f);  // occupied, then free
+    const double before = incremental.total();
+    incremental.update(graph_, map_);
+    blocked_changes += incremental.total() != before ? 1 : 0;
+    UtilityEvaluator full(config_);
+    full.update(graph_, map_);
+    ASSERT_EQ(incremental.total(), full.total()) << "round " << round;
+    for (const auto& [id, e] : full.entities())
+      ASSERT_EQ(incremental.getEntity(id).geometric_entropy, e.geometric_entropy);
+  }
+  EXPECT_GT(blocked_changes, 0);
+  for (const auto& [id, e] : incremental.entities())
+    if (layout::isPlace(id)) EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
+}
+
 // The frontier filter reads face neighbours across block faces (blocks of 8 voxels here):
 // full and incremental evaluations against brute force, before and after changes.
 TEST_F(UtilityRandom, FrontierOnlyMatchesBruteForceAcrossBlocks) {

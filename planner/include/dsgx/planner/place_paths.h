@@ -15,7 +15,14 @@
 // vanished, got longer or lost its clearance invalidates the trees that use it (parent link);
 // a removed source drops its tree. Moved places change their edges' lengths and are covered by
 // those rules. Cached distances therefore always equal a fresh Dijkstra's.
+//
+// Point queries (attach, inFreeSpace, freeSpaceGap) use a uniform grid of kGridCellM cells
+// over the places' horizontal positions, rebuilt by update(): only the places that can answer
+// (within the largest radius, plus the attach distance or the gap found so far) are read. Ties
+// go to the lower slot as in a scan of every place in slot order, so the answers are the
+// scan's (PlaceGraphPaths::scan* are that scan, kept as the reference for tests).
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -83,6 +90,10 @@ class PlaceGraphPaths {
   // +inf without places.
   double freeSpaceGap(const Eigen::Vector2d& xy) const;
   const PathPlace* findPlace(dsg::NodeId id) const;
+  // The same three queries by a scan of every place (the reference of the grid queries).
+  std::optional<dsg::NodeId> scanAttach(const Eigen::Vector2d& xy) const;
+  bool scanInFreeSpace(const Eigen::Vector2d& xy, dsg::NodeId exclude = 0) const;
+  double scanFreeSpaceGap(const Eigen::Vector2d& xy) const;
 
   // Shortest distance [m] between two places from the cached tree of `from`, or nullopt when
   // either is unknown or they are not connected.
@@ -107,6 +118,8 @@ class PlaceGraphPaths {
   const PlaceGraphStats& stats() const { return stats_; }
   const PlaceGraphConfig& config() const { return config_; }
 
+  static constexpr double kGridCellM = 1.0;  // cell of the point-query grid [m]
+
  private:
   struct Tree {
     std::vector<double> dist;   // by slot; missing slots are unreachable
@@ -120,6 +133,11 @@ class PlaceGraphPaths {
   std::optional<int> slotOf(dsg::NodeId id) const;
   double treeDist(const Tree& t, int slot) const;
   PlacePath walk(const Tree& t, int target) const;
+  void rebuildGrid();
+  // Calls f(slot) for every alive slot in the grid cells that meet the square of half-side
+  // `reach_m` about xy (a superset of the places within reach_m).
+  template <class F>
+  void forEachNear(const Eigen::Vector2d& xy, double reach_m, F&& f) const;
 
   PlaceGraphConfig config_;
   core::Timings* timings_;
@@ -128,6 +146,11 @@ class PlaceGraphPaths {
   std::vector<std::vector<std::pair<int, double>>> adjacency_;  // traversable edges by slot
   std::map<std::pair<int, int>, double> edge_length_;           // traversable edges, lo < hi
   std::unordered_map<int, Tree> trees_;
+  // Point-query grid: alive slots per cell (increasing), the cells' index bounds and the
+  // largest place radius [m].
+  std::unordered_map<std::int64_t, std::vector<int>> grid_;
+  Eigen::Vector2i grid_lo_ = Eigen::Vector2i::Zero(), grid_hi_ = Eigen::Vector2i::Constant(-1);
+  double max_radius_m_ = 0.0;
   PlaceGraphStats stats_;
 };
 

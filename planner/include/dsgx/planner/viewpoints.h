@@ -138,7 +138,13 @@ class ViewpointSampler {
   double inViewRadius(double h, double dz) const;
   bool accept(const Eigen::Vector2d& xy, dsg::NodeId target, double floor_z_m) const;
 
+  // The camera's angles, computed once (inViewRadius runs thousands of times per target).
+  struct Trig {
+    double sin_pitch = 0.0, cos_pitch = 1.0, sin_half_h = 0.0, sin_half_v = 0.0, cos_half_v = 1.0;
+  };
+
   ViewpointConfig config_;
+  Trig trig_;
   const PlaceGraphPaths* free_space_;
   const EsdfClearance* clearance_;
   std::map<dsg::NodeId, SectorState> sectors_;
