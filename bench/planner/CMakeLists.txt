@@ -6,3 +6,8 @@ dsgx_target_warnings(bench_navigation)
 add_executable(bench_utility bench_utility.cc)
 target_link_libraries(bench_utility PRIVATE dsgx::planner dsgx::render dsgx::mesh benchmark::benchmark)
 dsgx_target_warnings(bench_utility)
+# Whole decisions of the DSG planner while exploring the office: incremental vs a fresh planner.
+add_executable(bench_decision bench_decision.cc)
+target_link_libraries(bench_decision PRIVATE dsgx::planner dsgx::builder dsgx::mesh dsgx::render
+                      dsgx::rooms benchmark::benchmark)
+dsgx_target_warnings(bench_decision)
