@@ -41,7 +41,7 @@ std::vector<builder::TrajectorySample> posesToMap(const MapOptions& opt, const m
   out.reserve(tour.size());
   for (const auto& p : tour)
     out.push_back({p.t_s, render::sensorPose({p.xy.x(), p.xy.y(), floor_z + cfg.agent.camera_height_m},
-                                             p.yaw_rad, cfg.agent.camera_pitch_rad)});
+                                             p.yaw_rad, cfg.agent.camera_pitch_rad - p.tilt_up_rad)});
   return out;
 }
 
