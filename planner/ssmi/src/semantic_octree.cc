@@ -47,9 +47,11 @@ void normalise(const SemanticModel& model, std::array<std::uint16_t, kMaxTopK + 
   rest = std::clamp(rest, model.clamp_min, model.clamp_max);
   std::array<int, kMaxTopK + 1> order{};
   for (int i = 0; i < count; ++i) order[i] = i;
-  std::sort(order.begin(), order.begin() + count, [&](int a, int b) {
-    return h[a] != h[b] ? h[a] > h[b] : ids[a] < ids[b];
-  });
+  // Insertion sort of at most kMaxTopK + 1 entries (std::sort's unrolled insertion step
+  // trips GCC 12's -Warray-bounds on so short a range under the sanitizers).
+  const auto before = [&](int a, int b) { return h[a] != h[b] ? h[a] > h[b] : ids[a] < ids[b]; };
+  for (int i = 1; i < count; ++i)
+    for (int j = i; j > 0 && before(order[j], order[j - 1]); --j) std::swap(order[j], order[j - 1]);
   int n_rest = model.num_classes - count;
   while (count > model.top_k || (count > 0 && n_rest > 0 && h[order[count - 1]] <= rest)) {
     const float last = h[order[count - 1]];
