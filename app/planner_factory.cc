@@ -74,8 +74,10 @@ std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const App
     camera.max_range_m = cfg.sensor.camera.max_range_m;
     camera.camera_height_m = cfg.agent.camera_height_m;
     camera.camera_pitch_rad = cfg.agent.camera_pitch_rad;
+    ssmi::SsmiConfig sc = cfg.ssmi;
+    sc.seed += seed;  // its fail-safe random goal, like the other planners' random choices
     return std::make_unique<ssmi::SsmiPlanner>(
-        cfg.ssmi, camera, ssmi::SsmiNavigation{p.navigation, p.place_graph, p.clearance}, timings);
+        sc, camera, ssmi::SsmiNavigation{p.navigation, p.place_graph, p.clearance}, timings);
   }
   throw InputError(fmt::format("--planner '{}': unknown planner (available: {})", name,
                                fmt::join(plannerNames(), ", ")));
