@@ -98,18 +98,20 @@ std::vector<std::vector<std::size_t>> mergeWeakSeeds(
     std::vector<int>& label, double min_persistence_m);
 
 // Seeds from the persistence of the clearance superlevel filtration (rule "persistence"):
-// places (distance >= min_dilation_m) and edges (clearance >= min_dilation_m) enter by
-// decreasing clearance; a component is born at its highest place (its peak) and dies when an
-// edge joins it to a component with a higher peak, at that edge's clearance (the saddle: a
-// doorway, or a gap between furniture). A component that dies with persistence (peak - saddle)
-// >= min_room_persistence_m, at a saddle <= max_door_clearance_m (wider passages are furniture
-// or open plan) and with >= min_seed_places places of its own is a room: its seed is its own
-// places at that moment, and the component it joins takes its own places then as its seed
-// (when it has none yet). Components that never die are rooms when they have
-// >= min_seed_places places. Edges enter at their own clearance (Neighbour::clearance_m), so a
-// straight edge through a doorway is cut at the doorway. Unlike one threshold for the whole map, each room is cut at its
-// own doorway level, so a bathroom (low peak) and a hall (high peak) both seed. `seed_level_m`
-// (when not null) receives the lowest clearance at which a seed was taken.
+// every place and edge enters by decreasing clearance (no floor); a component is born at its
+// highest place (its peak) and dies when an edge joins it to a component with a higher peak,
+// at that edge's clearance (the saddle: a doorway, or a gap between furniture). A component
+// that dies with persistence (peak - saddle) >= min_room_persistence_m, at a saddle <=
+// max_door_clearance_m (wider passages are furniture or open plan) and with >=
+// min_seed_places places of its own is a room: its seed is its own places above the saddle,
+// and the component it joins takes its own places above the saddle as its seed when they are
+// >= min_seed_places (fewer are no room; they stay its own). Components that never die (the
+// connected components of the graph) are rooms when they have >= min_isolated_room_places
+// places, their seed all their own places. Edges enter at their own clearance
+// (Neighbour::clearance_m), so a straight edge through a doorway is cut at the doorway.
+// Unlike one threshold for the whole map, each room is cut at its own doorway, so a bathroom
+// (low peak) and a hall (high peak) both seed. `seed_level_m` (when not null) receives the
+// lowest saddle at which a seed was taken (or the lowest seed place of a never-dying one).
 std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
                                                       const RoomsConfig& config,
                                                       double* seed_level_m = nullptr);
