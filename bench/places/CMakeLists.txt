@@ -18,3 +18,7 @@ dsgx_target_warnings(bench_front_end)
 add_executable(bench_places bench_places.cc)
 target_link_libraries(bench_places PRIVATE dsgx::places dsgx::render dsgx::mesh benchmark::benchmark)
 dsgx_target_warnings(bench_places)
+# Development tool: map a tour once (TSDF kept), re-extract places with other settings, score them.
+add_executable(places_replay places_replay.cc)
+target_link_libraries(places_replay PRIVATE dsgx::places dsgx::eval dsgx::render dsgx::mesh)
+dsgx_target_warnings(places_replay)

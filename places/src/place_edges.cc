@@ -7,6 +7,7 @@
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/place_queries.h"
 #include "place_region.h"
+#include "place_support.h"
 
 namespace dsgx::places::place_detail {
 
@@ -171,10 +172,19 @@ RegionEdges regionEdges(const PlaceIndex& index, const RegionPlan& plan,
   const Adjacency adj(clustering);
   const EdgeBuilder builder(index, plan, candidates, clusters, esdf, config);
   RegionEdges out;
+  // Clusters with no observed ground under them (place_support.h) go first.
+  const int drop_voxels = supportDropVoxels(config.max_support_drop_m, esdf.geometry().voxel_size_m);
+  std::vector<bool> unsupported(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    unsupported[c] = !clusterHasSupport(esdf, candidates, clusters[c], drop_voxels);
   builder.addGvdEdges(adj, out.edges);
   builder.addLineEdges(adj, out.edges);
+  std::erase_if(out.edges, [&](const PendingEdge& e) {
+    return unsupported[e.cluster] || (e.other_cluster && unsupported[*e.other_cluster]);
+  });
   out.dropped = smallComponents(out.edges, clusters.size(), plan, graph,
                                 static_cast<std::size_t>(config.min_component_size));
+  for (std::size_t c = 0; c < clusters.size(); ++c) out.dropped[c] = out.dropped[c] || unsupported[c];
   out.filtered = static_cast<std::size_t>(std::count(out.dropped.begin(), out.dropped.end(), true));
   std::erase_if(out.edges, [&](const PendingEdge& e) {
     return out.dropped[e.cluster] || (e.other_cluster && out.dropped[*e.other_cluster]);

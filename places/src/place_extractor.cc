@@ -105,7 +105,8 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
   }
 
   PlaceUpdateStats stats;
-  RegionPlan plan = place_detail::planRegion(s, esdf.gvd(), esdf.layer(), sensor_m, config_.active_radius_m);
+  RegionPlan plan =
+      place_detail::planRegion(s, esdf.gvd(), esdf.layer(), sensor_m, config_.active_radius_m);
   stats.resynced = plan.resynced;
   stats.region_cells = plan.cells.size();
 

@@ -21,6 +21,7 @@ Projection::Projection(const render::Frame& frame, const MapConfig& config) {
   min_z = static_cast<float>(std::max(config.min_integration_range_m, 1e-3));
   max_z = static_cast<float>(config.max_integration_range_m);
   clear_no_return = config.clear_no_return;
+  clear_beyond_range = config.clear_beyond_range;
 }
 
 DepthTiles::DepthTiles(const render::Frame& frame, const Projection& proj)
@@ -36,7 +37,7 @@ DepthTiles::DepthTiles(const render::Frame& frame, const Projection& proj)
         for (int u = tx * kTile; u < u_end; ++u) {
           const float d = depth[static_cast<std::size_t>(v) * proj.width + u];
           if (proj.isSurface(d)) m = std::max(m, d);
-          else if (proj.clear_no_return) m = proj.max_z;
+          else if (proj.clearsToMax(d)) m = proj.max_z;
         }
       max_[static_cast<std::size_t>(ty) * tiles_x_ + tx] = m;
     }

@@ -19,6 +19,7 @@ struct Projection {
   int width = 0, height = 0;
   float min_z = 0, max_z = 0;  // integrated optical depth range, m
   bool clear_no_return = false;
+  bool clear_beyond_range = true;
 
   Projection(const render::Frame& frame, const MapConfig& config);
   Eigen::Vector3f toSensor(const Eigen::Vector3d& p_world) const {
@@ -26,6 +27,9 @@ struct Projection {
   }
   // A measured depth counts as a surface when it lies in [min_z, max_z] (NaN does not).
   bool isSurface(float d) const { return d >= min_z && d <= max_z; }
+  // A pixel that is no surface but clears free space up to max_z: no return (when
+  // clear_no_return) or a return beyond max_z (when clear_beyond_range).
+  bool clearsToMax(float d) const { return d > max_z ? clear_beyond_range : clear_no_return && d <= 0.0f; }
 };
 
 class DepthTiles {

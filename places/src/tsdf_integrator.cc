@@ -85,7 +85,7 @@ BlockResult integrateBlock(const Context& c, Block<TsdfVoxel>& tsdf, Block<Occup
         float d = f.depth_m[pix];
         const bool surface = p.isSurface(d);
         if (!surface) {
-          if (!p.clear_no_return) continue;
+          if (!p.clearsToMax(d)) continue;
           d = p.max_z;
         }
         if (q.z() > d + c.trunc) continue;

@@ -62,11 +62,14 @@ bool VoxelMap::inActiveWindow(const BlockIndex& b, const Eigen::Vector3d& sensor
 std::size_t VoxelMap::updateActiveWindow(const Eigen::Vector3d& sensor_m) {
   std::size_t frozen = 0;
   for (const auto& [index, block] : tsdf_.blocks()) {
-    if (block->frozen || inActiveWindow(index, sensor_m)) continue;
-    block->frozen = true;
-    if (auto* o = occupancy_.findBlock(index)) o->frozen = true;
-    if (auto* s = semantics_.findBlock(index)) s->frozen = true;
-    ++frozen;
+    const bool outside = !inActiveWindow(index, sensor_m);
+    if (block->frozen == outside) continue;
+    // Frozen while outside the window; thawed when the sensor comes back (a revisited room
+    // must be mapped again: a block first seen from afar and frozen would stay unknown).
+    block->frozen = outside;
+    if (auto* o = occupancy_.findBlock(index)) o->frozen = outside;
+    if (auto* s = semantics_.findBlock(index)) s->frozen = outside;
+    frozen += outside ? 1 : 0;
   }
   return frozen;
 }

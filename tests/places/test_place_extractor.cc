@@ -32,16 +32,17 @@ using dsg::NodeId;
 using Eigen::Vector3d;
 
 // Two 3.9 x 4 x 2.5 m rooms side by side, split by a 0.2 m wall at x in [3.9, 4.1] with a
-// 1.0 m wide, 2.0 m high doorway at y in [1.5, 2.5].
+// 2.0 m high doorway at y in [door_lo, door_hi] (1.0 m wide by default).
 struct TwoRooms {
   static constexpr double kLength = 8.0, kWidth = 4.0, kHeight = 2.5;
   static constexpr double kWallLo = 3.9, kWallHi = 4.1;
-  static constexpr double kDoorLo = 1.5, kDoorHi = 2.5, kDoorTop = 2.0;
+  static constexpr double kDoorTop = 2.0;
+  double door_lo = 1.5, door_hi = 2.5;
 
   std::vector<oracle::Box> wallParts() const {
-    return {{{kWallLo, 0, 0}, {kWallHi, kDoorLo, kHeight}},
-            {{kWallLo, kDoorHi, 0}, {kWallHi, kWidth, kHeight}},
-            {{kWallLo, kDoorLo, kDoorTop}, {kWallHi, kDoorHi, kHeight}}};
+    return {{{kWallLo, 0, 0}, {kWallHi, door_lo, kHeight}},
+            {{kWallLo, door_hi, 0}, {kWallHi, kWidth, kHeight}},
+            {{kWallLo, door_lo, kDoorTop}, {kWallHi, door_hi, kHeight}}};
   }
   testing::SyntheticScene scene() const {
     testing::SyntheticScene s;
@@ -94,18 +95,19 @@ struct Mapped {
   std::vector<Vector3d> sensors;
 };
 
+Mapped mapFrames(const TwoRooms& rooms) {
+  Mapped out;
+  const testing::SyntheticScene scene = rooms.scene();
+  const render::Intrinsics k = testing::intrinsics(160, 120, 90.0);
+  for (const Eigen::Isometry3d& T : rooms.poses()) {
+    out.frames.push_back(scene.render(k, T, 10.0));
+    out.sensors.push_back(T.translation());
+  }
+  return out;
+}
+
 const Mapped& twoRoomFrames() {
-  static const Mapped m = [] {
-    Mapped out;
-    const TwoRooms rooms;
-    const testing::SyntheticScene scene = rooms.scene();
-    const render::Intrinsics k = testing::intrinsics(160, 120, 90.0);
-    for (const Eigen::Isometry3d& T : rooms.poses()) {
-      out.frames.push_back(scene.render(k, T, 10.0));
-      out.sensors.push_back(T.translation());
-    }
-    return out;
-  }();
+  static const Mapped m = mapFrames(TwoRooms{});
   return m;
 }
 
@@ -282,9 +284,10 @@ TEST_F(TwoRoomPlacesTest, PlacesLieInFreeSpaceWithTheirClearance) {
   EXPECT_GE(close, 0.98 * ids.size());
 }
 
-TEST_F(TwoRoomPlacesTest, RoomsConnectedOnlyThroughTheDoor) {
-  const TwoRooms rooms;
-  const dsg::SceneGraph& g = *graph_;
+// The places of `rooms` form one graph whose edges keep off the walls (weights = the analytic
+// clearance along them within the ESDF's error), each room's places connected among themselves
+// and at least one edge through the doorway.
+void expectConnectedOnlyThroughTheDoor(const TwoRooms& rooms, const dsg::SceneGraph& g) {
   const double mid = 0.5 * (TwoRooms::kWallLo + TwoRooms::kWallHi);
   EXPECT_TRUE(inducedConnected(g, [&](const Vector3d& p) { return p.x() < mid; }));
   EXPECT_TRUE(inducedConnected(g, [&](const Vector3d& p) { return p.x() >= mid; }));
@@ -306,8 +309,8 @@ TEST_F(TwoRoomPlacesTest, RoomsConnectedOnlyThroughTheDoor) {
     if ((pa.x() < mid) == (pb.x() < mid)) continue;
     ++crossing;
     const Vector3d q = pa + (pb - pa) * ((mid - pa.x()) / (pb.x() - pa.x()));
-    EXPECT_GE(q.y(), TwoRooms::kDoorLo);
-    EXPECT_LE(q.y(), TwoRooms::kDoorHi);
+    EXPECT_GE(q.y(), rooms.door_lo);
+    EXPECT_LE(q.y(), rooms.door_hi);
     EXPECT_LE(q.z(), TwoRooms::kDoorTop);
   }
   EXPECT_GE(crossing, 1u);
@@ -318,6 +321,35 @@ TEST_F(TwoRoomPlacesTest, RoomsConnectedOnlyThroughTheDoor) {
   std::set<int> labels;
   for (const auto& [id, c] : comp) labels.insert(c);
   EXPECT_EQ(labels.size(), 1u) << "the places graph is one component";
+}
+
+TEST_F(TwoRoomPlacesTest, RoomsConnectedOnlyThroughTheDoor) {
+  expectConnectedOnlyThroughTheDoor(TwoRooms{}, *graph_);
+}
+
+// (oracle) A 0.8 m doorway (0.4 m clearance at its centre, the office's doors less their
+// frames) with the default 0.5 m compression: the places of the two rooms still join through
+// it, frame by frame and in one batch.
+TEST(PlaceExtractorTest, NarrowDoorJoinsTheRooms) {
+  TwoRooms rooms;
+  rooms.door_lo = 1.6;
+  rooms.door_hi = 2.4;
+  const Mapped m = mapFrames(rooms);
+  FrontEnd fe(frontEndConfig());
+  dsg::SceneGraph inc;
+  PlaceExtractor ex;
+  for (std::size_t i = 0; i < m.frames.size(); ++i) {
+    fe.processFrame(m.frames[i]);
+    ex.update(fe.esdf(), inc, m.sensors[i], i);
+  }
+  std::printf("narrow door: incremental %zu places, %zu edges\n", inc.numNodes(dsg::layout::kPlaceLayer),
+              placeEdges(inc).size());
+  expectConnectedOnlyThroughTheDoor(rooms, inc);
+  dsg::SceneGraph batch;
+  PlaceExtractor().extractAll(fe.esdf(), batch);
+  std::printf("narrow door: batch %zu places, %zu edges\n", batch.numNodes(dsg::layout::kPlaceLayer),
+              placeEdges(batch).size());
+  expectConnectedOnlyThroughTheDoor(rooms, batch);
 }
 
 // Frame-by-frame updates against one batch extraction of the final GVD; a second extractor
@@ -424,6 +456,93 @@ TEST(PlaceExtractorTest, PlacesDisappearWithTheirGvdVoxels) {
   std::size_t inside = 0;
   for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) inside += box.contains(place(g, id).position);
   EXPECT_GT(inside, 0u);
+}
+
+// A 4 x 4 x 2.5 m room built of wall slabs, with a 2 x 1.4 m window in its east wall; 1.5 m
+// beyond it stands an outer wall (another wing of a building seen across a notch) and there is
+// no ground outside. Rays through the window carve a cone of free space out there and the GVD
+// grows in it between the outer wall and the window's reveals.
+struct WindowRoom {
+  static constexpr double kSide = 4.0, kHeight = 2.5, kWall = 0.2;
+  static constexpr double kWinLo = 1.0, kWinHi = 3.0, kSill = 0.6, kLintel = 2.0;
+  static constexpr double kOuterX = kSide + kWall + 1.5;
+
+  std::vector<oracle::Box> slabs() const {
+    const double o = kSide + kWall;
+    return {{{-kWall, -kWall, -kWall}, {o, o, 0.0}},            // floor
+            {{-kWall, -kWall, kHeight}, {o, o, kHeight + kWall}},  // ceiling
+            {{-kWall, -kWall, 0.0}, {0.0, o, kHeight}},          // west
+            {{-kWall, -kWall, 0.0}, {o, 0.0, kHeight}},          // south
+            {{-kWall, kSide, 0.0}, {o, o, kHeight}},             // north
+            {{kSide, 0.0, 0.0}, {o, kWinLo, kHeight}},           // east, around the window
+            {{kSide, kWinHi, 0.0}, {o, kSide, kHeight}},
+            {{kSide, kWinLo, 0.0}, {o, kWinHi, kSill}},
+            {{kSide, kWinLo, kLintel}, {o, kWinHi, kHeight}},
+            {{kOuterX, -3.0, 0.0}, {kOuterX + kWall, 7.0, 3.0}}};  // the outer wall
+  }
+  testing::SyntheticScene scene() const {
+    testing::SyntheticScene s;
+    std::uint32_t instance = 1;
+    for (const oracle::Box& b : slabs()) s.addBox(b.lo, b.hi, testing::SyntheticScene::cls("wall"), instance++);
+    return s;
+  }
+  // The opening through the east wall.
+  struct Opening {
+    oracle::Box box;
+    double distanceTo(const Vector3d& p) const { return (p.cwiseMax(box.lo).cwiseMin(box.hi) - p).norm(); }
+  };
+  static Opening window() { return {{{kSide, kWinLo, kSill}, {kSide + kWall, kWinHi, kLintel}}}; }
+  static bool inRoom(const Vector3d& p) {
+    return p.x() > 0 && p.x() < kSide && p.y() > 0 && p.y() < kSide && p.z() > 0 && p.z() < kHeight;
+  }
+  std::vector<Eigen::Isometry3d> poses() const {
+    std::vector<Eigen::Isometry3d> out;
+    for (const Vector3d& c : {Vector3d(1.2, 2.0, 1.2), Vector3d(3.2, 2.0, 1.2), Vector3d(3.2, 1.2, 1.0),
+                              Vector3d(3.2, 2.8, 1.0)}) {
+      const auto p = testing::lookAround(c, 8, {0.0, 30.0, -30.0});
+      out.insert(out.end(), p.begin(), p.end());
+    }
+    return out;
+  }
+};
+
+// (oracle) Places of the window room with and without the support test: without it the GVD
+// outside the window gives places (the fixture shows the failure); with it at most a fifth of
+// them remain, all at the window opening (see below), and the room keeps its places.
+TEST(PlaceExtractorTest, NoPlacesOutsideAWindow) {
+  const WindowRoom room;
+  const testing::SyntheticScene scene = room.scene();
+  const render::Intrinsics k = testing::intrinsics(160, 120, 90.0);
+  FrontEnd fe(frontEndConfig());
+  for (const Eigen::Isometry3d& T : room.poses()) fe.processFrame(scene.render(k, T, 10.0));
+  auto extract = [&](double drop_m) {
+    PlacesConfig cfg;
+    cfg.max_support_drop_m = drop_m;
+    dsg::SceneGraph g;
+    PlaceExtractor(cfg).extractAll(fe.esdf(), g);
+    std::size_t inside = 0, outside = 0;
+    for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+      const Vector3d p = place(g, id).position;
+      ++(WindowRoom::inRoom(p) ? inside : outside);
+      // A cluster straddling the window opening keeps the sill's support, so its place may lie
+      // in the opening or just beyond it: within the cluster radius plus the site band (two
+      // voxels) of the opening, never farther out.
+      const double reach = cfg.compression_distance_m + 0.2;
+      if (!WindowRoom::inRoom(p) && drop_m > 0) {
+        EXPECT_LE(WindowRoom::window().distanceTo(p), reach)
+            << dsg::symbolName(id) << " outside the room at " << p.transpose();
+      }
+    }
+    return std::pair{inside, outside};
+  };
+  const auto [in_off, out_off] = extract(0.0);
+  const auto [in_on, out_on] = extract(PlacesConfig{}.max_support_drop_m);
+  std::printf("window room: without the support test %zu places inside, %zu outside; with it %zu "
+              "inside, %zu outside\n", in_off, out_off, in_on, out_on);
+  EXPECT_GE(out_off, 10u) << "the fixture should grow places outside the window";
+  EXPECT_LE(out_on, out_off / 5);
+  EXPECT_GE(in_on, 10u);
+  EXPECT_GE(static_cast<double>(in_on), 0.8 * static_cast<double>(in_off));
 }
 
 // The studio through the real sensor along its ground-truth tour.

@@ -252,6 +252,29 @@ TEST(ActiveWindow, FrozenBlockIsNotUpdated) {
   EXPECT_GT(open.tsdf().findBlock(wall_block)->generation, gen_open);
 }
 
+// A revisit: the sensor comes back near a frozen block, which thaws and is updated again (a
+// room first glimpsed from afar, frozen, then entered must not stay as first seen).
+TEST(ActiveWindow, FrozenBlockThawsWhenTheSensorReturns) {
+  SyntheticScene scene;
+  scene.addPlane({2.55, 0, 0}, {-1, 0, 0}, SyntheticScene::cls("wall"), 1);
+  const auto k = testing::intrinsics(120, 90);
+  MapConfig cfg;
+  cfg.max_integration_range_m = 8.0;
+  cfg.active_window_radius_m = 3.0;
+  VoxelMap map(cfg);
+  map.integrate(scene.render(k, render::sensorPose({0.0, 0.05, 1.05}, 0.0)));
+  const BlockIndex wall_block = map.geometry().blockOf(map.geometry().globalIndexOf({2.45, 0.05, 1.05}));
+  const Block<TsdfVoxel>* block = map.tsdf().findBlock(wall_block);
+  ASSERT_NE(block, nullptr);
+  map.integrate(scene.render(k, render::sensorPose({-2.5, 0.0, 1.0}, 0.0)));
+  ASSERT_TRUE(block->frozen);
+  const std::uint64_t generation = block->generation;
+  const IntegrationStats back = map.integrate(scene.render(k, render::sensorPose({0.5, -0.05, 1.0}, 0.0)));
+  EXPECT_EQ(back.frozen_blocks, 0u);
+  EXPECT_FALSE(block->frozen);
+  EXPECT_GT(block->generation, generation);
+}
+
 TEST(Map, MemoryGrowsWithMappedArea) {
   const auto frames = furnishedRoomFrames(160, 120);
   VoxelMap map;

@@ -25,7 +25,7 @@ class Block {
   const std::vector<V>& voxels() const { return voxels_; }
   // Set by integration when a voxel changed; cleared by consumers (mesher, ESDF).
   bool updated = false;
-  // Blocks outside the active window are frozen: kept, never updated.
+  // Blocks outside the active window are frozen: kept, not updated while outside.
   bool frozen = false;
   // Incremented by integration each time any voxel of the block changes, so several
   // consumers (mesher, ESDF) can each tell what changed since they last looked without

@@ -15,10 +15,15 @@ struct MapConfig {
   double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels
   double max_weight = 100.0;        // TSDF weight cap (bounds memory of old measurements)
   double min_integration_range_m = 0.1;  // optical z-depth below which nothing is integrated
-  double max_integration_range_m = 5.0;  // optical z-depth beyond which nothing is integrated
+  double max_integration_range_m = 5.0;  // optical z-depth beyond which no surface is integrated
   // Pixels with no return (depth 0) clear free space up to max range when true. Off by
   // default: a simulated dropout or a window must not carve free space.
   bool clear_no_return = false;
+  // Pixels whose return lies beyond max range clear free space up to max range (no surface):
+  // the ray was measured free that far. Without it the air along a corridor or across a hall
+  // longer than the range — straight ahead of the camera, at its height — is never observed,
+  // and the GVD (so the places graph) breaks there.
+  bool clear_beyond_range = true;
 
   // Occupancy in log-odds: a voxel within `occupancy_hit_band_voxels` of the measured surface
   // is a hit; a voxel in front of it (along the ray) a miss; behind it nothing.
@@ -35,7 +40,7 @@ struct MapConfig {
   bool integrate_semantics = true;
 
   // Only blocks within this distance of the sensor are updated; blocks that fall outside are
-  // frozen (kept, never updated again).
+  // frozen (kept, not updated while outside; they thaw when the sensor comes back).
   double active_window_radius_m = 8.0;
 
   template <class V>
@@ -50,6 +55,8 @@ struct MapConfig {
     v.field("max_integration_range_m", max_integration_range_m, "farthest integrated depth",
             Range{0.01, 1000.0});
     v.field("clear_no_return", clear_no_return, "no-return pixels clear free space to max range");
+    v.field("clear_beyond_range", clear_beyond_range,
+            "returns beyond max range clear free space to max range");
     v.field("occupancy_hit_log_odds", occupancy_hit_log_odds, "log-odds added by a hit",
             Range{1e-3, 20.0});
     v.field("occupancy_miss_log_odds", occupancy_miss_log_odds, "log-odds added by a miss",

@@ -16,7 +16,11 @@
 //     obstacle — each place adds at most max_line_edges_per_place of those, the shortest that
 //     are not GVD edges. Weight = minimum ESDF distance sampled along the segment [m]
 //     (weighted = true);
-//  4. components (through place edges) with fewer than min_component_size places are dropped.
+//  4. support: a cluster none of whose voxels has an observed surface straight below it within
+//     max_support_drop_m (unknown voxels on the way skipped) is dropped with its edges. The
+//     GVD also grows in free space seen through a window, between the outside faces it sees;
+//     no ground was ever observed under that space, so it gives no place;
+//  5. components (through place edges) with fewer than min_component_size places are dropped.
 //
 // Incremental update. A cell (one ESDF block) changed when GVD voxels entered or left the GVD
 // in it, or — for cells within active_radius_m of the sensor — when the signature of its GVD
@@ -66,6 +70,9 @@ struct PlacesConfig {
   double edge_clearance_m = 0.25;       // clearance a straight-line edge keeps everywhere [m]
   int max_line_edges_per_place = 3;     // straight-line edges a re-extracted place adds, shortest first
   double active_radius_m = 5.0;         // cells this close to the sensor are checked for changes [m]
+  // A cluster needs an observed surface straight below one of its voxels within this drop
+  // (0 = no test) [m].
+  double max_support_drop_m = 4.0;
 
   template <class V>
   void declare(V& v) {
@@ -83,6 +90,9 @@ struct PlacesConfig {
             "straight-line edges a re-extracted place adds (the shortest)", Range{0, 100});
     v.field("active_radius_m", active_radius_m, "radius around the sensor checked for GVD changes [m]",
             Range{0.0, 1000.0});
+    v.field("max_support_drop_m", max_support_drop_m,
+            "a place needs an observed surface this far below one of its GVD voxels (0 = off) [m]",
+            Range{0.0, 100.0});
   }
 };
 
@@ -91,7 +101,7 @@ struct PlaceUpdateStats {
   std::size_t region_cells = 0;       // cells re-extracted
   std::size_t candidate_voxels = 0;   // GVD voxels clustered
   std::size_t clusters = 0;           // clusters formed (before the component filter)
-  std::size_t filtered = 0;           // clusters dropped as parts of small components
+  std::size_t filtered = 0;           // clusters dropped: footprint unsupported or small component
   std::size_t added = 0;              // new place nodes
   std::size_t kept = 0;               // old places matched to a cluster (same id)
   std::size_t moved = 0;              // of those, places whose position changed

@@ -6,7 +6,8 @@
 //              blocks that contain labelled surface voxels).
 // Integration of RGB-D + semantic frames is projective and parallel over blocks (one task
 // writes one block), so results are bit-identical whatever the thread count. Blocks outside
-// the active window around the sensor are frozen: kept, never updated.
+// the active window around the sensor are frozen: kept, not updated until the sensor comes
+// back within the window (then they thaw).
 #include <cstddef>
 #include <optional>
 
