@@ -8,15 +8,15 @@
 //                 factorisations of the augmented graphs, their patterns and CHOLMOD symbolic
 //                 analyses prepared outside the timer (the fair baseline)
 //   full          the same with pattern + symbolic analysis per candidate (as the thesis did)
-// Counters: ours_ms, numeric_ms, full_ms per batch, ratio = numeric / ours, ratio_full,
+// Counters (process CPU time): ours_ms, numeric_ms, full_ms per batch, ratio = numeric / ours, ratio_full,
 // ratio_candidates = numeric refactorisations / low-rank updates (the shared base
 // factorisation, base_ms, left out of both),
 // per_candidate_us (ours, updates only), max_rel_err (|D_ours − D_numeric| / D),
 // solves_per_candidate (factor solves after the column cache), closures_per_candidate.
 // The graph and the candidates are synthetic and seeded (no ../shared needed).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <random>
@@ -101,10 +101,18 @@ std::vector<Branch> makeBranches(const Tour& t, std::size_t count, std::uint64_t
   return out;
 }
 
+// Process CPU time of f (all threads): on the shared 2-core machine wall time includes other
+// processes' turns, which made single-candidate ratios swing by 1.6× between runs.
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double seconds(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = cpuNow();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return cpuNow() - t0;
 }
 
 void BM_Candidates(benchmark::State& state) {
