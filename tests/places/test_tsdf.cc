@@ -126,6 +126,31 @@ TEST(Occupancy, NoReturnClearsOnlyWhenConfigured) {
     for (const auto& v : b->voxels()) ASSERT_TRUE(v.weight == 0 || v.distance_m > 0);
 }
 
+// A wall 4.5 m ahead with a 3 m range: the returns are beyond the range, so by default they
+// clear free space up to 3 m (no surface, nothing past it); with clear_beyond_range off the
+// frame integrates nothing.
+TEST(Occupancy, ReturnsBeyondRangeClearToTheRange) {
+  SyntheticScene scene;
+  scene.addPlane({4.5, 0, 0}, {-1, 0, 0}, SyntheticScene::cls("wall"), 1);
+  const auto k = testing::intrinsics(64, 48);
+  const auto frame = scene.render(k, render::sensorPose({0, 0, 1}, 0.0));
+  MapConfig cfg;
+  cfg.max_integration_range_m = 3.0;
+  VoxelMap on(cfg);
+  on.integrate(frame);
+  const auto p = on.occupancyProbabilityAt({2.0, 0.05, 1.05});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_LT(*p, 0.5);
+  EXPECT_FALSE(on.occupancyProbabilityAt({3.6, 0.05, 1.05}).has_value());
+  EXPECT_FALSE(on.distanceAt({4.45, 0.05, 1.05}).has_value());
+  for (const auto& [i, b] : on.tsdf().blocks())
+    for (const auto& v : b->voxels()) ASSERT_TRUE(v.weight == 0 || v.distance_m > 0);
+  cfg.clear_beyond_range = false;
+  VoxelMap off(cfg);
+  off.integrate(frame);
+  EXPECT_EQ(off.tsdf().blockCount(), 0u);
+}
+
 TEST(Map, BadInputsThrowInputError) {
   SyntheticScene scene;
   scene.addPlane({2, 0, 0}, {-1, 0, 0}, SyntheticScene::cls("wall"), 1);
