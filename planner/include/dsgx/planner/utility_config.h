@@ -21,7 +21,7 @@ struct UtilityConfig {
   std::map<std::string, double> semantic_class_weights;
   // Weight of the trajectory term (eq. 7.8): w_trajectory x the relative change of the pose
   // graph's D-optimality a candidate path would cause (viewpoint utilities are ~100-250 nats,
-  // relative changes ~0.1-5 %, so weights that matter are ~1e3-1e4). 0 by default, from
+  // relative changes estimated ~0.1-5 %, so weights that matter are ~1e3-1e4). 0 by default, from
   // measurements (planner/spectral/README.md, "Integration defaults"): no consistent coverage
   // gain on the studio and the 2-bedroom apartment, 1.3-5x the median decision time.
   double w_trajectory = 0.0;
