@@ -499,7 +499,9 @@ TEST_F(UtilityRandom, SegmentChecksFollowTheMap) {
   }
   EXPECT_GT(blocked_changes, 0);
   for (const auto& [id, e] : incremental.entities())
-    if (layout::isPlace(id)) EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
+    if (layout::isPlace(id)) {
+      EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
+    }
 }
 
 // The frontier filter reads face neighbours across block faces (blocks of 8 voxels here):
