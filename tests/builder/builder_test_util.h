@@ -2,6 +2,9 @@
 // Shared by the builder tests: the scene-graph back end end to end, the studio through the
 // Embree sensor, the front end and every DSG stage along the ground-truth tour. Checks the structure the rest of dsgx relies on
 // (dsgx_layout.h), not the quality figures (tests of each module and `dsgx map` measure those).
+#include <set>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "dsgx/builder/dsg_builder.h"
@@ -10,6 +13,7 @@
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/scene_io.h"
 #include "dsgx/render/sensor.h"
+#include "dsgx/rooms/rooms_config.h"
 
 namespace dsgx::builder {
 
@@ -73,10 +77,24 @@ inline void expectLayout(const dsg::SceneGraph& g, std::size_t keyframes) {
   const auto buildings = g.nodeIds(layout::kBuildingLayer);
   ASSERT_EQ(buildings.size(), 1u);
   for (const dsg::NodeId r : rooms) EXPECT_EQ(g.parent(r), buildings[0]);
-  std::size_t with_room = 0;
-  for (const dsg::NodeId p : places)
-    if (auto parent = g.parent(p); parent && layout::isRoom(*parent)) ++with_room;
-  EXPECT_GT(with_room, places.size() * 8 / 10);
+  // Places of a fragment of the places graph smaller than rooms.min_isolated_room_places keep
+  // no room (rooms/README.md); of the others, most must have one.
+  const std::size_t min_fragment = static_cast<std::size_t>(rooms::RoomsConfig{}.min_isolated_room_places);
+  std::set<dsg::NodeId> seen;
+  std::size_t in_rooms_graph = 0, with_room = 0;
+  for (const dsg::NodeId start : places) {
+    if (!seen.insert(start).second) continue;
+    std::vector<dsg::NodeId> component{start};
+    for (std::size_t i = 0; i < component.size(); ++i)
+      for (const dsg::NodeId q : g.neighbours(component[i]))
+        if (seen.insert(q).second) component.push_back(q);
+    if (component.size() < min_fragment) continue;
+    in_rooms_graph += component.size();
+    for (const dsg::NodeId p : component)
+      if (auto parent = g.parent(p); parent && layout::isRoom(*parent)) ++with_room;
+  }
+  EXPECT_GT(in_rooms_graph, places.size() / 2);
+  EXPECT_GT(with_room, in_rooms_graph * 8 / 10);
 }
 
 }  // namespace dsgx::builder
