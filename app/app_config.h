@@ -5,7 +5,7 @@
 //
 // One deliberate difference from the components' own defaults: the sensor section starts from
 // the exploration scenario (depth noise and ~10 % per-object label confusion, see
-// explorationSensorDefaults), so that `dsgx map` (the exhaustive reference), `dsgx explore` and
+// builder::explorationSensorDefaults), so that `dsgx map` (the exhaustive reference), `dsgx explore` and
 // `dsgx compare` see the same realistic sensor and the semantic terms have uncertainty to work
 // on. `--set sensor.noise.label_confusion_probability=0 --set
 // sensor.noise.depth_noise_coeff_per_m=0` turns it off.
@@ -16,6 +16,7 @@
 #include "dsgx/baselines/random_planner.h"
 #include "dsgx/baselines/voxel_frontier_planner.h"
 #include "dsgx/builder/dsg_builder.h"
+#include "dsgx/builder/mapping_session.h"
 #include "dsgx/builder/simulated_agent.h"
 #include "dsgx/eval/eval_config.h"
 #include "dsgx/mesh/ground_truth_tour.h"
@@ -46,14 +47,10 @@ struct OutputConfig {
   }
 };
 
-// The exploration scenario's sensor: σ = 0.0025 z² depth noise (a structured-light camera's
-// quadratic model), 0.5 % dropout, and 10 % per-object, per-frame label confusion.
-render::SensorConfig explorationSensorDefaults();
-
 struct AppConfig {
   mesh::ImportConfig import;
   mesh::OfficeConfig generator;
-  render::SensorConfig sensor = explorationSensorDefaults();
+  render::SensorConfig sensor = builder::explorationSensorDefaults();
   builder::AgentConfig agent;
   mesh::TourConfig tour;
   places::FrontEndConfig front_end;

@@ -4,14 +4,6 @@
 
 namespace dsgx::app {
 
-render::SensorConfig explorationSensorDefaults() {
-  render::SensorConfig c;
-  c.noise.depth_noise_coeff_per_m = 0.0025;
-  c.noise.dropout_probability = 0.005;
-  c.noise.label_confusion_probability = 0.10;
-  return c;
-}
-
 AppConfig loadAppConfig(const GlobalOptions& options) {
   nlohmann::json doc = config::dumpConfig(AppConfig{});
   if (!options.config_file.empty()) {

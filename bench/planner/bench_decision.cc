@@ -36,14 +36,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-render::SensorConfig explorationSensor() {
-  render::SensorConfig c;
-  c.noise.depth_noise_coeff_per_m = 0.0025;
-  c.noise.dropout_probability = 0.005;
-  c.noise.label_confusion_probability = 0.10;
-  return c;
-}
-
 // The planner configuration `dsgx explore` derives from the sensor, the agent and the scene.
 DsgPlannerConfig plannerConfig(const mesh::Scene& scene, const render::SensorConfig& sensor,
                                const builder::AgentConfig& agent) {
@@ -99,7 +91,7 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
   const double budget_s = static_cast<double>(state.range(0));
   const mesh::Scene scene = mesh::loadScene("office_600", mesh::ImportConfig{});
   const mesh::StartPose start = *scene.ground_truth.start;
-  const render::SensorConfig sensor = explorationSensor();
+  const render::SensorConfig sensor = builder::explorationSensorDefaults();
   const builder::AgentConfig agent_config;
   state.SetLabel("office_600, " + std::to_string(static_cast<int>(budget_s)) + " s simulated");
   for (auto _ : state) {

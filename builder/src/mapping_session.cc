@@ -80,4 +80,12 @@ void MappingSession::sampleCoverage(double t_s) {
     coverage_.push_back(s);
 }
 
+render::SensorConfig explorationSensorDefaults() {
+  render::SensorConfig c;
+  c.noise.depth_noise_coeff_per_m = 0.0025;
+  c.noise.dropout_probability = 0.005;
+  c.noise.label_confusion_probability = 0.10;
+  return c;
+}
+
 }  // namespace dsgx::builder

@@ -536,7 +536,7 @@ TEST(PlaceExtractorTest, NoPlacesOutsideAWindow) {
     return std::pair{inside, outside};
   };
   const auto [in_off, out_off] = extract(0.0);
-  const auto [in_on, out_on] = extract(PlacesConfig{}.max_support_drop_m);
+  const auto [in_on, out_on] = extract(4.0);  // the drop the README measures (opt-in)
   std::printf("window room: without the support test %zu places inside, %zu outside; with it %zu "
               "inside, %zu outside\n", in_off, out_off, in_on, out_on);
   EXPECT_GE(out_off, 10u) << "the fixture should grow places outside the window";

@@ -101,4 +101,9 @@ class MappingSession {
 // the optical axis projected on it).
 AgentPose robotPoseOf(const Eigen::Isometry3d& T_world_sensor);
 
+// The exploration scenario's sensor, shared by `dsgx map`, `dsgx explore`, `dsgx compare` and
+// the benchmarks: σ = 0.0025 z² depth noise (a structured-light camera's quadratic model),
+// 0.5 % dropout, and 10 % per-object, per-frame label confusion.
+render::SensorConfig explorationSensorDefaults();
+
 }  // namespace dsgx::builder

@@ -71,8 +71,11 @@ struct PlacesConfig {
   int max_line_edges_per_place = 3;     // straight-line edges a re-extracted place adds, shortest first
   double active_radius_m = 5.0;         // cells this close to the sensor are checked for changes [m]
   // A cluster needs an observed surface straight below one of its voxels within this drop
-  // (0 = no test) [m].
-  double max_support_drop_m = 4.0;
+  // (0 = no test) [m]. Off by default: while exploring, the floor around the robot is not yet
+  // seen (the camera looks over it), so the test drops the places the robot stands in and the
+  // explorer's paths fail (apartment_2bed stopped after 11 s with 4.0); 4.0 removes places
+  // seen through windows on a finished map (apartment_2bed tour outside 0.092 -> 0.011).
+  double max_support_drop_m = 0.0;
 
   template <class V>
   void declare(V& v) {
