@@ -1,5 +1,6 @@
 # dsgx::core — configuration, logging, timers, progress, atomic file output.
 add_library(dsgx_core
+  src/color.cc
   src/config.cc
   src/io.cc
   src/log.cc

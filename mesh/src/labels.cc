@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "dsgx/core/color.h"
 #include "dsgx/core/error.h"
 #include "dsgx/core/io.h"
 #include "dsgx/version.h"
@@ -60,20 +61,7 @@ std::array<std::uint8_t, 3> classColor(ClassId id) {
       {{200, 200, 200}, {140, 120, 100}, {230, 230, 230}, {160, 90, 40}, {120, 180, 230},
        {110, 110, 110}}};
   if (id.value < kStructureCount) return kStructure[id.value];
-  const double h = std::fmod(id.value * 137.508, 360.0) / 60.0;
-  const double s = 0.75, v = 0.9;
-  const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
-  double r = 0, g = 0, b = 0;
-  switch (static_cast<int>(h)) {
-    case 0: r = c; g = x; break;
-    case 1: r = x; g = c; break;
-    case 2: g = c; b = x; break;
-    case 3: g = x; b = c; break;
-    case 4: r = x; b = c; break;
-    default: r = c; b = x; break;
-  }
-  auto u8 = [&](double t) { return static_cast<std::uint8_t>(std::lround(255.0 * (t + m))); };
-  return {u8(r), u8(g), u8(b)};
+  return core::goldenAngleColor(id.value, 0.75, 0.9);
 }
 
 LabelMap LabelMap::fromJsonText(std::string_view text, const std::string& source_name) {

@@ -4,6 +4,7 @@
 #include <deque>
 #include <tuple>
 
+#include "dsgx/core/color.h"
 #include "dsgx/dsg/dsgx_layout.h"
 
 namespace dsgx::rooms {
@@ -11,21 +12,10 @@ namespace {
 
 using dsg::NodeId;
 
-// Distinct, stable colours by golden-angle hue.
+// Distinct, stable colours: golden-angle hues at value 0.95, saturation 0.8 / 0.95.
 dsg::Color roomColor(std::uint64_t index) {
-  const double h = std::fmod(static_cast<double>(index) * 137.508, 360.0) / 60.0;
-  const double c = 0.8, x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0)), m = 0.15;
-  double r = 0, g = 0, b = 0;
-  switch (static_cast<int>(h)) {
-    case 0: r = c; g = x; break;
-    case 1: r = x; g = c; break;
-    case 2: g = c; b = x; break;
-    case 3: g = x; b = c; break;
-    case 4: r = x; b = c; break;
-    default: r = c; b = x; break;
-  }
-  auto u8 = [&](double t) { return static_cast<std::uint8_t>(std::lround(255.0 * (t + m))); };
-  return {u8(r), u8(g), u8(b), 255};
+  const auto rgb = core::goldenAngleColor(index, 0.8 / 0.95, 0.95);
+  return {rgb[0], rgb[1], rgb[2], 255};
 }
 
 }  // namespace
