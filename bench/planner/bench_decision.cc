@@ -12,7 +12,8 @@
 // Counters: decisions; decision_median_ms / decision_max_ms (plan()); poll_median_ms
 // (shouldReplan); full_median_ms (the fresh planner's plan()); full_over_incremental (ratio of
 // the medians); share (incremental plan() + polls over the simulated time).
-// Arg: the simulated budget [s].
+// Args: the simulated budget [s]; 1 to time the fresh planner beside each decision, 0 not to
+// (for profiling the exploring planner alone: full_* counters are then 0).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -55,14 +56,18 @@ DsgPlannerConfig plannerConfig(const mesh::Scene& scene, const render::SensorCon
 // The exploring planner, with a fresh planner's decision timed beside each of its own.
 class ComparingPlanner : public Planner {
  public:
-  ComparingPlanner(const DsgPlannerConfig& config, const rooms::RoomsConfig& rooms)
-      : config_(config), rooms_(rooms), inner_(config, rooms::makeObjectRoomModel(rooms)) {}
+  ComparingPlanner(const DsgPlannerConfig& config, const rooms::RoomsConfig& rooms, bool compare)
+      : config_(config),
+        rooms_(rooms),
+        compare_(compare),
+        inner_(config, rooms::makeObjectRoomModel(rooms)) {}
 
   std::string name() const override { return "dsg"; }
   PlanResult plan(const PlannerState& state, const TerminationCondition& stop) override {
     double t0 = threadCpuSeconds();
     PlanResult r = inner_.plan(state, stop);
     decision_ms.push_back(1e3 * (threadCpuSeconds() - t0));
+    if (!compare_) return r;
     DsgPlanner fresh(config_, rooms::makeObjectRoomModel(rooms_));
     t0 = threadCpuSeconds();
     fresh.plan(state, stop);
@@ -84,6 +89,7 @@ class ComparingPlanner : public Planner {
  private:
   DsgPlannerConfig config_;
   rooms::RoomsConfig rooms_;
+  bool compare_;
   DsgPlanner inner_;
 };
 
@@ -93,14 +99,15 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
   const mesh::StartPose start = *scene.ground_truth.start;
   const render::SensorConfig sensor = builder::explorationSensorDefaults();
   const builder::AgentConfig agent_config;
-  state.SetLabel("office_600, " + std::to_string(static_cast<int>(budget_s)) + " s simulated");
+  state.SetLabel("office_600, " + std::to_string(static_cast<int>(budget_s)) + " s simulated" +
+                 (state.range(1) != 0 ? ", fresh planner beside" : ""));
   for (auto _ : state) {
     builder::SessionConfig session_config;
     builder::MappingSession session(scene, sensor, session_config);
     builder::SimulatedAgent agent(agent_config, {start.position.head<2>(), start.yaw_rad},
                                   start.position.z());
     const DsgPlannerConfig config = plannerConfig(scene, sensor, agent_config);
-    ComparingPlanner planner(config, session_config.dsg.rooms);
+    ComparingPlanner planner(config, session_config.dsg.rooms, state.range(1) != 0);
     ExplorationConfig exploration;
     exploration.budget_s = budget_s;
     ExplorationLoop loop(exploration, session, agent, planner, config.clearance, nullptr);
@@ -121,7 +128,11 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
     state.counters["share"] = 1e-3 * total_ms / sim_s;
   }
 }
-BENCHMARK(BM_DecisionIncrementalVsFull)->Arg(120)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_DecisionIncrementalVsFull)
+    ->Args({120, 1})
+    ->Args({120, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace dsgx::planner

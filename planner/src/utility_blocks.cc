@@ -35,7 +35,6 @@ void BlockInterestCache::beginUpdate(const OccupancyLayer& layer) {
   layer_ = &layer;
   ++stamp_;
   recomputed_ = 0;
-  last_local_ = nullptr;
 }
 
 std::uint64_t BlockInterestCache::generationOf(const BlockIndex& b) const {
@@ -122,15 +121,13 @@ const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b) 
   return e;
 }
 
-bool BlockInterestCache::settledOccupied(const places::GlobalIndex& g) {
-  const places::GridGeometry& geometry = layer_->geometry();
-  const BlockIndex b = geometry.blockOf(g);
-  if (last_local_ == nullptr || !(b == last_block_)) {
-    last_local_ = &local(b);
-    last_block_ = b;
-  }
-  if (last_local_->flags.empty()) return false;
-  return (last_local_->flags[geometry.linear(geometry.voxelOf(g))] & kOccupied) != 0;
+bool BlockInterestCache::anySettledOccupied(const BlockIndex& b,
+                                            const std::vector<std::uint32_t>& linear) {
+  const Local& l = local(b);
+  if (l.flags.empty()) return false;
+  for (const std::uint32_t i : linear)
+    if (l.flags[i] & kOccupied) return true;
+  return false;
 }
 
 void BlockInterestCache::endUpdate() {
@@ -138,62 +135,11 @@ void BlockInterestCache::endUpdate() {
     it = it->second.checked == stamp_ ? std::next(it) : entries_.erase(it);
   for (auto it = locals_.begin(); it != locals_.end();)
     it = it->second.used == stamp_ ? std::next(it) : locals_.erase(it);
-  last_local_ = nullptr;
-}
-
-namespace {
-
-bool stillHolds(const SegmentCheck& check, const BlockInterestCache& cache) {
-  for (const auto& [block, generation] : check.blocks)
-    if (cache.generationOf(block) != generation) return false;
-  return true;
-}
-
-}  // namespace
-
-void markBlockedSegments(Region& region, const places::GridGeometry& g, BlockInterestCache& cache,
-                         std::vector<SegmentCheck>& checks) {
-  std::vector<SegmentCheck> old = std::move(checks);
-  checks.clear();
-  checks.reserve(region.segments.size());
-  std::size_t hint = 0;  // the segments usually come in the previous call's order
-  for (Segment& s : region.segments) {
-    SegmentCheck* reuse = nullptr;
-    for (std::size_t k = 0; k < old.size() && reuse == nullptr; ++k) {
-      SegmentCheck& c = old[(hint + k) % old.size()];
-      if (c.a == s.a && c.b == s.b && !c.blocks.empty()) {
-        if (stillHolds(c, cache)) reuse = &c;
-        hint = (hint + k + 1) % old.size();
-        break;
-      }
-    }
-    if (reuse != nullptr) {
-      s.blocked = reuse->blocked;
-      checks.push_back(std::move(*reuse));
-      reuse->blocks.clear();  // used once
-      continue;
-    }
-    SegmentCheck c{s.a, s.b, false, {}};
-    const double len = (s.b - s.a).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * g.voxel_size_m))));
-    s.blocked = false;
-    for (int i = 0; i <= steps && !s.blocked; ++i) {
-      const Eigen::Vector3d x = s.a + (s.b - s.a) * (static_cast<double>(i) / steps);
-      const places::GlobalIndex voxel = g.globalIndexOf(x);
-      const BlockIndex block = g.blockOf(voxel);
-      if (c.blocks.empty() || !(c.blocks.back().first == block))
-        c.blocks.emplace_back(block, cache.generationOf(block));
-      s.blocked = cache.settledOccupied(voxel);
-    }
-    c.blocked = s.blocked;
-    checks.push_back(std::move(c));
-  }
 }
 
 void BlockInterestCache::clear() {
   entries_.clear();
   locals_.clear();
-  last_local_ = nullptr;
 }
 
 }  // namespace dsgx::planner::detail

@@ -10,10 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
-#include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "dsgx/places/layer.h"
 #include "dsgx/places/voxels.h"
@@ -46,8 +43,9 @@ class BlockInterestCache {
   void beginUpdate(const OccupancyLayer& layer);
   // The up-to-date entry of block `b` (computed when missing or stale).
   const Entry& entry(const places::BlockIndex& b);
-  // Whether the voxel is observed with p >= occupied_min.
-  bool settledOccupied(const places::GlobalIndex& g);
+  // Whether any of block `b`'s voxels `linear` (linear indices) is observed with
+  // p >= occupied_min.
+  bool anySettledOccupied(const places::BlockIndex& b, const std::vector<std::uint32_t>& linear);
   // The block's Block::generation in the layer of this update (a constant when absent).
   std::uint64_t generationOf(const places::BlockIndex& b) const;
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).
@@ -72,26 +70,6 @@ class BlockInterestCache {
   std::size_t recomputed_ = 0;  // this update
   std::unordered_map<places::BlockIndex, Entry, places::BlockIndexHash> entries_;
   std::unordered_map<places::BlockIndex, Local, places::BlockIndexHash> locals_;
-  // The last block settledOccupied looked at (consecutive samples share blocks).
-  places::BlockIndex last_block_;
-  const Local* last_local_ = nullptr;
 };
-
-// What decided one segment's `blocked` flag: its ends, the flag, and the blocks its samples
-// read (in sampling order) with the generations they had. While those generations hold, the
-// same samples read the same flags, so the check stands without sampling again.
-struct SegmentCheck {
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  bool blocked = false;
-  std::vector<std::pair<places::BlockIndex, std::uint64_t>> blocks;
-};
-
-// Marks the segments whose centre line (sampled every quarter voxel) crosses a settled
-// occupied voxel. `checks` holds the region's checks of the previous call (one whose ends
-// equal a segment's and whose blocks are unchanged gives its flag) and receives this call's,
-// one per segment.
-void markBlockedSegments(Region& region, const places::GridGeometry& geometry,
-                         BlockInterestCache& cache, std::vector<SegmentCheck>& checks);
 
 }  // namespace dsgx::planner::detail

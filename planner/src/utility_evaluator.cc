@@ -9,6 +9,7 @@
 #include "utility_blocks.h"
 #include "utility_inputs.h"
 #include "utility_regions.h"
+#include "utility_segments.h"
 
 namespace dsgx::planner {
 
@@ -23,16 +24,15 @@ struct UtilityEvaluator::RegionCache {
     double entropy = 0.0;
     std::size_t num_voxels = 0;
   };
-  // One primitive's voxels, keyed by its kind and numbers.
+  // One sphere's or shell's voxels, keyed by its kind and numbers.
   struct Primitive {
     std::array<double, 8> key{};
-    std::vector<detail::VoxelRef> voxels;
+    std::shared_ptr<const std::vector<detail::VoxelRef>> voxels;
   };
   std::vector<double> key;
   std::vector<bool> blocked;  // per segment
-  std::vector<detail::SegmentCheck> checks;  // what decided `blocked`, per segment
   bool built = false;
-  std::vector<Primitive> primitives;  // the unblocked ones of the last build
+  std::vector<Primitive> primitives;  // spheres and shells of the last build
   std::vector<Part> parts;
   detail::RegionEntropy result;
 };
@@ -41,41 +41,44 @@ namespace {
 
 using Cache = UtilityEvaluator::RegionCache;
 
-std::vector<bool> blockedFlags(const detail::Region& region) {
-  std::vector<bool> out;
-  out.reserve(region.segments.size());
-  for (const detail::Segment& s : region.segments) out.push_back(s.blocked);
-  return out;
-}
-
-// Rebuilds the voxel lists when the geometry changed; returns whether it did.
-bool syncGeometry(Cache& cache, detail::RegionInput& in, const places::GridGeometry& geometry,
-                  detail::BlockInterestCache& blocks) {
-  detail::markBlockedSegments(in.region, geometry, blocks, cache.checks);
-  std::vector<bool> blocked = blockedFlags(in.region);
+// Rebuilds the voxel lists when the geometry or a segment's blocking changed; returns whether
+// it did. Segments come from the shared cache (checked there once per update).
+bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
+                  const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
+                  detail::SegmentCache& segments) {
+  std::vector<const detail::SharedSegment*> segs;
+  segs.reserve(in.segments.size());
+  std::vector<bool> blocked;
+  blocked.reserve(in.segments.size());
+  for (const detail::SegmentKey& k : in.segments) {
+    segs.push_back(&segments.get(k, tube_radius_m, geometry, blocks));
+    blocked.push_back(segs.back()->blocked);
+  }
   if (cache.built && cache.key == in.key && cache.blocked == blocked) return false;
   cache.key = in.key;
   cache.blocked = std::move(blocked);
   cache.built = true;
-  // Primitives that did not change keep their voxel lists.
+  // Spheres and shells that did not change keep their voxel lists.
   std::vector<Cache::Primitive> old_primitives = std::move(cache.primitives);
   cache.primitives.clear();
   const auto add = [&](const std::array<double, 8>& key, const auto& primitive) {
     for (Cache::Primitive& o : old_primitives)
-      if (o.key == key && !o.voxels.empty()) {
+      if (o.key == key && o.voxels) {
         cache.primitives.push_back(std::move(o));
         return;
       }
-    cache.primitives.push_back({key, detail::primitiveVoxels(primitive, geometry)});
+    cache.primitives.push_back(
+        {key, std::make_shared<const std::vector<detail::VoxelRef>>(
+                  detail::primitiveVoxels(primitive, geometry))});
   };
   for (const detail::Sphere& p : in.region.spheres)
     add({0, p.centre.x(), p.centre.y(), p.centre.z(), p.radius_m, 0, 0, 0}, p);
-  for (const detail::Segment& p : in.region.segments)
-    if (!p.blocked) add({1, p.a.x(), p.a.y(), p.a.z(), p.b.x(), p.b.y(), p.b.z(), p.radius_m}, p);
   for (const detail::Shell& p : in.region.shells)
     add({2, p.lo.x(), p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z(), p.thickness_m}, p);
   std::vector<const std::vector<detail::VoxelRef>*> lists;
-  for (const Cache::Primitive& p : cache.primitives) lists.push_back(&p.voxels);
+  for (const Cache::Primitive& p : cache.primitives) lists.push_back(p.voxels.get());
+  for (const detail::SharedSegment* s : segs)
+    if (!s->blocked) lists.push_back(s->voxels.get());
   // Parts whose voxels did not change keep their partial sums (both lists sorted by block).
   std::vector<Cache::Part> old = std::move(cache.parts);
   cache.parts.clear();
@@ -153,7 +156,8 @@ UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoo
       weights_(config.semantic_default_weight, config.semantic_class_weights),
       blocks_(std::make_unique<detail::BlockInterestCache>(
           detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
-                                config.unobserved_at_frontier_only})) {
+                                config.unobserved_at_frontier_only})),
+      segments_(std::make_unique<detail::SegmentCache>()) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
@@ -166,6 +170,7 @@ UtilityEvaluator& UtilityEvaluator::operator=(UtilityEvaluator&&) noexcept = def
 void UtilityEvaluator::reset() {
   regions_.clear();
   blocks_->clear();
+  segments_->clear();
 }
 
 const EntityUtility* UtilityEvaluator::findEntity(dsg::NodeId id) const {
@@ -214,7 +219,8 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   core::ScopedTimer inputs_timer(timings, "planner/utility_inputs");
   const std::vector<dsg::NodeId> places = detail::placeIds(graph);
   const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
-  std::vector<detail::RegionInput> inputs = detail::placeRegions(graph, places, config_);
+  std::vector<detail::RegionInput> inputs =
+      detail::placeRegions(graph, places, config_, layer.geometry());
   for (dsg::NodeId id : objects) inputs.push_back(detail::objectRegion(graph.getNode(id), config_));
   inputs_timer.stop();
 
@@ -222,12 +228,14 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   UtilityUpdateStats stats;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
   blocks_->beginUpdate(layer);
-  for (detail::RegionInput& in : inputs) {
+  segments_->beginUpdate(true);
+  for (const detail::RegionInput& in : inputs) {
     auto it = regions_.find(in.id);
     std::shared_ptr<RegionCache> cache =
         it != regions_.end() ? it->second : std::make_shared<RegionCache>();
     ++stats.regions;
-    const bool rebuilt = syncGeometry(*cache, in, layer.geometry(), *blocks_);
+    const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
+                                      *blocks_, *segments_);
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
@@ -235,6 +243,9 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
     kept[in.id] = std::move(cache);
   }
   blocks_->endUpdate();
+  segments_->endUpdate();
+  stats.segments = segments_->size();
+  stats.segment_checks = segments_->checksThisUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
   regions_ = std::move(kept);
   regions_timer.stop();
@@ -251,7 +262,8 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   std::optional<detail::RegionInput> input;
   if (layout::isPlace(id)) {
     // The place's segments depend on its neighbours (a scan of their centres, no voxels).
-    input = detail::placeRegion(graph, detail::placeIds(graph), id, config_);
+    input = detail::placeRegion(graph, detail::placeIds(graph), id, config_,
+                                map.occupancy().geometry());
   } else {
     input = detail::objectRegion(*node, config_);
   }
@@ -262,9 +274,12 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
                                        config_.unobserved_at_frontier_only};
   std::shared_ptr<RegionCache>& cache = regions_[id];
   if (!cache) cache = std::make_shared<RegionCache>();
-  // No endUpdate(): the other regions' block entries stay cached for the next full update.
+  // No endUpdate(): the other regions' block entries and segments stay cached for the next
+  // full update.
   blocks_->beginUpdate(layer);
-  syncGeometry(*cache, *input, layer.geometry(), *blocks_);
+  segments_->beginUpdate(false);
+  syncGeometry(*cache, *input, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
+               *segments_);
   evaluate(*cache, *blocks_, interest);
   const double entropy = cache->result.entropy;
   if (layout::isPlace(id)) return config_.w_geometric_places * entropy;

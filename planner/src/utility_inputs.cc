@@ -47,6 +47,13 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> objectBox(const dsg::Node& node) {
   return {attrs.position, attrs.position};
 }
 
+// The segment from the voxel `own` to `other`, and the other end's voxel in the key.
+void addSegment(RegionInput& in, const places::GlobalIndex& own, const places::GlobalIndex& other) {
+  in.segments.push_back(segmentKey(own, other));
+  in.key.insert(in.key.end(), {static_cast<double>(other.x), static_cast<double>(other.y),
+                               static_cast<double>(other.z)});
+}
+
 }  // namespace
 
 std::vector<dsg::NodeId> placeIds(const dsg::SceneGraph& graph) {
@@ -76,7 +83,8 @@ std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& graph) {
 
 std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& places,
-                                      const UtilityConfig& config) {
+                                      const UtilityConfig& config,
+                                      const places::GridGeometry& geometry) {
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> radius;
   for (dsg::NodeId id : places) {
@@ -116,17 +124,16 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
             if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) near.push_back(l);
         }
     std::sort(near.begin(), near.end());  // by id, as the places are
-    for (std::size_t l : near) {
-      in.region.segments.push_back({centre[k], centre[l], config.edge_tube_radius_m, false});
-      append(in.key, centre[l]);
-    }
+    const places::GlobalIndex own = geometry.globalIndexOf(centre[k]);
+    for (std::size_t l : near) addSegment(in, own, geometry.globalIndexOf(centre[l]));
   }
   return out;
 }
 
 std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
                                        const std::vector<dsg::NodeId>& places, dsg::NodeId id,
-                                       const UtilityConfig& config) {
+                                       const UtilityConfig& config,
+                                       const places::GridGeometry& geometry) {
   const auto it = std::lower_bound(places.begin(), places.end(), id);
   if (it == places.end() || *it != id) return std::nullopt;
   const auto centreOf = [&](dsg::NodeId p) {
@@ -144,12 +151,12 @@ std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
   if (max_len <= 0.0) return in;
   // Every place within edge_max_length_m, in id order: placeRegions' hash cells hold them all.
   const double max2 = max_len * max_len;
+  const places::GlobalIndex own = geometry.globalIndexOf(centre);
   for (dsg::NodeId other : places) {
     if (other == id) continue;
     const Eigen::Vector3d c = centreOf(other);
     if ((c - centre).squaredNorm() > max2) continue;
-    in.region.segments.push_back({centre, c, config.edge_tube_radius_m, false});
-    append(in.key, c);
+    addSegment(in, own, geometry.globalIndexOf(c));
   }
   return in;
 }

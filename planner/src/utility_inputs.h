@@ -8,14 +8,19 @@
 
 #include "dsgx/dsg/scene_graph.h"
 #include "dsgx/planner/utility_config.h"
+#include "dsgx/places/index.h"
 #include "utility_regions.h"
+#include "utility_segments.h"
 
 namespace dsgx::planner::detail {
 
-// A region and the numbers that define it (equal keys = equal region geometry).
+// A region and the numbers that define it (equal keys = equal region geometry). A place's
+// potential-edge segments are given by their ends' voxels (SegmentCache builds them);
+// `region.segments` stays empty.
 struct RegionInput {
   dsg::NodeId id = 0;
   Region region;
+  std::vector<SegmentKey> segments;  // canonical keys, in the other places' id order
   std::vector<double> key;
 };
 
@@ -26,16 +31,19 @@ std::vector<dsg::NodeId> placeIds(const dsg::SceneGraph& graph);
 // whose attributes are not ObjectNodeAttributes.
 std::vector<dsg::NodeId> objectIds(const dsg::SceneGraph& graph);
 
-// Sphere of influence + segments to the places within edge_max_length_m, per place.
+// Sphere of influence + segments to the places within edge_max_length_m, per place. A
+// segment joins the voxels (of `geometry`) holding the two centres.
 std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& places,
-                                      const UtilityConfig& config);
+                                      const UtilityConfig& config,
+                                      const places::GridGeometry& geometry);
 // The same for the one place `id` of `places` (a scan of the others for its segments: what
 // placeRegions gives it, without building every place's region); nullopt when `id` is not in
 // `places`.
 std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
                                        const std::vector<dsg::NodeId>& places, dsg::NodeId id,
-                                       const UtilityConfig& config);
+                                       const UtilityConfig& config,
+                                       const places::GridGeometry& geometry);
 // Shell around the object's box (metadata "aabb", else its bounding box, else its position),
 // grown to the size prior of its most probable class.
 RegionInput objectRegion(const dsg::Node& object, const UtilityConfig& config);

@@ -34,10 +34,10 @@ struct Shell {
   double thickness_m = 0.0;
 };
 
-// A voxel belongs to the region when it belongs to any of its primitives (once).
+// A voxel belongs to the region when it belongs to any of its primitives (once). A place's
+// segments are shared between places (utility_segments.h) and kept apart.
 struct Region {
   std::vector<Sphere> spheres;
-  std::vector<Segment> segments;
   std::vector<Shell> shells;
 };
 

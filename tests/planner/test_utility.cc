@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -340,7 +342,8 @@ struct Reference {
 // Closed form: the distance from x to its projection clamped onto [a, b].
 double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b) {
-  const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  const double l2 = (b - a).squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((x - a).dot(b - a) / l2, 0.0, 1.0) : 0.0;
   return (x - a - t * (b - a)).norm();
 }
 
@@ -377,20 +380,28 @@ class UtilityRandom : public ::testing::Test {
     return false;
   }
 
+  // The centre of the voxel holding x: a potential-edge segment joins its places' voxels.
+  Eigen::Vector3d snapped(const Eigen::Vector3d& x) const {
+    return map_.geometry().centerOf(map_.geometry().globalIndexOf(x));
+  }
+
   // The reference geometric entropy of one node.
   double reference(dsg::NodeId id) const {
     Reference ref;
     ref.frontier_only = config_.unobserved_at_frontier_only;
     const dsg::Node& node = graph_.getNode(id);
     const auto* p = node.as<dsg::PlaceNodeAttributes>();
-    std::vector<Eigen::Vector3d> open_ends;  // other ends of unblocked segments
+    // Unblocked segments between the places' voxel centres, from the smaller voxel index.
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> open;
     Eigen::Vector3d lo, hi;
     if (p) {
+      const auto& g = map_.geometry();
       for (const auto& [other, n] : graph_.nodes()) {
         const auto* q = n.as<dsg::PlaceNodeAttributes>();
-        if (q && other != id && (q->position - p->position).norm() <= 1.2 &&
-            !blocked(p->position, q->position))
-          open_ends.push_back(q->position);
+        if (!q || other == id || (q->position - p->position).norm() > 1.2) continue;
+        Eigen::Vector3d a = snapped(p->position), b = snapped(q->position);
+        if (g.globalIndexOf(b) < g.globalIndexOf(a)) std::swap(a, b);
+        if (!blocked(a, b)) open.emplace_back(a, b);
       }
     } else {
       const auto& md = node.attributes().metadata.at("aabb");
@@ -407,8 +418,7 @@ class UtilityRandom : public ::testing::Test {
           bool in = false;
           if (p) {
             in = (c - p->position).norm() <= p->distance;
-            for (const auto& q : open_ends)
-              in = in || pointSegmentDistance(c, p->position, q) <= 0.07;
+            for (const auto& [a, b] : open) in = in || pointSegmentDistance(c, a, b) <= 0.07;
           } else {
             const bool inner = (c.array() >= lo.array()).all() && (c.array() <= hi.array()).all();
             const bool outer = (c.array() >= lo.array() - 0.15).all() &&
@@ -483,8 +493,8 @@ TEST_F(UtilityRandom, SegmentChecksFollowTheMap) {
   const auto ids = graph_.nodeIds(dsg::layout::kPlaceLayer);
   int blocked_changes = 0;
   for (int round = 0; round < 8; ++round) {
-    const auto& pa = graph_.getNode(ids[rng() % ids.size()]).attributes().position;
-    const auto& pb = graph_.getNode(ids[rng() % ids.size()]).attributes().position;
+    const Eigen::Vector3d pa = snapped(graph_.getNode(ids[rng() % ids.size()]).attributes().position);
+    const Eigen::Vector3d pb = snapped(graph_.getNode(ids[rng() % ids.size()]).attributes().position);
     const Eigen::Vector3d x = pa + (pb - pa) * (0.25 + 0.5 * (rng() % 100) / 100.0);
     const GlobalIndex gi = map_.geometry().globalIndexOf(x);
     setVoxel(map_, {gi.x, gi.y, gi.z}, round % 2 ? -2.0f : 3.5f);  // occupied, then free
@@ -502,6 +512,102 @@ TEST_F(UtilityRandom, SegmentChecksFollowTheMap) {
     if (layout::isPlace(id)) {
       EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
     }
+}
+
+// One segment per unordered pair of place voxels within edge_max_length_m (counted by brute
+// force), re-sampled only when a block its centre line reads changes.
+TEST_F(UtilityRandom, OneSharedSegmentPerPlacePair) {
+  const auto& g = map_.geometry();
+  std::set<std::pair<GlobalIndex, GlobalIndex>> pairs;
+  const auto ids = graph_.nodeIds(layout::kPlaceLayer);
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    for (std::size_t j = i + 1; j < ids.size(); ++j) {
+      const auto& a = graph_.getNode(ids[i]).attributes().position;
+      const auto& b = graph_.getNode(ids[j]).attributes().position;
+      if ((a - b).norm() > 1.2) continue;
+      const GlobalIndex ga = g.globalIndexOf(a), gb = g.globalIndexOf(b);
+      pairs.insert(std::minmax(ga, gb));
+    }
+  ASSERT_GT(pairs.size(), 2u);
+  UtilityEvaluator eval(config_);
+  const UtilityUpdateStats first = eval.update(graph_, map_);
+  EXPECT_EQ(first.segments, pairs.size());
+  EXPECT_EQ(first.segment_checks, pairs.size());
+  const UtilityUpdateStats again = eval.update(graph_, map_);
+  EXPECT_EQ(again.segments, pairs.size());
+  EXPECT_EQ(again.segment_checks, 0u);
+  EXPECT_EQ(again.regions_recomputed, 0u);
+  // A change in a block no centre line reads re-samples nothing; one in the block at a
+  // segment's end re-samples the segments that read it (a prefix of each line, up to a
+  // blocking voxel): some, not all.
+  setVoxel(map_, {23, 23, 15}, -2.0f);  // block (2, 2, 1): a corner no segment reaches
+  EXPECT_EQ(eval.update(graph_, map_).segment_checks, 0u);
+  setVoxel(map_, pairs.begin()->first, -2.0f);
+  const UtilityUpdateStats changed = eval.update(graph_, map_);
+  EXPECT_GT(changed.segment_checks, 0u);
+  EXPECT_LT(changed.segment_checks, pairs.size());
+}
+
+// A recorded sequence of what exploration does to the places graph -- places moving by less
+// and by more than a voxel, places re-extracted under new ids at the same spot, places leaving
+// and coming back, voxels on centre lines turning occupied and free -- with the evaluator
+// updated after every step: bit-identical to a fresh evaluator, and equal to brute force.
+TEST_F(UtilityRandom, SharedSegmentsFollowARecordedSequence) {
+  UtilityEvaluator incremental(config_);
+  incremental.update(graph_, map_);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uint64_t next_index = 100;
+  std::vector<std::pair<dsg::NodeId, dsg::PlaceNodeAttributes>> away;  // removed, to come back
+  for (int round = 0; round < 24; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    std::vector<dsg::NodeId> ids = graph_.nodeIds(layout::kPlaceLayer);
+    const dsg::NodeId pick = ids[rng() % ids.size()];
+    auto& attrs = *graph_.getNode(pick).as<dsg::PlaceNodeAttributes>();
+    switch (round % 4) {
+      case 0:  // a small move, usually within the voxel
+        attrs.position += Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.02;
+        break;
+      case 1: {  // re-extracted: the same spot under a new id
+        dsg::PlaceNodeAttributes copy = attrs;
+        graph_.removeNode(pick);
+        graph_.addNode(layout::kPlaceLayer, dsg::NodeSymbol(layout::kPlacePrefix, next_index++),
+                       std::move(copy));
+        break;
+      }
+      case 2: {  // a voxel on a segment's centre line flips, and a place moves by ~a voxel
+        const Eigen::Vector3d pa = snapped(attrs.position);
+        const Eigen::Vector3d pb = snapped(graph_.getNode(ids[rng() % ids.size()]).attributes().position);
+        const GlobalIndex gi = map_.geometry().globalIndexOf(pa + 0.5 * (pb - pa));
+        setVoxel(map_, gi, round % 8 == 2 ? 3.5f : -2.0f);
+        attrs.position += Eigen::Vector3d(u(rng), u(rng), 0.0) * 0.12;
+        break;
+      }
+      default:  // a place leaves, or one that left comes back
+        if (!away.empty() && round % 8 == 7) {
+          graph_.addNode(layout::kPlaceLayer, away.back().first, std::move(away.back().second));
+          away.pop_back();
+        } else if (ids.size() > 3) {
+          away.emplace_back(pick, attrs);
+          graph_.removeNode(pick);
+        }
+    }
+    incremental.update(graph_, map_);
+    UtilityEvaluator full(config_);
+    full.update(graph_, map_);
+    ASSERT_EQ(incremental.entities().size(), full.entities().size());
+    for (const auto& [id, e] : full.entities()) {
+      SCOPED_TRACE(dsg::symbolName(id));
+      const EntityUtility& i = incremental.getEntity(id);
+      ASSERT_EQ(i.geometric_entropy, e.geometric_entropy);
+      ASSERT_EQ(i.num_voxels, e.num_voxels);
+      ASSERT_EQ(i.region_voxels, e.region_voxels);
+      if (layout::isPlace(id)) {
+        EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
+      }
+    }
+    EXPECT_EQ(incremental.total(), full.total());
+  }
 }
 
 // The frontier filter reads face neighbours across block faces (blocks of 8 voxels here):

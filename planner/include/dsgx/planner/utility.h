@@ -5,8 +5,12 @@
 // Geometry (eq. 7.12-7.18). Each place p and object o has a region of voxels of interest Y:
 //   Y_p = voxels whose centre lies in p's sphere of influence (radius = `distance`, i.e. to
 //         its basis points) or within `edge_tube_radius_m` of the straight segment to a place
-//         closer than `edge_max_length_m`, unless that segment's centre line crosses a settled
-//         occupied voxel (no straight edge can exist there);
+//         q closer than `edge_max_length_m`, unless that segment's centre line crosses a
+//         settled occupied voxel (no straight edge can exist there). The segment joins the
+//         centres of the voxels holding p's and q's centres (places sit at voxel centres, so
+//         this is their centres) and is sampled from the lexicographically smaller voxel: p and
+//         q share one segment, the same voxels and the same blocking (a voxel on it counts once
+//         in Y_p and once in Y_q);
 //   Y_o = voxels in the shell of `object_shell_m` around o's box (box grown to the class's
 //         size prior first), outside the box.
 //   H(e^g) = sum_{v in Y_e} h(v),   h(v) = -p log p - (1-p) log(1-p) for an unobserved
@@ -28,7 +32,10 @@
 //   own(r) = H_w(r^s),             U(r) = own(r) + sum_{places p in r} U(p)
 //   U(B) = sum_{rooms r in B} U(r);   total() = the whole sum over every entity, eq. 7.31
 //   without the trajectory term, which depends on a path (trajectoryUtility()).
-// Incremental: each occupancy block's voxel codes (of interest: unobserved at the frontier,
+// Incremental: a segment (one per unordered pair of voxels) is built once -- its voxel list
+// and its centre line's voxels depend only on its ends -- and its blocking is re-read only
+// when a block its centre line reads changed (Block::generation); segments stay cached for a
+// few updates after their places left. Each occupancy block's voxel codes (of interest: unobserved at the frontier,
 // uncertain) are computed once per change of the block or of a face neighbour
 // (Block::generation) and shared by every region over the block. A region keeps its voxel list
 // per block (rebuilt only when its geometry -- position, radius, box, nearby places -- or the
@@ -106,10 +113,13 @@ struct UtilityUpdateStats {
   std::size_t regions_rebuilt = 0;     // of which whose voxel lists were rebuilt (geometry)
   std::size_t voxels_visited = 0;      // voxels read by the recomputation
   std::size_t blocks_recomputed = 0;   // occupancy blocks whose voxel codes were recomputed
+  std::size_t segments = 0;            // potential-edge segments cached (one per place pair)
+  std::size_t segment_checks = 0;      // of which whose blocking was re-sampled this update
 };
 
 namespace detail {
 class BlockInterestCache;  // utility_blocks.h
+class SegmentCache;        // utility_segments.h
 }
 
 class UtilityEvaluator {
@@ -182,6 +192,7 @@ class UtilityEvaluator {
   std::map<dsg::NodeId, EntityUtility> entities_;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
   std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
+  std::unique_ptr<detail::SegmentCache> segments_;      // per place pair
   double total_ = 0.0;
 };
 
