@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/eval/assignment.h"
@@ -59,6 +60,38 @@ std::map<dsg::NodeId, int> matchRooms(const dsg::SceneGraph& graph,
   return match;
 }
 
+// GT edges: pairs of distinct counted rooms joined by a passable door or opening, directly or
+// through uncounted rooms only (a hall or a balcony the ground truth does not count: a DSG
+// that absorbs the hall into its neighbours rightly joins the rooms on either side of it).
+std::set<RoomPair> gtRoomEdges(const mesh::GroundTruth& gt) {
+  std::map<int, std::set<int>> passable;  // room id -> neighbours through passable openings
+  for (const auto& a : gt.adjacency) {
+    if (!a.passable || a.room_a == a.room_b) continue;
+    if (!gt.findRoom(a.room_a) || !gt.findRoom(a.room_b)) continue;
+    passable[a.room_a].insert(a.room_b);
+    passable[a.room_b].insert(a.room_a);
+  }
+  const auto counted = [&](int id) { return gt.findRoom(id)->counted; };
+  std::set<RoomPair> edges;
+  for (const auto& r : gt.rooms) {
+    if (!r.counted) continue;
+    std::set<int> seen{r.id};
+    std::vector<int> frontier{r.id};
+    while (!frontier.empty()) {  // flood over uncounted rooms; stop at counted ones
+      const int at = frontier.back();
+      frontier.pop_back();
+      for (const int next : passable[at]) {
+        if (!seen.insert(next).second) continue;
+        if (counted(next))
+          edges.insert(roomPair(r.id, next));
+        else
+          frontier.push_back(next);
+      }
+    }
+  }
+  return edges;
+}
+
 }  // namespace
 
 RoomMetrics evaluateRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
@@ -87,14 +120,7 @@ RoomMetrics evaluateRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth&
   m.recall = detail::ratio(explored_matched, m.explored_gt_count);
   m.label_accuracy = detail::ratio(labels_right, m.matched);
 
-  // GT edges: passable adjacencies between two distinct counted rooms.
-  std::set<RoomPair> gt_edges;
-  for (const auto& a : gt.adjacency) {
-    const auto* ra = gt.findRoom(a.room_a);
-    const auto* rb = gt.findRoom(a.room_b);
-    if (a.passable && ra && rb && ra->counted && rb->counted && a.room_a != a.room_b)
-      gt_edges.insert(roomPair(a.room_a, a.room_b));
-  }
+  const std::set<RoomPair> gt_edges = gtRoomEdges(gt);
   const auto dsg_edges = graph.intraLayerEdges(dsg::layout::kRoomLayer);
   std::set<RoomPair> found;
   std::size_t between_matched = 0, correct = 0;

@@ -100,6 +100,41 @@ TEST(RoomMetrics, ThresholdsAndExploredRegion) {
   EXPECT_EQ(evaluateRooms(g, fiveRooms(), observedABD(), EvalConfig{}).matched, 1u);
 }
 
+// Counted rooms joined only through uncounted ones (a hall, two corridors in a row) are GT
+// neighbours: A -H- B and B -H2-H3- C; an impassable door (C-D) and a dead-end uncounted
+// garden (G off A) add nothing. A DSG that absorbed the halls joins A-B and B-C.
+TEST(RoomMetrics, EdgesThroughUncountedRooms) {
+  mesh::GroundTruth gt;
+  gt.rooms = {boxRoom(1, "kitchen", 0, 0, 4, 4),   boxRoom(2, "hall", 4, 0, 6, 4, false),
+              boxRoom(3, "bedroom", 6, 0, 10, 4),  boxRoom(4, "corridor", 10, 0, 11, 4, false),
+              boxRoom(5, "corridor", 11, 0, 12, 4, false), boxRoom(6, "office", 12, 0, 16, 4),
+              boxRoom(7, "bathroom", 16, 0, 20, 4), boxRoom(8, "garden", 0, -4, 4, 0, false)};
+  gt.adjacency = {adjacency(1, 2), adjacency(2, 3), adjacency(3, 4), adjacency(4, 5),
+                  adjacency(5, 6), adjacency(6, 7, false), adjacency(1, 8)};
+  ObservedFloor f;
+  f.fraction_by_room = {{1, 1.0}, {3, 1.0}, {6, 1.0}, {7, 1.0}};
+  dsg::SceneGraph g;
+  std::size_t n = 0;
+  auto places = [&](double x0) {
+    std::vector<std::size_t> ids;
+    for (int k = 0; k < 3; ++k) addPlace(g, n, {x0 + 1.0 + k, 2.0, 1.0}, 0.5), ids.push_back(n++);
+    return ids;
+  };
+  addRoom(g, 0, "kitchen", places(0));
+  addRoom(g, 1, "bedroom", places(6));
+  addRoom(g, 2, "office", places(12));
+  addRoom(g, 3, "bathroom", places(16));
+  g.addEdge(roomId(0), roomId(1));  // through the hall: right
+  g.addEdge(roomId(1), roomId(2));  // through two corridors: right
+  g.addEdge(roomId(2), roomId(3));  // through a closed door: wrong
+  g.addEdge(roomId(0), roomId(2));  // not neighbours: wrong
+  const RoomMetrics m = evaluateRooms(g, gt, f, EvalConfig{});
+  EXPECT_EQ(m.matched, 4u);
+  EXPECT_EQ(m.gt_edges, 2u);  // A-B, B-C
+  EXPECT_DOUBLE_EQ(m.connectivity_precision, 2.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.connectivity_recall, 1.0);
+}
+
 TEST(RoomMetrics, EmptyGraphGivesZeros) {
   const RoomMetrics m = evaluateRooms(dsg::SceneGraph{}, fiveRooms(), ObservedFloor{}, EvalConfig{});
   EXPECT_EQ(m.count, 0u);

@@ -1,9 +1,11 @@
 // Oracle: a bundled scene's ground truth turned into a "perfect DSG" (one room per counted GT
 // room with places on a grid inside it, its label as name; room edges = the GT's passable
-// adjacency; objects = the GT objects at their centroids) scores 1 on every matching metric
+// adjacency, uncounted rooms contracted; objects = the GT objects at their centroids) scores 1 on every matching metric
 // and 0 on every error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 
 #include "dsgx/eval/metrics.h"
@@ -44,12 +46,35 @@ dsg::SceneGraph perfectDsg(const mesh::GroundTruth& gt, double spacing_m) {
     room_index[r.id] = room_index.size();
     addRoom(g, room_index[r.id], r.label, places);
   }
-  std::set<std::pair<int, int>> done;
-  for (const auto& a : gt.adjacency) {
-    if (!a.passable || !room_index.count(a.room_a) || !room_index.count(a.room_b) || a.room_a == a.room_b)
-      continue;
-    g.addEdge(roomId(room_index[a.room_a]), roomId(room_index[a.room_b]));
+  // Room edges: direct passable adjacencies between counted rooms, plus, for each group of
+  // uncounted rooms joined by passable openings (a hall), every pair of the counted rooms
+  // that open onto the group (the perfect DSG absorbs the hall into its neighbours).
+  std::map<int, int> group;  // uncounted room id -> group label (union by relabelling)
+  for (const auto& r : gt.rooms)
+    if (!r.counted) group[r.id] = r.id;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& a : gt.adjacency) {
+      if (!a.passable || !group.count(a.room_a) || !group.count(a.room_b)) continue;
+      const int lo = std::min(group[a.room_a], group[a.room_b]);
+      for (const int id : {a.room_a, a.room_b})
+        if (group[id] != lo) group[id] = lo, changed = true;
+    }
   }
+  std::set<std::pair<int, int>> edges;
+  std::map<int, std::set<int>> opening_onto;  // group -> counted rooms with a passable opening
+  for (const auto& a : gt.adjacency) {
+    if (!a.passable || a.room_a == a.room_b) continue;
+    const bool ca = room_index.count(a.room_a) > 0, cb = room_index.count(a.room_b) > 0;
+    if (ca && cb) edges.insert({std::min(a.room_a, a.room_b), std::max(a.room_a, a.room_b)});
+    if (ca && group.count(a.room_b)) opening_onto[group[a.room_b]].insert(a.room_a);
+    if (cb && group.count(a.room_a)) opening_onto[group[a.room_a]].insert(a.room_b);
+  }
+  for (const auto& [g_id, rooms] : opening_onto)
+    for (const int x : rooms)
+      for (const int y : rooms)
+        if (x < y) edges.insert({x, y});
+  for (const auto& [x, y] : edges) g.addEdge(roomId(room_index[x]), roomId(room_index[y]));
   for (std::size_t i = 0; i < gt.objects.size(); ++i)
     addObject(g, i, gt.objects[i].class_name, gt.objects[i].centroid);
   return g;
