@@ -6,6 +6,8 @@
 //                                  garage's dense Y is 9966×9966, minutes per evaluation)
 //   FimSparse/garage               sparse FIM criteria (no dense baseline, see above)
 //   Replay/<dataset>               cumulative Laplacian vs sparse-FIM time over a full replay
+//                                  (warm-started Lanczos and ordering reuse on both paths)
+//   ReplayScratch/<dataset>        the same, every step from scratch on both paths
 // Benchmarks that need ../shared skip with a message when it is absent.
 #include <chrono>
 #include <filesystem>
@@ -136,15 +138,20 @@ BENCHMARK_CAPTURE(BM_FimSparse, mit_vs_dense, "MIT.g2o", true)
 BENCHMARK_CAPTURE(BM_FimSparse, garage, "parking-garage.g2o", false)
     ->Name("FimSparse/garage")->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void BM_Replay(benchmark::State& state, const std::string& file) {
+// `devices`: warm-started Lanczos and ordering reuse on both paths (the replay's default);
+// without them every step is evaluated from scratch on both paths.
+void BM_Replay(benchmark::State& state, const std::string& file, bool devices) {
   const auto path = datasetPath(file);
   if (!std::filesystem::exists(path)) {
     state.SkipWithError(("../shared is absent: " + path.string() + " not found").c_str());
     return;
   }
   const PoseGraph g = readPoseGraph(path);
+  ReplayConfig config;
+  config.warm_start = devices;
+  config.reuse_ordering = devices;
   ReplaySummary s;
-  for (auto _ : state) s = replay(g, ReplayConfig{}).summary;
+  for (auto _ : state) s = replay(g, config).summary;
   state.counters["laplacian_s"] = s.time_laplacian_s;
   state.counters["fim_sparse_s"] = s.time_fim_sparse_s;
   state.counters["ratio"] = s.time_fim_sparse_s / s.time_laplacian_s;
@@ -152,10 +159,16 @@ void BM_Replay(benchmark::State& state, const std::string& file) {
   state.counters["fim_sparse_cpu_s"] = s.cpu_fim_sparse_s;
   state.counters["ratio_cpu"] = s.sparse_speedup_cpu;
 }
-BENCHMARK_CAPTURE(BM_Replay, mit, "MIT.g2o")->Name("Replay/mit")->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Replay, fr079, "FR079.g2o")->Name("Replay/fr079")->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Replay, intel, "intel.g2o")->Name("Replay/intel")->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Replay, garage, "parking-garage.g2o")->Name("Replay/garage")->Unit(benchmark::kSecond)->Iterations(1);
+#define DSGX_REPLAY_BENCH(tag, file)                                                  \
+  BENCHMARK_CAPTURE(BM_Replay, tag, file, true)                                       \
+      ->Name("Replay/" #tag)->Unit(benchmark::kSecond)->Iterations(1);                \
+  BENCHMARK_CAPTURE(BM_Replay, tag##_scratch, file, false)                            \
+      ->Name("ReplayScratch/" #tag)->Unit(benchmark::kSecond)->Iterations(1)
+DSGX_REPLAY_BENCH(mit, "MIT.g2o");
+DSGX_REPLAY_BENCH(fr079, "FR079.g2o");
+DSGX_REPLAY_BENCH(intel, "intel.g2o");
+DSGX_REPLAY_BENCH(garage, "parking-garage.g2o");
+#undef DSGX_REPLAY_BENCH
 
 }  // namespace
 }  // namespace dsgx::spectral

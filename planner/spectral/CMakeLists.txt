@@ -14,6 +14,7 @@ add_library(dsgx_spectral
   src/laplacian.cc
   src/low_rank_dopt.cc
   src/optimizer.cc
+  src/ordering_reuse.cc
   src/pose_graph.cc
   src/replay.cc
   src/sparse_cholesky.cc

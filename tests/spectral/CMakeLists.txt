@@ -6,6 +6,7 @@ add_executable(test_spectral
   test_criteria.cc
   test_fim_datasets.cc
   test_graph_io.cc
+  test_growing_graph.cc
   test_hallucination.cc
   test_lanczos.cc
   test_low_rank_dopt.cc

@@ -105,13 +105,42 @@ std::tuple<std::size_t, std::size_t, int> BlockGraphMatrix::heaviestEntry() cons
   return best;
 }
 
+void BlockGraphMatrix::setNodeOrdering(std::vector<int> order) {
+  const std::size_t nr = n_ < 2 ? 0 : n_ - 1;
+  std::vector<char> seen(nr, 0);
+  if (order.size() != nr) throw PoseGraphError("node ordering: one entry per reduced node");
+  for (int q : order) {
+    if (q < 0 || static_cast<std::size_t>(q) >= nr || seen[static_cast<std::size_t>(q)])
+      throw PoseGraphError("node ordering is not a permutation of the reduced nodes");
+    seen[static_cast<std::size_t>(q)] = 1;
+  }
+  permutation_.resize(nr * b_);
+  for (std::size_t k = 0; k < nr; ++k)
+    for (int c = 0; c < b_; ++c) permutation_[k * b_ + c] = order[k] * b_ + c;
+  chol_.reset();  // the next factorize() analyses with it
+}
+
+std::vector<int> BlockGraphMatrix::nodeOrdering() const {
+  if (!chol_) return {};
+  std::vector<int> order;
+  order.reserve(n_ - 1);
+  std::vector<char> seen(n_ - 1, 0);
+  for (int row : chol_->permutation()) {
+    const int q = row / b_;
+    if (!seen[static_cast<std::size_t>(q)]) {
+      seen[static_cast<std::size_t>(q)] = 1;
+      order.push_back(q);
+    }
+  }
+  return order;
+}
+
 bool BlockGraphMatrix::factorize() {
   if (n_ < 2 || mode_ == SparseCholesky::Mode::kNone) return false;
   if (!chol_) {  // symbolic analysis on first use, then reused by every factorisation
     chol_ = std::make_unique<SparseCholesky>(static_cast<int>(reducedDim()), col_ptr_, row_idx_,
-                                             mode_);
+                                             mode_, permutation_.empty() ? nullptr : &permutation_);
     rhs_.resize(reducedDim());
-    sol_.resize(reducedDim());
   }
   std::fill(values_.begin(), values_.end(), 0.0);
   const std::size_t bb = static_cast<std::size_t>(b_) * b_;
@@ -202,13 +231,18 @@ void BlockGraphMatrix::project(Eigen::VectorXd& x) const {
 }
 
 void BlockGraphMatrix::multiplyPseudoInverse(const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  Eigen::VectorXd px = x;
-  project(px);
-  rhs_ = px.tail(reducedDim());
-  chol_->solve(rhs_.data(), sol_.data());
-  y.resize(fullDim());
+  // y = P G P x with G = M_r⁻¹ padded at node 0: (P x) restricted to the reduced rows is the
+  // tail of x minus the per-component means, so no full-size temporary is needed.
+  const Eigen::Index nb = fullDim();
+  for (int c = 0; c < b_; ++c) {
+    double mean = 0.0;
+    for (Eigen::Index k = c; k < nb; k += b_) mean += x[k];
+    mean /= static_cast<double>(n_);
+    for (Eigen::Index k = b_ + c; k < nb; k += b_) rhs_[k - b_] = x[k] - mean;
+  }
+  y.resize(nb);
   y.head(b_).setZero();
-  y.tail(reducedDim()) = sol_;
+  chol_->solve(rhs_.data(), y.data() + b_);
   project(y);
 }
 

@@ -1,6 +1,8 @@
 #include "dsgx/spectral/criteria.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -76,45 +78,97 @@ Eigen::VectorXd randomStart(Eigen::Index n, std::uint64_t seed) {
   return v;
 }
 
-double eOptFactored(BlockGraphMatrix& m, const LanczosConfig& config) {
-  Eigen::VectorXd start = randomStart(m.fullDim(), config.seed);
-  m.project(start);
+// Deterministic random part of a start vector, projected by P (it must lie in range(P) for the
+// pseudo-inverse; for M itself the null space is harmless but wasted).
+Eigen::VectorXd projectedRandom(const BlockGraphMatrix& m, std::uint64_t seed) {
+  Eigen::VectorXd v = randomStart(m.fullDim(), seed);
+  m.project(v);
+  return v;
+}
+
+// Share of a warm start vector's norm given to the random part: small enough to keep the warm
+// vector's head start, large enough that Lanczos resolves any direction it missed.
+constexpr double kWarmRandomShare = 1e-5;
+
+// The previous Ritz vector extended to m's nodes (see EigenWarmStart), unit norm, in range(P);
+// empty when it does not fit (more previous nodes than now, wrong block size, degenerate).
+Eigen::VectorXd paddedWarmStart(const BlockGraphMatrix& m, const Eigen::VectorXd& prev,
+                                std::uint64_t seed) {
+  const Eigen::Index b = m.block();
+  if (prev.size() == 0 || prev.size() % b != 0 || prev.size() > m.fullDim()) return {};
+  const std::size_t nPrev = static_cast<std::size_t>(prev.size() / b);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.fullDim());
+  v.head(prev.size()) = prev;
+  if (nPrev < m.numNodes()) {  // new nodes in ascending order: mean of their earlier neighbours
+    std::vector<int> count(m.numNodes() - nPrev, 0);
+    for (std::size_t node = nPrev; node < m.numNodes(); ++node)
+      for (const auto& [i, k] : m.ends()) {
+        const std::size_t other = i == node ? k : k == node ? i : node;
+        if (other >= node) continue;
+        v.segment(static_cast<Eigen::Index>(node) * b, b) +=
+            v.segment(static_cast<Eigen::Index>(other) * b, b);
+        ++count[node - nPrev];
+      }
+    for (std::size_t node = nPrev; node < m.numNodes(); ++node)
+      if (count[node - nPrev] > 1)
+        v.segment(static_cast<Eigen::Index>(node) * b, b) /= count[node - nPrev];
+  }
+  m.project(v);
+  const double norm = v.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return {};
+  v /= norm;
+  const Eigen::VectorXd r = projectedRandom(m, seed);
+  v += (kWarmRandomShare / r.norm()) * r;
+  return v;
+}
+
+double eOptFactored(BlockGraphMatrix& m, const LanczosConfig& config, Eigen::VectorXd* warm) {
+  Eigen::VectorXd start;
+  if (warm) start = paddedWarmStart(m, *warm, config.seed);
+  if (start.size() == 0) start = projectedRandom(m, config.seed);
   LinearOperator op = [&m](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
     m.multiplyPseudoInverse(x, y);
   };
-  const LanczosResult r = lanczos(op, m.fullDim(), EigenTarget::kLargest, config, &start);
+  const LanczosResult r = lanczos(op, m.fullDim(), EigenTarget::kLargest, config, &start, warm);
   return r.value > 0 ? 1.0 / r.value : kNotComputed;
 }
 }  // namespace
 
-double eOpt(BlockGraphMatrix& m, const LanczosConfig& config) {
+double eOpt(BlockGraphMatrix& m, const LanczosConfig& config, Eigen::VectorXd* warm) {
   if (!m.factorize()) return kNotComputed;
-  return eOptFactored(m, config);
+  return eOptFactored(m, config, warm);
 }
 
-double eTildeOpt(const BlockGraphMatrix& m, const LanczosConfig& config) {
+double eTildeOpt(const BlockGraphMatrix& m, const LanczosConfig& config, Eigen::VectorXd* warm) {
   if (m.numNodes() < 2) return kNotComputed;
   LinearOperator op = [&m](const Eigen::VectorXd& x, Eigen::VectorXd& y) { m.multiply(x, y); };
-  // Start near the top eigenvector: a dipole across the heaviest edge entry (information in
-  // SLAM graphs spans orders of magnitude, so the top eigenvectors are localised there), plus
-  // a small random part so that no direction is missing from the Krylov space.
-  Eigen::VectorXd start = randomStart(m.fullDim(), config.seed);
+  // Cold start near the top eigenvector: a dipole across the heaviest edge entry (information
+  // in SLAM graphs spans orders of magnitude, so the top eigenvectors are localised there),
+  // plus a small random part so that no direction is missing from the Krylov space. Warm
+  // start: the padded previous Ritz vector, plus that dipole if the entry is on a new edge.
+  const std::size_t nPrev = warm ? static_cast<std::size_t>(warm->size() / m.block()) : 0;
+  Eigen::VectorXd start;
+  if (warm) start = paddedWarmStart(m, *warm, config.seed);
+  const bool cold = start.size() == 0;
+  if (cold) start = randomStart(m.fullDim(), config.seed);
   const auto [i, k, c] = m.heaviestEntry();
-  const double scale = start.norm() * 10.0;
-  start[static_cast<Eigen::Index>(i) * m.block() + c] += scale;
-  start[static_cast<Eigen::Index>(k) * m.block() + c] -= scale;
-  return lanczos(op, m.fullDim(), EigenTarget::kLargest, config, &start).value;
+  if (cold || std::max(i, k) >= nPrev) {
+    const double scale = start.norm() * (cold ? 10.0 : 1.0);
+    start[static_cast<Eigen::Index>(i) * m.block() + c] += scale;
+    start[static_cast<Eigen::Index>(k) * m.block() + c] -= scale;
+  }
+  return lanczos(op, m.fullDim(), EigenTarget::kLargest, config, &start, warm).value;
 }
 
-Criteria sparseCriteria(BlockGraphMatrix& m, const SpectralConfig& config) {
+Criteria sparseCriteria(BlockGraphMatrix& m, const SpectralConfig& config, EigenWarmStart* warm) {
   Criteria c;
   if (m.numNodes() < 2) return c;
   c.t = tOpt(m);
-  c.e_tilde = eTildeOpt(m, config.lanczos);
+  c.e_tilde = eTildeOpt(m, config.lanczos, warm ? &warm->e_tilde : nullptr);
   if (!m.factorize()) return c;
   c.d = std::exp(m.logPseudoDet() / divisor(m));
   if (config.compute_a_opt) c.a = divisor(m) / m.pseudoInverseTrace();
-  c.e = eOptFactored(m, config.lanczos);
+  c.e = eOptFactored(m, config.lanczos, warm ? &warm->e : nullptr);
   return c;
 }
 

@@ -11,8 +11,7 @@ EdgeEnds edgeEnds(const PoseGraph& graph) {
 
 BlockGraphMatrix fisherInformation(const PoseGraph& graph,
                                    const std::vector<Eigen::MatrixXd>& phi) {
-  BlockGraphMatrix y(graph.numNodes(), graph.dof(), edgeEnds(graph),
-                     SparseCholesky::Mode::kSupernodal);
+  BlockGraphMatrix y(graph.numNodes(), graph.dof(), edgeEnds(graph), SparseCholesky::Mode::kAuto);
   y.setBlocks(phi);
   return y;
 }

@@ -19,7 +19,8 @@ void LanczosConfig::validate() const {
 }
 
 LanczosResult lanczos(const LinearOperator& op, Eigen::Index n, EigenTarget target,
-                      const LanczosConfig& config, const Eigen::VectorXd* start) {
+                      const LanczosConfig& config, const Eigen::VectorXd* start,
+                      Eigen::VectorXd* ritz_vector) {
   config.validate();
   LanczosResult result;
   if (n <= 0) return result;
@@ -80,7 +81,12 @@ LanczosResult lanczos(const LinearOperator& op, Eigen::Index n, EigenTarget targ
     result.iterations = static_cast<int>(m);
     result.residual = residual;
     const bool invariant = beta[k] <= 1e-14 * std::max(std::abs(alpha[k]), std::abs(theta));
-    if (residual <= config.relative_tolerance * std::abs(theta) || invariant || m == n) {
+    const bool done = residual <= config.relative_tolerance * std::abs(theta) || invariant || m == n;
+    if (ritz_vector && (done || m == kMax)) {
+      ritz_vector->noalias() = basis.leftCols(m) * tri.eigenvectors().col(idx);
+      ritz_vector->normalize();
+    }
+    if (done) {
       result.converged = true;
       break;
     }

@@ -23,17 +23,17 @@ LaplacianEstimator::LaplacianEstimator(std::size_t num_nodes, EdgeEnds ends,
                                        const LanczosConfig& lanczos)
     : laplacian_(num_nodes, 1, std::move(ends), SparseCholesky::Mode::kAuto), lanczos_(lanczos) {}
 
-Criteria LaplacianEstimator::estimate(const EdgeWeights& w) {
+Criteria LaplacianEstimator::estimate(const EdgeWeights& w, EigenWarmStart* warm) {
   Criteria c;
   if (laplacian_.numNodes() < 2) return c;
   laplacian_.setWeights(w.t);
   c.t = tOpt(laplacian_);
   laplacian_.setWeights(w.e_tilde);
-  c.e_tilde = eTildeOpt(laplacian_, lanczos_);
+  c.e_tilde = eTildeOpt(laplacian_, lanczos_, warm ? &warm->e_tilde : nullptr);
   laplacian_.setWeights(w.d);
   c.d = dOpt(laplacian_);
   laplacian_.setWeights(w.e);
-  c.e = eOpt(laplacian_, lanczos_);
+  c.e = eOpt(laplacian_, lanczos_, warm ? &warm->e : nullptr);
   return c;
 }
 

@@ -8,6 +8,7 @@
 
 #include "dsgx/spectral/fim.h"
 #include "dsgx/spectral/laplacian.h"
+#include "dsgx/spectral/ordering_reuse.h"
 
 namespace dsgx::spectral {
 namespace {
@@ -44,6 +45,7 @@ CriterionSummary summarizeErrors(std::vector<double> errors) {
 }  // namespace
 
 void ReplayConfig::validate() const {
+  if (!(max_fill_growth >= 0.0)) throw PoseGraphError("replay.max_fill_growth must be >= 0");
   optimizer.validate();
   spectral.validate();
 }
@@ -63,6 +65,8 @@ ReplaySummary summarize(const std::vector<ReplayStep>& steps) {
     s.time_fim_sparse_s += st.time_fim_sparse_s;
     s.cpu_laplacian_s += st.cpu_laplacian_s;
     s.cpu_fim_sparse_s += st.cpu_fim_sparse_s;
+    s.factor_nnz_laplacian += st.factor_nnz_laplacian;
+    s.factor_nnz_fim += st.factor_nnz_fim;
     if (std::isfinite(st.time_fim_dense_s)) {
       ++s.dense_steps;
       s.time_fim_dense_s += st.time_fim_dense_s;
@@ -105,6 +109,9 @@ ReplayResult replay(const PoseGraph& input, const ReplayConfig& config,
     return std::max(ea.from, ea.to) < std::max(eb.from, eb.to);
   });
   ReplayResult result;
+  // Each path keeps its own warm start and ordering (nothing is shared between them).
+  EigenWarmStart warmLaplacian, warmFim;
+  OrderingReuse orderLaplacian(config.max_fill_growth), orderFim(config.max_fill_growth);
   EdgeEnds ends;
   std::vector<Eigen::MatrixXd> phi;
   EdgeWeights weights;
@@ -125,16 +132,23 @@ ReplayResult replay(const PoseGraph& input, const ReplayConfig& config,
     double cpu0 = processCpuSeconds();
     for (std::size_t j = firstNew; j < phi.size(); ++j) weights.append(phi[j]);
     LaplacianEstimator lap(st.nodes, ends, config.spectral.lanczos);
-    st.laplacian = lap.estimate(weights);
+    if (config.reuse_ordering) orderLaplacian.apply(lap.matrix());
+    st.laplacian = lap.estimate(weights, config.warm_start ? &warmLaplacian : nullptr);
+    if (config.reuse_ordering) orderLaplacian.record(lap.matrix());
     st.time_laplacian_s = since(t0);
     st.cpu_laplacian_s = processCpuSeconds() - cpu0;
+    st.factor_nnz_laplacian = lap.matrix().analysisFactorNonZeros();
     t0 = Clock::now();
     cpu0 = processCpuSeconds();
-    BlockGraphMatrix y(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kSupernodal);
+    // CHOLMOD picks simplicial/supernodal for Y as it does for L_γ (fim.h).
+    BlockGraphMatrix y(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kAuto);
     y.setBlocks(phi);
-    st.fim_sparse = sparseCriteria(y, config.spectral);
+    if (config.reuse_ordering) orderFim.apply(y);
+    st.fim_sparse = sparseCriteria(y, config.spectral, config.warm_start ? &warmFim : nullptr);
+    if (config.reuse_ordering) orderFim.record(y);
     st.time_fim_sparse_s = since(t0);
     st.cpu_fim_sparse_s = processCpuSeconds() - cpu0;
+    st.factor_nnz_fim = y.analysisFactorNonZeros();
     if (config.dense_stride > 0 && (s % config.dense_stride == 0 || s + 1 == total)) {
       t0 = Clock::now();
       BlockGraphMatrix yd(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kNone);
@@ -146,6 +160,12 @@ ReplayResult replay(const PoseGraph& input, const ReplayConfig& config,
     if (progress) progress(s + 1, total);
   }
   result.summary = summarize(result.steps);
+  result.summary.warm_start = config.warm_start;
+  result.summary.reuse_ordering = config.reuse_ordering;
+  result.summary.fresh_orderings_laplacian =
+      config.reuse_ordering ? orderLaplacian.freshOrderings() : result.steps.size();
+  result.summary.fresh_orderings_fim =
+      config.reuse_ordering ? orderFim.freshOrderings() : result.steps.size();
   result.summary.optimizer = optReport;
   return result;
 }

@@ -84,7 +84,8 @@ std::string stepsCsv(const std::vector<ReplayStep>& steps) {
   out << "step,nodes,edges";
   for (const char* path : {"laplacian", "fim_sparse", "fim_dense"})
     for (const char* c : {"T", "D", "E", "Etilde", "A"}) out << ',' << c << '_' << path;
-  out << ",time_laplacian_s,time_fim_sparse_s,time_fim_dense_s,cpu_laplacian_s,cpu_fim_sparse_s\n";
+  out << ",time_laplacian_s,time_fim_sparse_s,time_fim_dense_s,cpu_laplacian_s,cpu_fim_sparse_s"
+      << ",factor_nnz_laplacian,factor_nnz_fim\n";
   for (const ReplayStep& s : steps) {
     out << s.step << ',' << s.nodes << ',' << s.edges;
     for (const Criteria* c : {&s.laplacian, &s.fim_sparse, &s.fim_dense})
@@ -94,7 +95,8 @@ std::string stepsCsv(const std::vector<ReplayStep>& steps) {
       }
     out << ',' << s.time_laplacian_s << ',' << s.time_fim_sparse_s << ',';
     csvValue(out, s.time_fim_dense_s);
-    out << ',' << s.cpu_laplacian_s << ',' << s.cpu_fim_sparse_s << '\n';
+    out << ',' << s.cpu_laplacian_s << ',' << s.cpu_fim_sparse_s << ',' << s.factor_nnz_laplacian
+        << ',' << s.factor_nnz_fim << '\n';
   }
   return out.str();
 }
@@ -118,6 +120,11 @@ nlohmann::json summaryJson(const ReplaySummary& s) {
   j["cpu_fim_sparse_s"] = s.cpu_fim_sparse_s;
   j["sparse_over_laplacian_cpu"] = number(s.sparse_speedup_cpu);
   j["max_sparse_dense_rel_diff"] = number(s.max_sparse_dense_rel_diff);
+  j["warm_start"] = s.warm_start;
+  j["reuse_ordering"] = s.reuse_ordering;
+  j["fresh_orderings"] = {{"laplacian", s.fresh_orderings_laplacian},
+                          {"fim_sparse", s.fresh_orderings_fim}};
+  j["factor_nnz_sum"] = {{"laplacian", s.factor_nnz_laplacian}, {"fim_sparse", s.factor_nnz_fim}};
   j["optimizer"] = {{"initial_cost", s.optimizer.initial_cost},
                     {"final_cost", s.optimizer.final_cost},
                     {"iterations", s.optimizer.iterations},

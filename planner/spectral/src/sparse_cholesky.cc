@@ -22,7 +22,7 @@ struct SparseCholesky::Impl {
 };
 
 SparseCholesky::SparseCholesky(int n, std::vector<int> col_ptr, std::vector<int> row_idx,
-                               Mode mode)
+                               Mode mode, const std::vector<int>* permutation)
     : impl_(std::make_unique<Impl>()), n_(n), col_ptr_(std::move(col_ptr)),
       row_idx_(std::move(row_idx)) {
   cholmod_common& c = impl_->common;
@@ -37,8 +37,19 @@ SparseCholesky::SparseCholesky(int n, std::vector<int> col_ptr, std::vector<int>
   std::memcpy(impl_->a->p, col_ptr_.data(), sizeof(int) * col_ptr_.size());
   std::memcpy(impl_->a->i, row_idx_.data(), sizeof(int) * row_idx_.size());
   std::fill_n(static_cast<double*>(impl_->a->x), row_idx_.size(), 0.0);
-  impl_->factor = cholmod_analyze(impl_->a, &c);
+  if (permutation) {
+    if (permutation->size() != static_cast<std::size_t>(n_))
+      throw PoseGraphError("SparseCholesky: the permutation must have one entry per row");
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    c.postorder = 1;
+    impl_->factor =
+        cholmod_analyze_p(impl_->a, const_cast<int*>(permutation->data()), nullptr, 0, &c);
+  } else {
+    impl_->factor = cholmod_analyze(impl_->a, &c);
+  }
   if (!impl_->factor) throw PoseGraphError("CHOLMOD symbolic analysis failed");
+  analysis_lnz_ = c.lnz;
   impl_->b = cholmod_zeros(n_, 1, CHOLMOD_REAL, &c);
 }
 
@@ -133,6 +144,13 @@ std::size_t SparseCholesky::factorNonZeros() const {
   if (!impl_->factor) return 0;
   const cholmod_factor* f = impl_->factor;
   return f->is_super ? f->xsize : f->nzmax;
+}
+
+std::vector<int> SparseCholesky::permutation() const {
+  std::vector<int> perm(static_cast<std::size_t>(std::max(n_, 0)));
+  const int* p = impl_->factor ? static_cast<const int*>(impl_->factor->Perm) : nullptr;
+  for (int k = 0; k < n_; ++k) perm[static_cast<std::size_t>(k)] = p ? p[k] : k;
+  return perm;
 }
 
 std::vector<std::pair<int, double>> SparseCholesky::unitForwardSolve(int k) {

@@ -42,6 +42,19 @@ class BlockGraphMatrix {
   // (i, k, c): the edge and diagonal component with the largest W_j(c, c).
   std::tuple<std::size_t, std::size_t, int> heaviestEntry() const;
 
+  const EdgeEnds& ends() const { return ends_; }
+
+  // Fill-reducing ordering of the reduced nodes (a permutation of 0..n−2 in elimination order)
+  // for the symbolic analysis of the first factorize(), expanded block-wise (node q's b rows
+  // consecutively); without one CHOLMOD orders M_r itself. Throws if not a permutation.
+  void setNodeOrdering(std::vector<int> order);
+  // After the analysis: the node ordering in use (block rows collapsed to their node, first
+  // occurrence), nnz(L) of the analysis and nnz of M_r's upper triangle.
+  std::vector<int> nodeOrdering() const;
+  bool hasGivenOrdering() const { return !permutation_.empty(); }
+  double analysisFactorNonZeros() const { return chol_ ? chol_->analysisFactorNonZeros() : 0.0; }
+  std::size_t reducedNonZeros() const { return row_idx_.size(); }
+
   // Factorises M_r; false when it is not positive definite (disconnected graph, bad blocks).
   bool factorize();
   bool factorized() const { return chol_ && chol_->factorized(); }
@@ -74,7 +87,8 @@ class BlockGraphMatrix {
   std::vector<double> values_;
   SparseCholesky::Mode mode_ = SparseCholesky::Mode::kAuto;
   std::unique_ptr<SparseCholesky> chol_;  // created (symbolic analysis) by the first factorize()
-  Eigen::VectorXd rhs_, sol_;
+  std::vector<int> permutation_;          // scalar ordering for the analysis (empty: CHOLMOD's)
+  Eigen::VectorXd rhs_;  // reduced right-hand side of multiplyPseudoInverse
 };
 
 }  // namespace dsgx::spectral

@@ -42,15 +42,32 @@ struct SpectralConfig {
   void validate() const;
 };
 
+// Warm start of the E and Ẽ Lanczos runs of a growing graph (a replay, an exploring robot's
+// keyframe graph: one node per step). Each vector is the previous evaluation's unit Ritz vector
+// (full dimension n_prev·b, nodes 0..n_prev−1 of the same numbering); the next solve pads it for
+// the new nodes with the mean of their earlier neighbours' entries, applies P, adds a small
+// deterministic random part (no direction may be missing from the Krylov space) and, for Ẽ, the
+// dipole across the heaviest entry when that entry is on a new edge (a heavy new edge moves the
+// top eigenvector there). The convergence test is unchanged, so warm and cold solves agree to
+// the Lanczos tolerance (tested). Empty vectors = cold start; every solve stores its vector.
+struct EigenWarmStart {
+  Eigen::VectorXd e;        // eigenvector of λmax(M⁺) (E-opt)
+  Eigen::VectorXd e_tilde;  // eigenvector of λmax(M) (Ẽ-opt)
+};
+
 // Individual criteria of M = Σ E_j ⊗ W_j (blocks already set). The factor-based ones
 // factorise M_r first (reusing the symbolic analysis); NaN if M_r is not positive definite.
+// `warm` (optional): see EigenWarmStart (in/out).
 double tOpt(const BlockGraphMatrix& m);
 double dOpt(BlockGraphMatrix& m);
 double aOpt(BlockGraphMatrix& m);
-double eOpt(BlockGraphMatrix& m, const LanczosConfig& config);      // 1 / λmax(M⁺)
-double eTildeOpt(const BlockGraphMatrix& m, const LanczosConfig& config);  // λmax(M)
+double eOpt(BlockGraphMatrix& m, const LanczosConfig& config,  // 1 / λmax(M⁺)
+            Eigen::VectorXd* warm = nullptr);
+double eTildeOpt(const BlockGraphMatrix& m, const LanczosConfig& config,  // λmax(M)
+                 Eigen::VectorXd* warm = nullptr);
 // Every criterion with one factorisation.
-Criteria sparseCriteria(BlockGraphMatrix& m, const SpectralConfig& config = {});
+Criteria sparseCriteria(BlockGraphMatrix& m, const SpectralConfig& config = {},
+                        EigenWarmStart* warm = nullptr);
 // Dense baseline: all eigenvalues of the dense M restricted to range(P) (Householder basis of
 // 1⊥ ⊗ I_b), Eigen's SelfAdjointEigenSolver, criteria from the eigenvalues.
 Criteria denseCriteria(const BlockGraphMatrix& m);

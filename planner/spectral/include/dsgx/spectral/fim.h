@@ -14,7 +14,9 @@ namespace dsgx::spectral {
 
 EdgeEnds edgeEnds(const PoseGraph& graph);
 
-// Y of `graph` with the given world-frame edge informations (one per edge), supernodal CHOLMOD.
+// Y of `graph` with the given world-frame edge informations (one per edge). CHOLMOD chooses
+// simplicial or supernodal by its flop heuristic, as for the Laplacian (forcing supernodal made
+// the FIM replay ≈ 2.7× slower on MIT: its 3×3-block supernodes are too small for BLAS).
 BlockGraphMatrix fisherInformation(const PoseGraph& graph, const std::vector<Eigen::MatrixXd>& phi);
 
 // Sparse criteria of Y: T from the trace, D from the sparse log-determinant, A from the exact

@@ -32,8 +32,11 @@ struct LanczosResult {
 };
 
 // `start` (optional) must lie in the subspace of interest (e.g. orthogonal to a known null
-// space when the operator maps into that subspace).
+// space when the operator maps into that subspace). `ritz_vector` (optional) receives the unit
+// Ritz vector of the returned value (basis × tridiagonal eigenvector: O(n·iterations)), e.g. to
+// warm-start the solve of a slightly changed operator.
 LanczosResult lanczos(const LinearOperator& op, Eigen::Index n, EigenTarget target,
-                      const LanczosConfig& config = {}, const Eigen::VectorXd* start = nullptr);
+                      const LanczosConfig& config = {}, const Eigen::VectorXd* start = nullptr,
+                      Eigen::VectorXd* ritz_vector = nullptr);
 
 }  // namespace dsgx::spectral

@@ -27,8 +27,9 @@ struct EdgeWeights {
 class LaplacianEstimator {
  public:
   LaplacianEstimator(std::size_t num_nodes, EdgeEnds ends, const LanczosConfig& lanczos = {});
-  // T, D, E, Ẽ each from its own weights (A is not estimated: thesis §4.4).
-  Criteria estimate(const EdgeWeights& weights);
+  // T, D, E, Ẽ each from its own weights (A is not estimated: thesis §4.4). `warm`
+  // (optional, in/out): Lanczos warm start of a growing graph (criteria.h).
+  Criteria estimate(const EdgeWeights& weights, EigenWarmStart* warm = nullptr);
   // Every criterion (A included) of one weighted Laplacian, e.g. the eq. 4.33 bound.
   Criteria allCriteria(const std::vector<double>& weights);
   BlockGraphMatrix& matrix() { return laplacian_; }

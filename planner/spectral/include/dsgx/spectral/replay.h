@@ -25,6 +25,14 @@ struct ReplayConfig {
   // Φ_j in the world frame through the adjoint (thesis eq. 4.20, default), or the edge's local
   // information as stored (diagnostic: closer to the thesis's published Table 4.1, see README).
   bool world_frame_information = true;
+  // Devices of a growing graph, given to both the Laplacian and the sparse-FIM path alike:
+  // warm-started Lanczos for E and Ẽ (criteria.h EigenWarmStart; same tolerance) and reuse of
+  // the fill-reducing ordering with new nodes appended (ordering_reuse.h), re-ordered afresh
+  // when nnz(L)/nnz(M_r) grows by more than max_fill_growth over the last fresh ordering.
+  // Off, every step is evaluated from scratch (the thesis's replay).
+  bool warm_start = true;
+  bool reuse_ordering = true;
+  double max_fill_growth = 0.1;
   OptimizerConfig optimizer;
   SpectralConfig spectral{LanczosConfig{}, /*compute_a_opt=*/false};
   void validate() const;
@@ -42,6 +50,9 @@ struct ReplayStep {
   // on a shared, oversubscribed machine wall times include the time other processes ran.
   double cpu_laplacian_s = 0.0;
   double cpu_fim_sparse_s = 0.0;
+  // nnz(L) of the symbolic analyses (Laplacian: the D/E factor of L_γ,r; FIM: of Y_r).
+  double factor_nnz_laplacian = 0.0;
+  double factor_nnz_fim = 0.0;
 };
 
 struct CriterionSummary {
@@ -62,6 +73,11 @@ struct ReplaySummary {
   double cpu_fim_sparse_s = 0.0;
   double sparse_speedup_cpu = kNotComputed;  // Σ cpu_sparse / Σ cpu_L over all steps
   double max_sparse_dense_rel_diff = kNotComputed;  // consistency of the two FIM paths
+  double factor_nnz_laplacian = 0.0;  // Σ over steps of nnz(L) (fill of the orderings)
+  double factor_nnz_fim = 0.0;
+  std::size_t fresh_orderings_laplacian = 0;  // steps ordered by CHOLMOD (all without reuse)
+  std::size_t fresh_orderings_fim = 0;
+  bool warm_start = false, reuse_ordering = false;  // the ReplayConfig's devices
   OptimizerReport optimizer;
 };
 

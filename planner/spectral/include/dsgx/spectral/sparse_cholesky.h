@@ -13,7 +13,10 @@ class SparseCholesky {
   enum class Mode { kAuto, kSupernodal, kSimplicial, kNone };  // kNone: no factor (dense use)
 
   // Compressed-column upper triangle: col_ptr (n+1), row_idx (nnz), rows ascending per column.
-  SparseCholesky(int n, std::vector<int> col_ptr, std::vector<int> row_idx, Mode mode);
+  // `permutation` (optional, size n): a fill-reducing ordering to use as given (CHOLMOD_GIVEN,
+  // then CHOLMOD's etree postorder); without it CHOLMOD orders (AMD, METIS if AMD fills badly).
+  SparseCholesky(int n, std::vector<int> col_ptr, std::vector<int> row_idx, Mode mode,
+                 const std::vector<int>* permutation = nullptr);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
@@ -33,6 +36,10 @@ class SparseCholesky {
   // uᵀ A⁻¹ u = ‖L⁻¹ P u‖².
   double inverseQuadraticForm(const double* u);
   std::size_t factorNonZeros() const;
+  // nnz(L) of the symbolic analysis (without supernodal padding), known before factorising.
+  double analysisFactorNonZeros() const { return analysis_lnz_; }
+  // The fill-reducing permutation in use: row perm[k] of A is pivot k.
+  std::vector<int> permutation() const;
   // z = L⁻¹ P e_k for a unit right-hand side, pruned to the elimination-tree path of k's pivot
   // (the only entries that can be nonzero): (pivot position, value) pairs, ascending. Then
   // (A⁻¹)_{kl} = z_kᵀ z_l. Needs a simplicial factor (Mode::kSimplicial); throws otherwise.
@@ -45,6 +52,7 @@ class SparseCholesky {
   std::vector<int> col_ptr_, row_idx_;
   std::vector<int> pivot_of_;  // inverse fill-reducing permutation, built on first use
   std::vector<double> work_;   // dense scratch of unitForwardSolve, all zero between calls
+  double analysis_lnz_ = 0.0;
   bool ok_ = false;
 };
 
