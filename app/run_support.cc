@@ -24,6 +24,7 @@ builder::SessionConfig sessionConfig(const AppConfig& config) {
   builder::SessionConfig s;
   s.front_end = config.front_end;
   s.dsg = config.dsg;
+  s.dsg.footprint.camera_height_m = config.agent.camera_height_m;
   s.coverage_period_s = config.output.coverage_period_s;
   return s;
 }

@@ -52,6 +52,8 @@ DsgUpdateStats DsgBuilder::update(const places::FrontEnd& front_end,
   const Eigen::Vector3d sensor = T_world_sensor.translation();
   const std::uint64_t stamp = toNs(time_s);
   const std::size_t frame = frame_stats.frame_index;
+  if (const FootprintConfig& fp = config_.footprint; fp.radius_m > 0.0)
+    places_.addFootprint({robot.xy.x(), robot.xy.y(), sensor.z() - fp.camera_height_m}, fp.radius_m);
   if (frame_stats.esdf_ran) {
     const auto t = Clock::now();
     stats.places = places_.update(front_end.esdf(), graph_, sensor, stamp);

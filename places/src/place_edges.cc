@@ -172,11 +172,12 @@ RegionEdges regionEdges(const PlaceIndex& index, const RegionPlan& plan,
   const Adjacency adj(clustering);
   const EdgeBuilder builder(index, plan, candidates, clusters, esdf, config);
   RegionEdges out;
-  // Clusters with no observed ground under them (place_support.h) go first.
+  // Clusters with no observed ground (or footprint) under them (place_support.h) go first.
   const int drop_voxels = supportDropVoxels(config.max_support_drop_m, esdf.geometry().voxel_size_m);
   std::vector<bool> unsupported(clusters.size());
   for (std::size_t c = 0; c < clusters.size(); ++c)
-    unsupported[c] = !clusterHasSupport(esdf, candidates, clusters[c], drop_voxels);
+    unsupported[c] =
+        !clusterHasSupport(esdf, index.footprint, candidates, clusters[c], drop_voxels);
   builder.addGvdEdges(adj, out.edges);
   builder.addLineEdges(adj, out.edges);
   std::erase_if(out.edges, [&](const PendingEdge& e) {

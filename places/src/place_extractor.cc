@@ -17,6 +17,7 @@
 #include "dsgx/places/place_queries.h"
 #include "place_clustering.h"
 #include "place_region.h"
+#include "place_support.h"
 
 namespace dsgx::places {
 
@@ -75,6 +76,14 @@ PlaceExtractor& PlaceExtractor::operator=(PlaceExtractor&&) noexcept = default;
 
 std::size_t PlaceExtractor::numPlaces() const { return state_->places.size(); }
 
+void PlaceExtractor::addFootprint(const Eigen::Vector3d& floor_m, double radius_m) {
+  if (!floor_m.allFinite() || !std::isfinite(radius_m) || radius_m < 0.0)
+    throw InputError("places: a footprint needs a finite floor point and radius >= 0");
+  state_->pending_footprint.emplace_back(floor_m, radius_m);
+}
+
+std::size_t PlaceExtractor::footprintVoxels() const { return state_->footprint.size(); }
+
 std::vector<GlobalIndex> PlaceExtractor::placeVoxels(NodeId place) const {
   const auto it = state_->places.find(place);
   return it == state_->places.end() ? std::vector<GlobalIndex>{} : it->second.voxels;
@@ -104,6 +113,8 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
     throw InputError("places: the ESDF's grid geometry changed between updates");
   }
 
+  place_detail::addPendingFootprint(
+      s, geo, place_detail::supportDropVoxels(config_.max_support_drop_m, geo.voxel_size_m));
   PlaceUpdateStats stats;
   RegionPlan plan =
       place_detail::planRegion(s, esdf.gvd(), esdf.layer(), sensor_m, config_.active_radius_m);

@@ -62,6 +62,28 @@ bool resign(PlaceIndex& index, const BlockIndex& cell, const Layer<EsdfVoxel>& e
 
 }  // namespace
 
+void addPendingFootprint(PlaceIndex& index, const GridGeometry& geo, int max_drop_voxels) {
+  const double vs = geo.voxel_size_m;
+  for (const auto& [centre, radius_m] : index.pending_footprint) {
+    // The floor voxel just under the surface the robot stands on; every column whose centre
+    // lies within the disk, and the centre's own column.
+    const GlobalIndex mid = geo.globalIndexOf(centre - Eigen::Vector3d(0.0, 0.0, 0.5 * vs));
+    const int r = static_cast<int>(std::ceil(radius_m / vs));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const GlobalIndex f(mid.x + dx, mid.y + dy, mid.z);
+        const Eigen::Vector3d c = geo.centerOf(f);
+        const bool own = dx == 0 && dy == 0;
+        if (!own && (c.head<2>() - centre.head<2>()).norm() > radius_m) continue;
+        if (!index.footprint.insert(f).second || max_drop_voxels <= 0) continue;
+        const BlockIndex lo = geo.blockOf(GlobalIndex(f.x, f.y, f.z + 1));
+        const BlockIndex hi = geo.blockOf(GlobalIndex(f.x, f.y, f.z + max_drop_voxels));
+        for (int z = lo.z; z <= hi.z; ++z) index.footprint_cells.insert(BlockIndex(lo.x, lo.y, z));
+      }
+  }
+  index.pending_footprint.clear();
+}
+
 std::vector<BlockIndex> cellsNear(const PlaceIndex& index, const GridGeometry& geo,
                                   const Eigen::Vector3d& p, double radius_m) {
   std::vector<BlockIndex> out;
@@ -111,6 +133,10 @@ RegionPlan planRegion(PlaceIndex& index, const Gvd& gvd, const Layer<EsdfVoxel>&
     for (const BlockIndex& cell : plan.window)
       if (resign(index, cell, esdf)) changed.insert(cell);
   }
+  // Cells above floor the robot newly stood on: their clusters' support may have changed.
+  for (const BlockIndex& cell : index.footprint_cells)
+    if (index.gvd_cells.count(cell) || index.place_cells.count(cell)) changed.insert(cell);
+  index.footprint_cells.clear();
   for (const BlockIndex& cell : changed) resign(index, cell, esdf);
 
   // Places holding a voxel in a changed cell, or owned by one, are re-extracted: their owner

@@ -46,7 +46,17 @@ struct PlaceIndex {
   std::unordered_map<BlockIndex, std::set<dsg::NodeId>, BlockIndexHash> place_cells;
   std::set<dsg::NodeId> active;  // places re-extracted by the last update
   std::uint64_t next_index = 0;
+  // The robot's footprint (PlaceExtractor::addFootprint): floor voxels it stood on, which
+  // count as observed support; disks given before the grid geometry was known wait in
+  // pending_footprint. Cells above newly covered floor are re-extracted at the next update.
+  std::unordered_set<GlobalIndex, GlobalIndexHash> footprint;
+  std::vector<std::pair<Eigen::Vector3d, double>> pending_footprint;  // (floor centre, radius) [m]
+  std::set<BlockIndex> footprint_cells;
 };
+
+// Rasterizes the pending footprint disks into index.footprint (floor voxel = the one just under
+// the floor surface) and records the cells up to max_drop_voxels above newly covered floor.
+void addPendingFootprint(PlaceIndex& index, const GridGeometry& geo, int max_drop_voxels);
 
 // The cells to re-extract and the places they own.
 struct RegionPlan {

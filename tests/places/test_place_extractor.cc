@@ -536,13 +536,119 @@ TEST(PlaceExtractorTest, NoPlacesOutsideAWindow) {
     return std::pair{inside, outside};
   };
   const auto [in_off, out_off] = extract(0.0);
-  const auto [in_on, out_on] = extract(4.0);  // the drop the README measures (opt-in)
+  const auto [in_on, out_on] = extract(4.0);  // the default drop
   std::printf("window room: without the support test %zu places inside, %zu outside; with it %zu "
               "inside, %zu outside\n", in_off, out_off, in_on, out_on);
   EXPECT_GE(out_off, 10u) << "the fixture should grow places outside the window";
   EXPECT_LE(out_on, out_off / 5);
   EXPECT_GE(in_on, 10u);
   EXPECT_GE(static_cast<double>(in_on), 0.8 * static_cast<double>(in_off));
+}
+
+// The window room crossed by a robot whose camera (1 m high, level or tilted up) never sees the
+// floor within 2.7 m of it: most of the room's floor is unseen, as around an exploring robot.
+// Its path (y = 2, x from 1 to 3) is its footprint.
+struct BlindRobot {
+  static constexpr double kY = 2.0, kX0 = 1.0, kX1 = 3.0, kRadius = 0.2;
+  // 90 x 41 degrees: a level view sees the floor from 2.7 m on.
+  static render::Intrinsics intrinsics() { return testing::intrinsics(160, 60, 90.0); }
+  static std::vector<Eigen::Isometry3d> poses() {
+    std::vector<Eigen::Isometry3d> out;
+    for (double x = kX0; x <= kX1 + 1e-9; x += 0.5)
+      for (const double pitch : {0.0, -0.5})  // level, then tilted up
+        for (int i = 0; i < 8; ++i)
+          out.push_back(render::sensorPose({x, kY, 1.0}, 2 * M_PI * i / 8, pitch));
+    return out;
+  }
+  // Horizontal distance from p to the path [m].
+  static double toPath(const Vector3d& p) {
+    return (Eigen::Vector2d(std::clamp(p.x(), kX0, kX1), kY) - p.head<2>()).norm();
+  }
+  static void addFootprint(PlaceExtractor& ex) {
+    for (double x = kX0; x <= kX1 + 1e-9; x += 0.1) ex.addFootprint({x, kY, 0.0}, kRadius);
+  }
+};
+
+// (oracle) The support test with the robot's footprint: places over the floor the robot drove
+// on are kept though the camera never saw that floor, while the GVD beyond the window still
+// gives none; incremental updates see a footprint added after the places were extracted.
+TEST(PlaceExtractorTest, FootprintKeepsTheRobotsPlacesOverUnseenFloor) {
+  const testing::SyntheticScene scene = WindowRoom{}.scene();
+  const render::Intrinsics k = BlindRobot::intrinsics();
+  FrontEnd fe(frontEndConfig());
+  for (const Eigen::Isometry3d& T : BlindRobot::poses()) fe.processFrame(scene.render(k, T, 10.0));
+  struct Count {
+    std::size_t inside = 0, outside = 0, on_path = 0;
+  };
+  const double reach = PlacesConfig{}.compression_distance_m + 0.2;  // as in NoPlacesOutsideAWindow
+  auto count = [&](const dsg::SceneGraph& g) {
+    Count c;
+    for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+      const Vector3d p = place(g, id).position;
+      ++(WindowRoom::inRoom(p) ? c.inside : c.outside);
+      c.on_path += BlindRobot::toPath(p) <= 0.5;
+    }
+    return c;
+  };
+  // With the support test, a place outside the room lies at the window opening.
+  auto checkOutside = [&](const dsg::SceneGraph& g) {
+    for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+      const Vector3d p = place(g, id).position;
+      if (!WindowRoom::inRoom(p)) {
+        EXPECT_LE(WindowRoom::window().distanceTo(p), reach)
+            << dsg::symbolName(id) << " at " << p.transpose();
+      }
+    }
+  };
+  auto extract = [&](double drop_m, bool footprint) {
+    PlacesConfig cfg;
+    cfg.max_support_drop_m = drop_m;
+    PlaceExtractor ex(cfg);
+    if (footprint) BlindRobot::addFootprint(ex);
+    dsg::SceneGraph g;
+    ex.extractAll(fe.esdf(), g);
+    if (drop_m > 0) checkOutside(g);
+    return count(g);
+  };
+  const Count off = extract(0.0, false), bare = extract(4.0, false), walked = extract(4.0, true);
+  std::printf("blind robot: places inside / outside / within 0.5 m of the path: no test %zu / %zu / "
+              "%zu, support without the footprint %zu / %zu / %zu, with it %zu / %zu / %zu\n",
+              off.inside, off.outside, off.on_path, bare.inside, bare.outside, bare.on_path,
+              walked.inside, walked.outside, walked.on_path);
+  ASSERT_GE(off.on_path, 10u) << "the GVD should give places along the path";
+  EXPECT_LE(bare.on_path, off.on_path / 2) << "the fixture should lose the robot's places";
+  EXPECT_GE(static_cast<double>(walked.on_path), 0.8 * static_cast<double>(off.on_path));
+  EXPECT_LE(walked.outside, bare.outside) << "the footprint gives no support outside";
+  EXPECT_LT(walked.outside, off.outside / 5);
+
+  // Incremental: places extracted before the footprint is known, then the footprint arrives with
+  // no change in the GVD.
+  PlacesConfig cfg;
+  PlaceExtractor ex(cfg);
+  dsg::SceneGraph g;
+  const Vector3d sensor(2.0, BlindRobot::kY, 1.0);
+  ex.update(fe.esdf(), g, sensor, 1);
+  const Count before = count(g);
+  BlindRobot::addFootprint(ex);
+  ex.update(fe.esdf(), g, sensor, 2);
+  const Count after = count(g);
+  std::printf("incremental: %zu / %zu / %zu before the footprint, %zu / %zu / %zu after; %zu "
+              "footprint voxels\n", before.inside, before.outside, before.on_path, after.inside,
+              after.outside, after.on_path, ex.footprintVoxels());
+  EXPECT_LE(before.on_path, off.on_path / 2);
+  EXPECT_GE(static_cast<double>(after.on_path), 0.8 * static_cast<double>(off.on_path));
+  EXPECT_LE(after.outside, bare.outside);
+  checkOutside(g);
+  // 21 disks of 0.2 m along a 2 m path: at least the 2.4 x 0.4 m band's area in voxels.
+  EXPECT_GE(ex.footprintVoxels(), 80u);
+}
+
+TEST(PlaceExtractorTest, FootprintRejectsBadInput) {
+  PlaceExtractor ex;
+  EXPECT_THROW(ex.addFootprint({std::nan(""), 0.0, 0.0}, 0.2), InputError);
+  EXPECT_THROW(ex.addFootprint({0.0, 0.0, 0.0}, -0.1), InputError);
+  EXPECT_NO_THROW(ex.addFootprint({0.0, 0.0, 0.0}, 0.0));
+  EXPECT_EQ(ex.footprintVoxels(), 0u);  // rasterized at the first update
 }
 
 // The studio through the real sensor along its ground-truth tour.

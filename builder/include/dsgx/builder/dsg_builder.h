@@ -1,7 +1,8 @@
 #pragma once
 // The scene-graph back end: after each front-end frame it brings the DSG up to date, layer by
 // layer, from the bottom up —
-//   places   (places::PlaceExtractor) after every ESDF run, around the sensor;
+//   places   (places::PlaceExtractor) after every ESDF run, around the sensor; the robot's
+//            footprint (every frame) counts as observed floor for the places' support test;
 //   objects  (objects::ObjectExtractor) every objects_every_n_frames frames, around the sensor,
 //            attached to their nearest place;
 //   agent    (spectral::AgentGraph) every frame: SE(2) keyframes every d metres or θ radians,
@@ -33,8 +34,27 @@
 
 namespace dsgx::builder {
 
+// The robot's footprint, fed to the places' support test (places::PlaceExtractor::addFootprint)
+// after every frame: a disk of radius_m on the floor under the robot, camera_height_m below the
+// camera. The robot proves the floor it stands on, which its camera never sees.
+struct FootprintConfig {
+  double radius_m = 0.20;        // robot body radius (GroundTruth's robot default); 0 = none [m]
+  double camera_height_m = 1.0;  // camera above the floor; the app copies agent.camera_height_m [m]
+
+  template <class V>
+  void declare(V& v) {
+    using config::Range;
+    v.field("radius_m", radius_m, "robot disk whose floor counts as support (0 = none) [m]",
+            Range{0.0, 5.0});
+    v.field("camera_height_m", camera_height_m,
+            "camera above the floor (the app sets agent.camera_height_m) [m]",
+            Range{0.0, 10.0});
+  }
+};
+
 struct DsgBuilderConfig {
   places::PlacesConfig places;
+  FootprintConfig footprint;
   objects::ObjectsConfig objects;
   rooms::RoomsConfig rooms;
   spectral::AgentGraphConfig agent_graph;
@@ -45,6 +65,7 @@ struct DsgBuilderConfig {
   void declare(V& v) {
     using config::Range;
     v.section("places", places);
+    v.section("footprint", footprint);
     v.section("objects", objects);
     v.section("rooms", rooms);
     v.section("agent_graph", agent_graph);

@@ -16,10 +16,12 @@
 //     obstacle — each place adds at most max_line_edges_per_place of those, the shortest that
 //     are not GVD edges. Weight = minimum ESDF distance sampled along the segment [m]
 //     (weighted = true);
-//  4. support: a cluster none of whose voxels has an observed surface straight below it within
-//     max_support_drop_m (unknown voxels on the way skipped) is dropped with its edges. The
-//     GVD also grows in free space seen through a window, between the outside faces it sees;
-//     no ground was ever observed under that space, so it gives no place;
+//  4. support: a cluster none of whose voxels has an observed surface — or floor the robot
+//     stood on (addFootprint) — straight below it within max_support_drop_m (unknown voxels on
+//     the way skipped) is dropped with its edges. The GVD also grows in free space seen through
+//     a window, between the outside faces it sees; no ground was ever observed under that
+//     space, so it gives no place. The robot's footprint matters while exploring: the camera,
+//     at 1 m and pitched down, sees the floor only from 1-3 m ahead, never under the robot;
 //  5. components (through place edges) with fewer than min_component_size places are dropped.
 //
 // Incremental update. A cell (one ESDF block) changed when GVD voxels entered or left the GVD
@@ -70,12 +72,11 @@ struct PlacesConfig {
   double edge_clearance_m = 0.25;       // clearance a straight-line edge keeps everywhere [m]
   int max_line_edges_per_place = 3;     // straight-line edges a re-extracted place adds, shortest first
   double active_radius_m = 5.0;         // cells this close to the sensor are checked for changes [m]
-  // A cluster needs an observed surface straight below one of its voxels within this drop
-  // (0 = no test) [m]. Off by default: while exploring, the floor around the robot is not yet
-  // seen (the camera looks over it), so the test drops the places the robot stands in and the
-  // explorer's paths fail (apartment_2bed stopped after 11 s with 4.0); 4.0 removes places
-  // seen through windows on a finished map (apartment_2bed tour outside 0.092 -> 0.011).
-  double max_support_drop_m = 0.0;
+  // A cluster needs an observed surface (or the robot's footprint) straight below one of its
+  // voxels within this drop (0 = no test) [m]. 4.0 removes the places seen through windows
+  // (apartment_2bed tour outside 0.092 -> 0.011). Exploration needs the footprint: without it
+  // the unseen floor around the robot dropped its own places (apartment_2bed stopped at 11 s).
+  double max_support_drop_m = 4.0;
 
   template <class V>
   void declare(V& v) {
@@ -140,6 +141,14 @@ class PlaceExtractor {
   // Every place re-extracted from the whole GVD (the active region = everything).
   PlaceUpdateStats extractAll(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
                               std::uint64_t stamp_ns = 0);
+
+  // The robot stood on the floor at floor_m (world [m], on the floor surface) with a body of
+  // radius_m: the floor voxels under that disk count as observed support from now on (a ground
+  // robot proves the floor under it, which its camera never sees). Cells above newly covered
+  // floor are re-extracted at the next update. Throws InputError on non-finite input or a
+  // negative radius.
+  void addFootprint(const Eigen::Vector3d& floor_m, double radius_m);
+  std::size_t footprintVoxels() const;  // floor voxels covered so far (0 before the first update)
 
   const PlacesConfig& config() const { return config_; }
   std::size_t numPlaces() const;
