@@ -9,7 +9,8 @@
 //   places_replay probe FILE.tsdf X Y           the ESDF / TSDF column at (X, Y)
 //
 // `eval` prints the places metrics, the places outside the scene (no counted GT room, not on
-// the footprint) and the components; keys are PlacesConfig fields (`min_distance_m=0.35`).
+// the footprint) and the components; keys are PlacesConfig fields (`min_distance_m=0.35`),
+// plus `footprint_radius_m` (the tour's robot footprint given to the extractor; 0 = none).
 // The ESDF is recomputed in one batch, so figures can differ slightly from the incremental
 // ESDF of a real run; `dsgx map --tour` is the reference.
 #include <algorithm>
@@ -109,11 +110,15 @@ int evaluate(const std::string& scene_name, const std::string& path, int argc, c
   const mesh::Scene scene = mesh::loadScene(scene_name, mesh::ImportConfig{});
   const mesh::GroundTruth& gt = scene.ground_truth;
   nlohmann::json doc = config::dumpConfig(PlacesConfig{});
+  double footprint_radius_m = 0.2;  // dsg.footprint.radius_m's default
   for (int i = 0; i < argc; ++i) {
     const std::string kv = argv[i];
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw std::runtime_error("expected key=value: " + kv);
-    doc[kv.substr(0, eq)] = nlohmann::json::parse(kv.substr(eq + 1));
+    if (kv.substr(0, eq) == "footprint_radius_m")
+      footprint_radius_m = std::stod(kv.substr(eq + 1));
+    else
+      doc[kv.substr(0, eq)] = nlohmann::json::parse(kv.substr(eq + 1));
   }
   PlacesConfig pc;
   config::loadConfig(pc, doc, "places");
@@ -122,6 +127,12 @@ int evaluate(const std::string& scene_name, const std::string& path, int argc, c
   esdf.recompute(tsdf);
   dsg::SceneGraph graph;
   PlaceExtractor ex(pc);
+  // The tour's footprint, as DsgBuilder feeds it during `dsgx map --tour`.
+  if (footprint_radius_m > 0.0) {
+    const double floor_z = gt.start ? gt.start->position.z() : 0.0;
+    for (const auto& p : mesh::groundTruthTour(gt, mesh::TourConfig{}))
+      ex.addFootprint({p.xy.x(), p.xy.y(), floor_z}, footprint_radius_m);
+  }
   const PlaceUpdateStats s = ex.extractAll(esdf, graph);
   const eval::PlaceMetrics m = eval::evaluatePlaces(graph, gt, eval::EvalConfig{});
   std::printf("%s: %zu GVD voxels, %zu clusters, %zu filtered, %zu places, %zu gvd edges, %zu line "
