@@ -8,7 +8,8 @@
 // Times are thread CPU times. Counters (means over the kMeasuredUpdates measured updates): full_ms, incremental_ms,
 // full_over_incremental, regions, recomputed (regions whose sum changed per incremental
 // update), rebuilt (regions whose voxel lists were rebuilt: geometry changed), blocks (occupancy blocks whose voxel codes were recomputed), voxels (voxels re-read),
-// candidates, and mismatch (1 if an incremental value ever differed from the full one).
+// candidates, segments (potential-edge segments cached), segment_checks (of which whose
+// blocking was re-read), segments_built (of which new), and mismatch (1 if an incremental value ever differed from the full one).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -52,7 +53,7 @@ void BM_UtilityFullVsIncremental(benchmark::State& state) {
     dsg::SceneGraph graph;
     UtilityEvaluator incremental;
     double full_ms = 0, inc_ms = 0, regions = 0, recomputed = 0, rebuilt = 0, blocks = 0, voxels = 0,
-           candidates = 0;
+           candidates = 0, segments = 0, checks = 0, built = 0;
     bool mismatch = false;
     const int frames = std::min<int>(kWarmupFrames + kMeasuredUpdates * stride,
                                      static_cast<int>(tour.size()));
@@ -80,6 +81,9 @@ void BM_UtilityFullVsIncremental(benchmark::State& state) {
       rebuilt += static_cast<double>(s.regions_rebuilt);
       blocks += static_cast<double>(s.blocks_recomputed);
       voxels += static_cast<double>(s.voxels_visited);
+      segments += static_cast<double>(s.segments);
+      checks += static_cast<double>(s.segment_checks);
+      built += static_cast<double>(s.segments_built);
       candidates += static_cast<double>(full.candidates().size());
       mismatch = mismatch || full.total() != incremental.total();
     }
@@ -93,6 +97,9 @@ void BM_UtilityFullVsIncremental(benchmark::State& state) {
     state.counters["blocks"] = blocks / n;
     state.counters["voxels"] = voxels / n;
     state.counters["candidates"] = candidates / n;
+    state.counters["segments"] = segments / n;
+    state.counters["segment_checks"] = checks / n;
+    state.counters["segments_built"] = built / n;
     state.counters["mismatch"] = mismatch ? 1 : 0;
   }
 }

@@ -121,12 +121,12 @@ const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b) 
   return e;
 }
 
-bool BlockInterestCache::anySettledOccupied(const BlockIndex& b,
-                                            const std::vector<std::uint32_t>& linear) {
-  const Local& l = local(b);
+bool BlockInterestCache::anySettledOccupied(std::span<const VoxelRef> voxels) {
+  if (voxels.empty()) return false;
+  const Local& l = local(voxels.front().first);
   if (l.flags.empty()) return false;
-  for (const std::uint32_t i : linear)
-    if (l.flags[i] & kOccupied) return true;
+  for (const VoxelRef& v : voxels)
+    if (l.flags[v.second] & kOccupied) return true;
   return false;
 }
 

@@ -9,6 +9,7 @@
 // it is stale without looking at voxels.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -43,9 +44,8 @@ class BlockInterestCache {
   void beginUpdate(const OccupancyLayer& layer);
   // The up-to-date entry of block `b` (computed when missing or stale).
   const Entry& entry(const places::BlockIndex& b);
-  // Whether any of block `b`'s voxels `linear` (linear indices) is observed with
-  // p >= occupied_min.
-  bool anySettledOccupied(const places::BlockIndex& b, const std::vector<std::uint32_t>& linear);
+  // Whether any of the voxels (all in one block) is observed with p >= occupied_min.
+  bool anySettledOccupied(std::span<const VoxelRef> voxels);
   // The block's Block::generation in the layer of this update (a constant when absent).
   std::uint64_t generationOf(const places::BlockIndex& b) const;
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).

@@ -83,7 +83,8 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
   std::vector<Cache::Part> old = std::move(cache.parts);
   cache.parts.clear();
   auto o = old.begin();
-  for (detail::BlockVoxels& v : detail::unionByBlock(lists)) {
+  const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
+  for (detail::BlockVoxels& v : detail::unionByBlock(lists, n * n * n)) {
     while (o != old.end() && o->voxels.block < v.block) ++o;
     if (o != old.end() && o->voxels.block == v.block && o->voxels.linear == v.linear)
       cache.parts.push_back(std::move(*o));
@@ -246,6 +247,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   segments_->endUpdate();
   stats.segments = segments_->size();
   stats.segment_checks = segments_->checksThisUpdate();
+  stats.segments_built = segments_->builtThisUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
   regions_ = std::move(kept);
   regions_timer.stop();

@@ -1,6 +1,7 @@
 #include "utility_regions.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <iterator>
 
@@ -19,10 +20,6 @@ Box boundsOf(const Sphere& s) {
   const Eigen::Vector3d r = Eigen::Vector3d::Constant(s.radius_m);
   return {s.centre - r, s.centre + r};
 }
-Box boundsOf(const Segment& s) {
-  const Eigen::Vector3d r = Eigen::Vector3d::Constant(s.radius_m);
-  return {s.a.cwiseMin(s.b) - r, s.a.cwiseMax(s.b) + r};
-}
 Box boundsOf(const Shell& s) {
   const Eigen::Vector3d t = Eigen::Vector3d::Constant(s.thickness_m);
   return {s.lo - t, s.hi + t};
@@ -30,12 +27,6 @@ Box boundsOf(const Shell& s) {
 
 bool contains(const Sphere& s, const Eigen::Vector3d& x) {
   return (x - s.centre).squaredNorm() <= s.radius_m * s.radius_m;
-}
-bool contains(const Segment& s, const Eigen::Vector3d& x) {
-  const Eigen::Vector3d d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((x - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (x - (s.a + t * d)).squaredNorm() <= s.radius_m * s.radius_m;
 }
 bool contains(const Shell& s, const Eigen::Vector3d& x) {
   const Eigen::Vector3d t = Eigen::Vector3d::Constant(s.thickness_m);
@@ -88,46 +79,6 @@ void addVoxelsSorted(const Box& box, const GridGeometry& g, Inside&& inside,
       }
 }
 
-// The voxels whose centre lies within the segment's radius, slab by slab along the segment's
-// dominant axis: in the slab of voxel centres at c_k, only the part of the segment with
-// |x_k - c_k| <= r can be near, and only voxels within r of that part's bounds are tested.
-void addSegmentVoxels(const Segment& s, const GridGeometry& g,
-                      std::vector<VoxelRef>& out) {
-  const Eigen::Vector3d d = s.b - s.a;
-  int k = 0;
-  d.cwiseAbs().maxCoeff(&k);
-  const auto inside = [&](const Eigen::Vector3d& c) { return contains(s, c); };
-  if (d[k] == 0.0) {
-    addVoxels(boundsOf(s), g, inside, out);
-    return;
-  }
-  const double vs = g.voxel_size_m;
-  const double r = s.radius_m + 1e-6 * vs;  // enumeration margin; contains() decides
-  const int i_lo = static_cast<int>(std::floor((std::min(s.a[k], s.b[k]) - r) / vs)) - 1;
-  const int i_hi = static_cast<int>(std::floor((std::max(s.a[k], s.b[k]) + r) / vs)) + 1;
-  for (int i = i_lo; i <= i_hi; ++i) {
-    const double c = (i + 0.5) * vs;
-    double t0 = (c - r - s.a[k]) / d[k], t1 = (c + r - s.a[k]) / d[k];
-    if (t0 > t1) std::swap(t0, t1);
-    t0 = std::max(t0, 0.0);
-    t1 = std::min(t1, 1.0);
-    if (t0 > t1) continue;
-    const Eigen::Vector3d p0 = s.a + t0 * d, p1 = s.a + t1 * d;
-    const Eigen::Vector3d rr = Eigen::Vector3d::Constant(r);
-    Eigen::Vector3i lo = ((p0.cwiseMin(p1) - rr) / vs).array().floor().cast<int>() - 1;
-    Eigen::Vector3i hi = ((p0.cwiseMax(p1) + rr) / vs).array().floor().cast<int>() + 1;
-    lo[k] = hi[k] = i;  // this slab only
-    Eigen::Vector3i v;
-    for (v.z() = lo.z(); v.z() <= hi.z(); ++v.z())
-      for (v.y() = lo.y(); v.y() <= hi.y(); ++v.y())
-        for (v.x() = lo.x(); v.x() <= hi.x(); ++v.x()) {
-          const places::GlobalIndex gi(v.x(), v.y(), v.z());
-          if (!inside(g.centerOf(gi))) continue;
-          out.emplace_back(g.blockOf(gi), static_cast<std::uint32_t>(g.linear(g.voxelOf(gi))));
-        }
-  }
-}
-
 }  // namespace
 
 double occupancyProbability(const places::OccupancyVoxel& v) {
@@ -145,24 +96,11 @@ double VoxelInterest::entropy(const places::OccupancyVoxel* voxel, bool& of_inte
   return -p * std::log(p) - (1.0 - p) * std::log(1.0 - p);
 }
 
-namespace {
-std::vector<VoxelRef> sortedUnique(std::vector<VoxelRef> v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  return v;
-}
-}  // namespace
 
 std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geometry) {
   std::vector<VoxelRef> out;
   addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
   return out;
-}
-
-std::vector<VoxelRef> primitiveVoxels(const Segment& s, const GridGeometry& geometry) {
-  std::vector<VoxelRef> out;
-  addSegmentVoxels(s, geometry, out);
-  return sortedUnique(std::move(out));
 }
 
 std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geometry) {
@@ -171,30 +109,45 @@ std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geomet
   return out;
 }
 
-std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists) {
-  // Balanced pairwise merging (each voxel is moved log2(lists) times, not once per list).
-  std::vector<std::vector<VoxelRef>> level;
-  level.reserve(lists.size());
-  for (const auto* l : lists) level.push_back(*l);
-  while (level.size() > 1) {
-    std::vector<std::vector<VoxelRef>> next;
-    next.reserve((level.size() + 1) / 2);
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
-      std::vector<VoxelRef> merged;
-      merged.reserve(level[i].size() + level[i + 1].size());
-      std::set_union(level[i].begin(), level[i].end(), level[i + 1].begin(), level[i + 1].end(),
-                     std::back_inserter(merged));
-      next.push_back(std::move(merged));
+std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists,
+                                      std::size_t voxels_per_block) {
+  // One bit per voxel of each block the lists touch (one flat buffer): a voxel in several
+  // lists sets its bit once, and reading the bits in order gives each block's indices sorted,
+  // without merging.
+  const std::size_t words = (voxels_per_block + 63) / 64;
+  std::vector<BlockIndex> blocks;
+  std::vector<std::uint64_t> bits;
+  for (const auto* l : lists) {
+    std::size_t slot = 0;
+    bool have = false;
+    for (const auto& [block, linear] : *l) {
+      if (!have || !(blocks[slot] == block)) {
+        slot = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), block) - blocks.begin());
+        if (slot == blocks.size()) {
+          blocks.push_back(block);
+          bits.resize(bits.size() + words, 0);
+        }
+        have = true;
+      }
+      bits[slot * words + linear / 64] |= std::uint64_t{1} << (linear % 64);
     }
-    if (level.size() % 2) next.push_back(std::move(level.back()));
-    level = std::move(next);
   }
-  std::vector<VoxelRef> all = level.empty() ? std::vector<VoxelRef>{} : std::move(level.front());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<std::size_t> order(blocks.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return blocks[a] < blocks[b]; });
   std::vector<BlockVoxels> out;
-  for (const auto& [block, linear] : all) {
-    if (out.empty() || !(out.back().block == block)) out.push_back({block, {}});
-    out.back().linear.push_back(linear);
+  out.reserve(blocks.size());
+  for (const std::size_t k : order) {
+    const std::uint64_t* set = bits.data() + k * words;
+    std::size_t count = 0;
+    for (std::size_t w = 0; w < words; ++w) count += static_cast<std::size_t>(std::popcount(set[w]));
+    BlockVoxels v{blocks[k], {}};
+    v.linear.reserve(count);
+    for (std::size_t w = 0; w < words; ++w)
+      for (std::uint64_t x = set[w]; x != 0; x &= x - 1)
+        v.linear.push_back(static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(x))));
+    out.push_back(std::move(v));
   }
   return out;
 }

@@ -19,7 +19,8 @@ struct Sphere {
   double radius_m = 0.0;
 };
 
-// Voxels whose centre lies within radius_m of the segment [a, b]; none when `blocked`.
+// Voxels whose centre lies within radius_m of the segment [a, b]; none when `blocked`
+// (utility_segments.h builds them).
 struct Segment {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  // m
   Eigen::Vector3d b = Eigen::Vector3d::Zero();  // m
@@ -67,9 +68,8 @@ double occupancyProbability(const places::OccupancyVoxel& voxel);
 using VoxelRef = std::pair<places::BlockIndex, std::uint32_t>;
 
 // The voxels whose centre lies in one primitive, sorted. Only the voxels near the primitive
-// are tested (its bounding box; a segment slab by slab along its dominant axis).
+// are tested (its bounding box).
 std::vector<VoxelRef> primitiveVoxels(const Sphere& sphere, const places::GridGeometry& geometry);
-std::vector<VoxelRef> primitiveVoxels(const Segment& segment, const places::GridGeometry& geometry);
 std::vector<VoxelRef> primitiveVoxels(const Shell& shell, const places::GridGeometry& geometry);
 
 // The voxels of a region that lie in one block: linear indices, increasing.
@@ -78,7 +78,9 @@ struct BlockVoxels {
   std::vector<std::uint32_t> linear;
 };
 
-// The union of sorted voxel lists, grouped by block (blocks sorted).
-std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists);
+// The union of voxel lists (each grouped by block: a block's voxels consecutive), grouped by
+// block, blocks and indices sorted. `voxels_per_block` bounds the linear indices.
+std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists,
+                                      std::size_t voxels_per_block);
 
 }  // namespace dsgx::planner::detail

@@ -4,16 +4,21 @@
 // Private to planner/src.
 //
 // A segment runs between the centres of its two voxels, from the lexicographically smaller
-// voxel index to the larger (its canonical direction: both places see the same samples and the
-// same voxels). Its voxel list depends only on its ends and is computed once; its blocking
-// check (whether the centre line crosses a settled occupied voxel) reads precomputed voxels and
-// stands while the blocks it read keep their Block::generation.
+// voxel index `lo` to the larger `hi` (its canonical direction: both places see the same
+// samples and the same voxels). Its voxels and its centre line's samples are those of the
+// offset hi - lo, translated by lo, and computed once per offset in voxel units (exactly: a
+// voxel is in the tube when its centre's squared distance to the segment, from integer
+// cross/dot products, is at most (radius / voxel size)^2). Its blocking check (whether the
+// centre line crosses a settled occupied voxel) stands while the blocks it read keep their
+// Block::generation.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dsgx/places/index.h"
 #include "utility_blocks.h"
@@ -43,9 +48,9 @@ struct SharedSegment {
   Segment segment;  // centre of `lo`'s voxel to centre of `hi`'s
   bool blocked = false;
   std::shared_ptr<const std::vector<VoxelRef>> voxels;  // sorted; built on first use
-  // The centre line's samples (every quarter voxel, from lo to hi) as voxels: per block, the
-  // linear indices in sampling order. Built once.
-  std::vector<BlockVoxels> samples;
+  // The centre line's samples (every quarter voxel, from lo to hi) as voxels, in sampling
+  // order (a block's voxels consecutive), each once. Built once.
+  std::vector<VoxelRef> samples;
   // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
   // settled occupied voxel) with their generations then.
   std::vector<std::pair<places::BlockIndex, std::uint64_t>> read;
@@ -53,10 +58,19 @@ struct SharedSegment {
   std::uint64_t used = 0;     // update number of the last use
 };
 
+// The voxels of the segment from voxel 0 to voxel `d` (voxel units): the tube's (centre
+// within `radius_v` of the segment, sorted by z, y, x) and the centre line's samples (every
+// quarter voxel from 0 to d, in sampling order, each voxel once).
+struct SegmentTemplate {
+  std::vector<Eigen::Vector3i> tube;
+  std::vector<Eigen::Vector3i> samples;
+};
+SegmentTemplate segmentTemplate(const Eigen::Vector3i& d, double radius_v);
+
 class SegmentCache {
  public:
-  // Entries unused for this many updates are forgotten (a place that leaves and comes back
-  // within it finds its segments).
+  // Entries unused for this many updates are forgotten at the next sweep (one every this many
+  // updates): a place that leaves and comes back within it finds its segments.
   static constexpr std::uint64_t kKeepUpdates = 4;
 
   // Starts an update (or a poll: `full` false, nothing is forgotten at its end).
@@ -66,18 +80,29 @@ class SegmentCache {
   // valid until endUpdate.
   const SharedSegment& get(const SegmentKey& key, double radius_m,
                            const places::GridGeometry& geometry, BlockInterestCache& blocks);
-  // Forgets the entries of a full update not used for kKeepUpdates full updates.
+  // Forgets, every kKeepUpdates full updates, the entries not used for kKeepUpdates of them.
   void endUpdate();
-  void clear() { entries_.clear(); }
+  void clear() {
+    entries_.clear();
+    templates_.clear();
+  }
 
   std::size_t size() const { return entries_.size(); }
   std::size_t checksThisUpdate() const { return checks_; }
+  std::size_t builtThisUpdate() const { return built_; }
 
  private:
+  const SegmentTemplate& templateOf(const SegmentKey& key, double radius_v);
+
   std::unordered_map<SegmentKey, SharedSegment, SegmentKeyHash> entries_;
+  // Per offset hi - lo; kept until clear() (bounded by the offsets within edge_max_length_m,
+  // a few hundred bytes each).
+  std::unordered_map<places::GlobalIndex, SegmentTemplate, places::GlobalIndexHash> templates_;
+  double template_radius_v_ = -1.0;  // the radius the templates were built for
   std::uint64_t stamp_ = 0;    // every beginUpdate
   std::uint64_t updates_ = 0;  // full updates
   std::size_t checks_ = 0;     // blocking checks re-sampled this update
+  std::size_t built_ = 0;      // segments new this update
 };
 
 }  // namespace dsgx::planner::detail

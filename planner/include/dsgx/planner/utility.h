@@ -114,7 +114,8 @@ struct UtilityUpdateStats {
   std::size_t voxels_visited = 0;      // voxels read by the recomputation
   std::size_t blocks_recomputed = 0;   // occupancy blocks whose voxel codes were recomputed
   std::size_t segments = 0;            // potential-edge segments cached (one per place pair)
-  std::size_t segment_checks = 0;      // of which whose blocking was re-sampled this update
+  std::size_t segment_checks = 0;      // of which whose blocking was re-read this update
+  std::size_t segments_built = 0;      // of which new this update (their voxels built)
 };
 
 namespace detail {
