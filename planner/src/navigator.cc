@@ -5,6 +5,8 @@
 #include <optional>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "dsgx/mesh/ground_truth.h"
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "ompl_planner_2d.h"
@@ -103,6 +105,33 @@ NavigationResult Navigator::planOnFootprint(const Eigen::Vector2d& from, const E
   return r;
 }
 
+std::optional<Eigen::Vector2d> Navigator::findEscape(
+    const Eigen::Vector2d& from, const NavigationMaps& maps,
+    const std::function<bool(const Eigen::Vector2d&)>& free) const {
+  const EsdfClearance& clear = *maps.clearance;
+  const double z = maps.floor_z_m;
+  const double voxel = clear.voxelSizeM();
+  const double need = clear.config().robot_radius_m + clear.config().margin_m;
+  // At the start the column may touch a surface's band (0) but not be inside it.
+  const double floor_m = std::max(0.0, std::min(clear.observedClearance(from, z), need)) - 0.5 * voxel;
+  auto noCloser = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * voxel))));
+    for (int i = 1; i <= n; ++i) {
+      const double c = clear.observedClearance(a + (b - a) * (static_cast<double>(i) / n), z);
+      if (c < floor_m) return false;  // never into an obstacle (-inf), never closer than now
+    }
+    return true;
+  };
+  constexpr int kDirections = 16;
+  for (double r = voxel; r <= config_.start_escape_radius_m + 1e-9; r += voxel)
+    for (int k = 0; k < kDirections; ++k) {  // nearest ring first, fixed order: deterministic
+      const double a = 2.0 * M_PI * k / kDirections;
+      const Eigen::Vector2d p = from + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      if (free(p) && noCloser(from, p)) return p;
+    }
+  return std::nullopt;
+}
+
 NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                       const NavigationMaps& maps) const {
   if (!maps.places || !maps.clearance)
@@ -124,7 +153,20 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
       if (!free(a + (b - a) * (static_cast<double>(i) / n))) return false;
     return true;
   };
-  if (!free(from)) return failure(NavigationStatus::kStartNotFree, "start is not clear in the ESDF");
+  if (!free(from)) {
+    const auto escape = findEscape(from, maps, free);
+    if (!escape)
+      return failure(NavigationStatus::kStartNotFree,
+                     fmt::format("start is not clear in the ESDF and no clear point within {} m",
+                                 config_.start_escape_radius_m));
+    NavigationResult r = planOnMap(*escape, to, maps);
+    if (!r.ok()) return r;
+    r.length_m += (*escape - from).norm();
+    r.waypoints.insert(r.waypoints.begin(), from);
+    r.message = fmt::format("escape {:.2f} m to a clear start, then {}", (*escape - from).norm(),
+                            r.message);
+    return r;
+  }
   if (!clear.isFree(to, z)) return failure(NavigationStatus::kGoalNotFree, "goal is not clear in the ESDF");
   PlaceGraphPaths& places = *maps.places;
   const auto pa = places.attach(from), pb = places.attach(to);

@@ -33,17 +33,22 @@ bool EsdfClearance::isFree(const Eigen::Vector2d& xy, double floor_z_m) const {
 }
 
 bool EsdfClearance::isFreeOrUnknown(const Eigen::Vector2d& xy, double floor_z_m) const {
+  return observedClearance(xy, floor_z_m) >= config_.robot_radius_m + config_.margin_m;
+}
+
+double EsdfClearance::observedClearance(const Eigen::Vector2d& xy, double floor_z_m) const {
   const places::GridGeometry& g = esdf_.geometry();
   const int k0 = static_cast<int>(std::floor((floor_z_m + config_.min_height_m) / g.voxel_size_m));
   const int k1 = static_cast<int>(std::floor((floor_z_m + config_.max_height_m) / g.voxel_size_m));
   const places::GlobalIndex base = g.globalIndexOf({xy.x(), xy.y(), 0.0});
-  const double need = config_.robot_radius_m + config_.margin_m;
+  double out = std::numeric_limits<double>::infinity();
   for (int k = k0; k <= k1; ++k) {
     const places::EsdfVoxel* v = esdf_.findVoxel({base.x, base.y, k});
     if (!v || !v->observed) continue;
-    if (v->inside || v->fixed || v->distance_m < need) return false;
+    if (v->inside) return -std::numeric_limits<double>::infinity();
+    out = std::min(out, v->fixed ? 0.0 : static_cast<double>(v->distance_m));
   }
-  return true;
+  return out;
 }
 
 bool EsdfClearance::isSegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -284,6 +284,24 @@ TEST_F(NavFixture, StraightSegmentWhenFree) {
   EXPECT_NEAR(r.length_m, 4.0, 1e-12);
 }
 
+// A start 0.1 m from two walls (clearance 0.25 m needed): the path escapes along a straight
+// line that only moves away from the walls, to a clear point, then goes on as usual.
+TEST_F(NavFixture, StartTooCloseToAWallEscapes) {
+  Navigator nav(NavigationConfig{});
+  const Eigen::Vector2d start(0.1, 0.1);
+  const NavigationResult r = nav.plan(start, {1.0, 1.0}, maps);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GE(r.waypoints.size(), 2u);
+  EXPECT_EQ(r.waypoints.front(), start);
+  const Eigen::Vector2d escape = r.waypoints[1];
+  EXPECT_LE((escape - start).norm(), NavigationConfig{}.start_escape_radius_m + 1e-9);
+  EXPECT_TRUE(clear.isFree(escape, 0.0) || clear.isFreeOrUnknown(escape, 0.0));
+  for (int k = 1; k <= 20; ++k)  // never closer to the walls than the start (0.1 m), less a voxel
+    EXPECT_GE(horizontalClearance(start + (escape - start) * (k / 20.0), true), 0.1 - 0.05);
+  EXPECT_NE(r.message.find("escape"), std::string::npos) << r.message;
+  EXPECT_NEAR(r.length_m, polylineLength(r.waypoints), 1e-9);
+}
+
 TEST_F(NavFixture, DeterministicForASeed) {
   Navigator nav(NavigationConfig{});
   const NavigationResult a = nav.plan({1.0, 1.0}, {5.0, 0.8}, maps);
@@ -297,7 +315,12 @@ TEST_F(NavFixture, DeterministicForASeed) {
 TEST_F(NavFixture, UnreachableIsAStatus) {
   Navigator nav(NavigationConfig{});
   EXPECT_EQ(nav.plan({1.0, 1.0}, {3.0, 1.0}, maps).status, NavigationStatus::kGoalNotFree);
-  EXPECT_EQ(nav.plan({0.1, 0.1}, {1.0, 1.0}, maps).status, NavigationStatus::kStartNotFree);
+  // Inside the partition (3.0, 1.0): the nearest clear point is 0.75 m away, beyond the escape.
+  EXPECT_EQ(nav.plan({3.0, 1.0}, {1.0, 1.0}, maps).status, NavigationStatus::kStartNotFree);
+  NavigationConfig no_escape;
+  no_escape.start_escape_radius_m = 0.0;
+  EXPECT_EQ(Navigator(no_escape).plan({0.1, 0.1}, {1.0, 1.0}, maps).status,
+            NavigationStatus::kStartNotFree);
   // Cut the places graph at x = 4: the far side is observed free space but not reachable.
   dsg::SceneGraph cut = graph;
   for (const auto& key : graph.intraLayerEdges(dsg::layout::kPlaceLayer)) {

@@ -20,6 +20,8 @@
 // generators and the nearest-neighbour structure is linear (no random pivots), so one input
 // gives one path regardless of OMPL's global seed.
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,11 @@ struct NavigationConfig {
   // the column below count as free too, unless an observed voxel says otherwise: the camera
   // sees the floor band near the robot only from afar.
   bool unknown_free_in_places = true;
+  // Map mode: when the start itself is not clear (the robot ended a leg a little closer to a
+  // wall than the clearance, or noisy depth put an obstacle voxel next to it), the path begins
+  // with a straight escape to the nearest clear point within this radius that never takes
+  // the robot closer to an observed obstacle than it is; 0 turns the escape off [m].
+  double start_escape_radius_m = 0.6;
   std::uint64_t seed = 1;
 
   template <class V>
@@ -76,13 +83,16 @@ struct NavigationConfig {
             "unobserved column voxels under a place sphere count as free");
     v.field("start_unknown_free_radius_m", start_unknown_free_radius_m,
             "around the start, unobserved space counts as free [m]", Range{0.0, 5.0});
+    v.field("start_escape_radius_m", start_escape_radius_m,
+            "escape to a clear point this near when the start is not clear (0: off) [m]",
+            Range{0.0, 3.0});
     v.field("seed", seed, "seed of OMPL's sampler and simplifier", Range{0, 4.2e9});
   }
 };
 
 enum class NavigationStatus {
   kOk,
-  kStartNotFree,    // map: the start's ESDF column is not clear
+  kStartNotFree,    // map: the start's ESDF column is not clear and no escape is found
   kGoalNotFree,     // map: the goal's ESDF column is not clear
   kNoPlacePath,     // map: an end attaches to no place, or no place path joins them
   kNoMotionPlan,    // map: OMPL found no valid path in the corridor in time
@@ -130,6 +140,10 @@ class Navigator {
  private:
   NavigationResult planOnMap(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                              const NavigationMaps& maps) const;
+  // Map mode: the nearest clear point within start_escape_radius_m of `from` reachable by a
+  // straight line that never comes closer to an observed obstacle than `from` is.
+  std::optional<Eigen::Vector2d> findEscape(const Eigen::Vector2d& from, const NavigationMaps& maps,
+                                            const std::function<bool(const Eigen::Vector2d&)>& free) const;
   NavigationResult planOnFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                    const NavigationMaps& maps) const;
 

@@ -51,6 +51,10 @@ class EsdfClearance {
   // closer than robot_radius_m + margin_m to one. For the robot's own surroundings, which its
   // camera (above and looking ahead) cannot see but its body occupies.
   bool isFreeOrUnknown(const Eigen::Vector2d& xy, double floor_z_m) const;
+  // Smallest ESDF distance over the column's observed voxels [m]: -inf when an observed voxel
+  // is inside an obstacle, 0 for a site (the band at a surface), +inf when none is observed. Unlike clearance(), unknown
+  // voxels do not count: the measure of how close the robot is to what it has seen.
+  double observedClearance(const Eigen::Vector2d& xy, double floor_z_m) const;
   // Every point of the segment, at steps of half a voxel, is free.
   bool isSegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double floor_z_m) const;
 
