@@ -11,7 +11,7 @@ EdgeEnds edgeEnds(const PoseGraph& graph) {
 
 BlockGraphMatrix fisherInformation(const PoseGraph& graph,
                                    const std::vector<Eigen::MatrixXd>& phi) {
-  BlockGraphMatrix y(graph.numNodes(), graph.dof(), edgeEnds(graph), SparseCholesky::Mode::kAuto);
+  BlockGraphMatrix y(graph.numNodes(), graph.dof(), edgeEnds(graph), SparseCholesky::Mode::kSimplicial);
   y.setBlocks(phi);
   return y;
 }

@@ -140,8 +140,8 @@ ReplayResult replay(const PoseGraph& input, const ReplayConfig& config,
     st.factor_nnz_laplacian = lap.matrix().analysisFactorNonZeros();
     t0 = Clock::now();
     cpu0 = processCpuSeconds();
-    // CHOLMOD picks simplicial/supernodal for Y as it does for L_γ (fim.h).
-    BlockGraphMatrix y(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kAuto);
+    // Simplicial, as CHOLMOD chooses for L_γ: the faster mode for Y on every dataset (fim.h).
+    BlockGraphMatrix y(st.nodes, graph.dof(), ends, SparseCholesky::Mode::kSimplicial);
     y.setBlocks(phi);
     if (config.reuse_ordering) orderFim.apply(y);
     st.fim_sparse = sparseCriteria(y, config.spectral, config.warm_start ? &warmFim : nullptr);

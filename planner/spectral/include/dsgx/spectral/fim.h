@@ -14,9 +14,11 @@ namespace dsgx::spectral {
 
 EdgeEnds edgeEnds(const PoseGraph& graph);
 
-// Y of `graph` with the given world-frame edge informations (one per edge). CHOLMOD chooses
-// simplicial or supernodal by its flop heuristic, as for the Laplacian (forcing supernodal made
-// the FIM replay ≈ 2.7× slower on MIT: its 3×3-block supernodes are too small for BLAS).
+// Y of `graph` with the given world-frame edge informations (one per edge), simplicial CHOLMOD
+// factor (the mode CHOLMOD itself picks for the Laplacian). Measured faster for Y than the
+// supernodal mode here: MIT scratch replay 0.53 vs 1.45 s CPU, garage replay 22.1 s vs 29.5 s
+// with CHOLMOD's automatic choice (supernodal on the larger prefixes); the 3×3 / 6×6-block
+// supernodes are too small for the BLAS.
 BlockGraphMatrix fisherInformation(const PoseGraph& graph, const std::vector<Eigen::MatrixXd>& phi);
 
 // Sparse criteria of Y: T from the trace, D from the sparse log-determinant, A from the exact
