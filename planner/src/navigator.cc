@@ -225,6 +225,7 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
     q.valid = valid;
     q.check_resolution_m = 0.5 * clear.voxelSizeM();
     q.range_m = config_.planner_range_m;
+    q.max_iterations = static_cast<unsigned>(config_.planning_iterations);
     q.time_limit_s = config_.planning_time_s;
     q.simplify_steps = config_.simplify_steps;
     q.seed = static_cast<std::uint32_t>(config_.seed);

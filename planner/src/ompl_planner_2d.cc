@@ -6,6 +6,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -78,7 +79,9 @@ std::optional<std::vector<Eigen::Vector2d>> planOmpl2d(const OmplQuery& q) {
   rrt->setRange(q.range_m);
   rrt->setProblemDefinition(pdef);
   rrt->setup();
-  const ob::PlannerStatus status = rrt->solve(ob::timedPlannerTerminationCondition(q.time_limit_s));
+  ob::IterationTerminationCondition iterations(q.max_iterations);
+  const ob::PlannerStatus status = rrt->solve(ob::plannerOrTerminationCondition(
+      iterations, ob::timedPlannerTerminationCondition(q.time_limit_s)));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();

@@ -19,12 +19,14 @@ struct OmplQuery {
   std::function<bool(const Eigen::Vector2d&)> valid;  // state validity
   double check_resolution_m = 0.05;  // motion checks every this many metres
   double range_m = 0.5;              // RRT-Connect extension step
-  double time_limit_s = 0.5;
+  unsigned max_iterations = 5000;   // RRT-Connect iterations (deterministic limit)
+  double time_limit_s = 5.0;         // wall-time safety cap [s]
   int simplify_steps = 200;
   std::uint32_t seed = 1;
 };
 
-// RRT-Connect + vertex reduction + shortcutting; nullopt when no path was found in time.
+// RRT-Connect + vertex reduction + shortcutting; nullopt when no path was found within the
+// iteration limit (or, as a safety cap only, the time limit).
 std::optional<std::vector<Eigen::Vector2d>> planOmpl2d(const OmplQuery& query);
 
 }  // namespace dsgx::planner::detail

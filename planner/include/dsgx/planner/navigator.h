@@ -41,7 +41,11 @@ namespace dsgx::planner {
 struct NavigationConfig {
   std::string mode = "map";            // "map" | "ground_truth"
   double corridor_margin_m = 0.5;      // OMPL may leave the corridor's spheres by this much [m]
-  double planning_time_s = 0.2;        // RRT-Connect's time limit (it stops at its first path) [s]
+  // RRT-Connect stops at its first path, or after planning_iterations iterations: a count, not
+  // a clock, so that a loaded machine plans the same paths as an idle one (same seed, same
+  // trajectory). planning_time_s is only a safety cap on the wall time of one query [s].
+  int planning_iterations = 5000;
+  double planning_time_s = 5.0;
   double planner_range_m = 0.5;        // RRT-Connect's extension step [m]
   int simplify_steps = 200;            // vertex-reduction and shortcut attempts
   bool check_places_layer = true;      // map mode: check the whole path against the places
@@ -70,7 +74,10 @@ struct NavigationConfig {
             OneOf{{"map", "ground_truth"}});
     v.field("corridor_margin_m", corridor_margin_m, "OMPL region beyond the corridor [m]",
             Range{0.0, 10.0});
-    v.field("planning_time_s", planning_time_s, "RRT-Connect time limit [s]", Range{0.001, 60.0});
+    v.field("planning_iterations", planning_iterations, "RRT-Connect iteration limit",
+            Range{1, 10000000});
+    v.field("planning_time_s", planning_time_s, "RRT-Connect wall-time safety cap [s]",
+            Range{0.001, 600.0});
     v.field("planner_range_m", planner_range_m, "RRT-Connect extension step [m]",
             Range{0.01, 10.0});
     v.field("simplify_steps", simplify_steps, "simplifier attempts", Range{0, 100000});
