@@ -135,6 +135,23 @@ BlockGraphMatrix prefixLaplacian(const PoseGraph& g, std::size_t n) {
   return l;
 }
 
+TEST(GrowingGraph, WarmStartAcrossSeveralNewNodes) {
+  // Several nodes at once (an exploring robot's keyframes between two evaluations): each new
+  // node is padded from its earlier neighbours, new ones included.
+  const PoseGraph g = test::randomGraph(PoseKind::kSE2, 60, 15, 9);
+  BlockGraphMatrix before = prefixLaplacian(g, 52);
+  Eigen::VectorXd warmE, warmEt;
+  eOpt(before, {}, &warmE);
+  eTildeOpt(before, {}, &warmEt);
+  BlockGraphMatrix after = prefixLaplacian(g, 60), cold = prefixLaplacian(g, 60);
+  EXPECT_LE(relDiff(eOpt(after, {}, &warmE), eOpt(cold, {})), kLanczosAgreement);
+  EXPECT_LE(relDiff(eTildeOpt(after, {}, &warmEt), eTildeOpt(cold, {})), kLanczosAgreement);
+  EXPECT_EQ(warmE.size(), after.fullDim());
+  // A vector of a larger graph does not fit a smaller one: cold start, same value.
+  BlockGraphMatrix smaller = prefixLaplacian(g, 52);
+  EXPECT_LE(relDiff(eOpt(smaller, {}, &warmE), eOpt(before, {})), kLanczosAgreement);
+}
+
 TEST(OrderingReuse, RefreshesWhenAppendedOrderingFills) {
   // A chain whose later nodes close loops back to the start: appended last, every closure
   // fills the whole path to the old root, so the policy must re-order afresh now and then.
