@@ -97,6 +97,8 @@ void runTour(benchmark::State& state, const std::string& scene_name) {
       for (const BlockIndex& b : blocks) map.tsdf().findBlock(b)->updated = false;
       gvd_s.push_back(timerTotal(timings, "places/gvd_update") - gvd_before);
       esdf_gvd_s.push_back(timerTotal(timings, "places/esdf_update") - esdf_before + gvd_s.back());
+      // The robot's footprint, as DsgBuilder feeds it (dsg.footprint.radius_m's default).
+      extractor.addFootprint({tour[i].xy.x(), tour[i].xy.y(), floor_z}, 0.2);
       cpu = threadCpuS();
       const PlaceUpdateStats ps = extractor.update(esdf, graph, eye, i);
       cpu_place_s.push_back(threadCpuS() - cpu);
