@@ -18,21 +18,29 @@ double wrapAngle(double a) {
 }
 
 SimulatedAgent::SimulatedAgent(const AgentConfig& config, const AgentPose& start, double floor_z_m)
-    : config_(config), pose_(start), floor_z_m_(floor_z_m) {
+    : config_(config),
+      pose_(start),
+      floor_z_m_(floor_z_m),
+      pitch_rad_(config.camera_pitch_rad),
+      hold_pitch_rad_(config.camera_pitch_rad) {
   config::validateConfig(config_, "agent");
   if (!start.xy.allFinite() || !std::isfinite(start.yaw_rad) || !std::isfinite(floor_z_m))
     throw InputError(fmt::format("agent start pose ({}, {}, yaw {}, floor {}) is not finite",
                                  start.xy.x(), start.xy.y(), start.yaw_rad, floor_z_m));
 }
 
-void SimulatedAgent::setPath(std::vector<Eigen::Vector2d> path, std::optional<double> goal_yaw) {
+void SimulatedAgent::setPath(std::vector<Eigen::Vector2d> path, std::optional<double> goal_yaw,
+                             std::optional<double> goal_pitch) {
   for (std::size_t i = 0; i < path.size(); ++i)
     if (!path[i].allFinite())
       throw InputError(fmt::format("agent path point {} is not finite", i));
+  if ((goal_yaw && !std::isfinite(*goal_yaw)) || (goal_pitch && !std::isfinite(*goal_pitch)))
+    throw InputError("agent goal heading or pitch is not finite");
   path_ = std::move(path);
   next_ = 0;
   goal_yaw_ = goal_yaw;
   pending_turn_rad_ = 0.0;
+  hold_pitch_rad_ = goal_pitch.value_or(config_.camera_pitch_rad);
 }
 
 void SimulatedAgent::turnInPlace(double angle_rad) {
@@ -40,6 +48,7 @@ void SimulatedAgent::turnInPlace(double angle_rad) {
   next_ = 0;
   goal_yaw_.reset();
   pending_turn_rad_ = angle_rad;
+  hold_pitch_rad_ = config_.camera_pitch_rad;
 }
 
 void SimulatedAgent::stop() {
@@ -47,10 +56,20 @@ void SimulatedAgent::stop() {
   next_ = 0;
   goal_yaw_.reset();
   pending_turn_rad_ = 0.0;
+  hold_pitch_rad_ = pitch_rad_;
 }
 
 bool SimulatedAgent::idle() const {
-  return next_ >= path_.size() && !goal_yaw_ && pending_turn_rad_ == 0.0;
+  return next_ >= path_.size() && !goal_yaw_ && pending_turn_rad_ == 0.0 &&
+         pitch_rad_ == hold_pitch_rad_;
+}
+
+void SimulatedAgent::tilt() {
+  const double target = next_ < path_.size() ? config_.camera_pitch_rad : hold_pitch_rad_;
+  const double max_tilt = config_.max_tilt_rate_rad_s * stepS();
+  pitch_rad_ = std::abs(target - pitch_rad_) <= max_tilt
+                   ? target
+                   : pitch_rad_ + std::copysign(max_tilt, target - pitch_rad_);
 }
 
 double SimulatedAgent::turnTowards(double target_yaw, double budget_s) {
@@ -103,6 +122,7 @@ void SimulatedAgent::step() {
     pending_turn_rad_ -= turn;
     if (std::abs(pending_turn_rad_) < 1e-12) pending_turn_rad_ = 0.0;
   }
+  tilt();
 }
 
 std::vector<Eigen::Vector2d> SimulatedAgent::remainingPath() const {
@@ -113,7 +133,7 @@ std::vector<Eigen::Vector2d> SimulatedAgent::remainingPath() const {
 
 Eigen::Isometry3d SimulatedAgent::cameraPose() const {
   return render::sensorPose({pose_.xy.x(), pose_.xy.y(), floor_z_m_ + config_.camera_height_m},
-                            pose_.yaw_rad, config_.camera_pitch_rad);
+                            pose_.yaw_rad, pitch_rad_);
 }
 
 }  // namespace dsgx::builder

@@ -300,6 +300,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
       }
       result.status = PlannerStatus::kGoalFound;
       result.goal = s.viewpoint;
+      result.goal_pitch_rad = s.camera_pitch_rad;
       result.path = nav.waypoints;
       for (std::size_t j = k + 1; j < tour.order.size(); ++j)
         result.tour.push_back(samples[tour.order[j] - 1].viewpoint);

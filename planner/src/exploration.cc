@@ -126,7 +126,7 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
       if (plan.status == PlannerStatus::kGoalFound) {
         for (std::size_t i = 1; i < plan.path.size(); ++i)
           record.path_length_m += (plan.path[i] - plan.path[i - 1]).norm();
-        agent_.setPath(plan.path, plan.goal.pose.yaw_rad);
+        agent_.setPath(plan.path, plan.goal.pose.yaw_rad, plan.goal_pitch_rad);
         has_goal = true;
         failures = 0;
         result.goals.push_back(plan.goal);

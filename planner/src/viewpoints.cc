@@ -41,7 +41,7 @@ ViewTarget ViewTarget::sphere(dsg::NodeId id, const Eigen::Vector3d& centre, dou
 
 ViewTarget ViewTarget::box(dsg::NodeId id, const Eigen::Vector3d& centre,
                            const Eigen::Vector3d& dimensions_m, double utility) {
-  return {id, centre, 0.5 * dimensions_m.norm(), utility};
+  return {id, centre, 0.5 * dimensions_m.norm(), utility, true};
 }
 
 ViewpointSampler::ViewpointSampler(ViewpointConfig config, const PlaceGraphPaths* free_space,
@@ -51,6 +51,8 @@ ViewpointSampler::ViewpointSampler(ViewpointConfig config, const PlaceGraphPaths
   if (!free_space_) throw InputError("viewpoints: the free-space (places) graph is required");
   if (config_.min_range_m >= config_.max_range_m)
     throw InputError("config key 'viewpoints.min_range_m': must be below viewpoints.max_range_m");
+  if (config_.min_pitch_rad > config_.max_pitch_rad)
+    throw InputError("config key 'viewpoints.min_pitch_rad': must not exceed viewpoints.max_pitch_rad");
   const double th = config_.camera_pitch_rad;
   const double a = 0.5 * config_.horizontal_fov_deg * M_PI / 180.0;
   const double b = 0.5 * config_.vertical_fov_deg * M_PI / 180.0;
@@ -58,10 +60,9 @@ ViewpointSampler::ViewpointSampler(ViewpointConfig config, const PlaceGraphPaths
 }
 
 // Radius of the largest sphere about the target centre that is wholly in view from horizontal
-// distance h (camera facing the centre in yaw, pitched down by camera_pitch_rad): the smallest
+// distance h (camera facing the centre in yaw, pitched down by the pitch of `t`): the smallest
 // signed distance from the centre to the four side planes, the near plane and the far sphere.
-double ViewpointSampler::inViewRadius(double h, double dz) const {
-  const Trig& t = trig_;
+double ViewpointSampler::inViewRadius(double h, double dz, const Trig& t) const {
   const double forward = h * t.cos_pitch - dz * t.sin_pitch;  // along the optical axis
   const double up = h * t.sin_pitch + dz * t.cos_pitch;       // camera-frame vertical
   const double side = forward * t.sin_half_h;                 // lateral offset is zero
@@ -71,13 +72,32 @@ double ViewpointSampler::inViewRadius(double h, double dz) const {
   return std::min({side, vertical, near, far});
 }
 
-ViewGeometry ViewpointSampler::viewGeometry(double radius_m, double dz_m, double max_distance_m) const {
+bool ViewpointSampler::choosesPitch(const ViewTarget& target) const {
+  return config_.pitch_mode == "all" || (config_.pitch_mode == "objects" && target.object);
+}
+
+double ViewpointSampler::pitchAt(double h, double dz, bool choose_pitch) const {
+  if (!choose_pitch) return config_.camera_pitch_rad;
+  return std::clamp(std::atan2(-dz, h), config_.min_pitch_rad, config_.max_pitch_rad);
+}
+
+double ViewpointSampler::inViewRadiusAt(double h, double dz, bool choose_pitch) const {
+  if (!choose_pitch) return inViewRadius(h, dz, trig_);
+  Trig t = trig_;
+  const double pitch = pitchAt(h, dz, true);
+  t.sin_pitch = std::sin(pitch);
+  t.cos_pitch = std::cos(pitch);
+  return inViewRadius(h, dz, t);
+}
+
+ViewGeometry ViewpointSampler::viewGeometry(double radius_m, double dz_m, double max_distance_m,
+                                            bool choose_pitch) const {
   ViewGeometry g;
   const double h_max = config_.max_range_m;
   const double step = 0.005;
   double lo = 0.0, found = kInf;
   for (double h = 0.0; h <= h_max; h += step) {
-    if (inViewRadius(h, dz_m) >= radius_m) {
+    if (inViewRadiusAt(h, dz_m, choose_pitch) >= radius_m) {
       found = h;
       break;
     }
@@ -87,7 +107,7 @@ ViewGeometry ViewpointSampler::viewGeometry(double radius_m, double dz_m, double
     double hi = found;
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (inViewRadius(mid, dz_m) >= radius_m ? hi : lo) = mid;
+      (inViewRadiusAt(mid, dz_m, choose_pitch) >= radius_m ? hi : lo) = mid;
     }
     found = hi;
   }
@@ -100,9 +120,9 @@ ViewGeometry ViewpointSampler::viewGeometry(double radius_m, double dz_m, double
     g.fully_in_view = true;
   } else {
     // The best we can do within the cap: the distance in [0, cap] with the most in view.
-    double best_h = cap, best_r = inViewRadius(cap, dz_m);
+    double best_h = cap, best_r = inViewRadiusAt(cap, dz_m, choose_pitch);
     for (double h = 0.0; h < cap; h += step) {
-      const double r = inViewRadius(h, dz_m);
+      const double r = inViewRadiusAt(h, dz_m, choose_pitch);
       if (r > best_r) {
         best_r = r;
         best_h = h;
@@ -111,7 +131,8 @@ ViewGeometry ViewpointSampler::viewGeometry(double radius_m, double dz_m, double
     g.distance_m = best_h;
     g.fully_in_view = false;
   }
-  g.in_view_radius_m = std::clamp(inViewRadius(g.distance_m, dz_m), 0.0, radius_m);
+  g.pitch_rad = pitchAt(g.distance_m, dz_m, choose_pitch);
+  g.in_view_radius_m = std::clamp(inViewRadiusAt(g.distance_m, dz_m, choose_pitch), 0.0, radius_m);
   return g;
 }
 
@@ -142,7 +163,8 @@ std::optional<ViewpointSample> ViewpointSampler::sample(const ViewTarget& target
   SectorState& state = sectors_[target.id];
   const Eigen::Vector2d c = target.centre.head<2>();
   const double dz = target.centre.z() - (floor_z_m + config_.camera_height_m);
-  const ViewGeometry geometry = viewGeometry(target.radius_m, dz, max_distance_m);
+  const bool choose_pitch = choosesPitch(target);
+  const ViewGeometry geometry = viewGeometry(target.radius_m, dz, max_distance_m, choose_pitch);
   const double width = 2.0 * M_PI / config_.num_sectors;
   for (int s : sectorsByProximity(c, robot_xy)) {
     if (state.blacklisted.count(s) || state.visited.count(s)) continue;
@@ -155,6 +177,7 @@ std::optional<ViewpointSample> ViewpointSampler::sample(const ViewTarget& target
       out.viewpoint.pose.yaw_rad = std::atan2(-std::sin(phi), -std::cos(phi));  // face the centre
       out.viewpoint.target = target.id;
       out.viewpoint.utility = target.utility;
+      if (choose_pitch) out.camera_pitch_rad = geometry.pitch_rad;
       out.sector = s;
       out.attempts = attempt + 1;
       out.geometry = geometry;

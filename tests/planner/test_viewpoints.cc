@@ -2,6 +2,7 @@
 // renderer's camera pose), the cap, the sector nearest the robot, rejection outside free
 // space, blacklisting after N failures, nextSector, ESDF clearance and determinism.
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -19,9 +20,9 @@ using testing::gridPlaces;
 // `cam` facing the centre horizontally, pitched down by `pitch`: tan bounds from the FoVs,
 // positive depth beyond min range, within max range.
 double fractionInView(const ViewpointConfig& cfg, const Eigen::Vector3d& cam, const Eigen::Vector3d& c,
-                      double r) {
+                      double r, std::optional<double> pitch_rad = std::nullopt) {
   const double yaw = std::atan2(c.y() - cam.y(), c.x() - cam.x());
-  const Eigen::Isometry3d T = render::sensorPose(cam, yaw, cfg.camera_pitch_rad);
+  const Eigen::Isometry3d T = render::sensorPose(cam, yaw, pitch_rad.value_or(cfg.camera_pitch_rad));
   const double th = std::tan(0.5 * cfg.horizontal_fov_deg * M_PI / 180);
   const double tv = std::tan(0.5 * cfg.vertical_fov_deg * M_PI / 180);
   std::mt19937_64 rng(1);
@@ -86,6 +87,62 @@ TEST_F(ViewpointFixture, CappedDistanceReportsWhatIsInView) {
   const ViewGeometry far = sampler.viewGeometry(4.0, 0.0, 100.0);
   EXPECT_FALSE(far.fully_in_view);
   EXPECT_LT(far.in_view_radius_m, 4.0);
+}
+
+// A chosen pitch aims at the centre while within [min, max]: the sphere is then in view from
+// r / sin(vfov / 2) along the line of sight; clamped (a lamp high on a wall seen from close)
+// the frustum oracle still holds at the required distance.
+TEST_F(ViewpointFixture, ChosenPitchFramesTheSphere) {
+  ViewpointConfig cfg;  // camera 1 m high, driving pitch 0.2 rad down, chosen within +-0.6
+  ViewpointSampler sampler(cfg, &places);
+  const double line_of_sight = 1.0 / std::sin(23.4 * M_PI / 180);  // per metre of radius
+  for (const auto& [r, z] : std::vector<std::pair<double, double>>{
+           {0.3, 1.8}, {0.5, 1.0}, {0.4, 0.4}, {0.15, 2.2}, {0.8, 1.6}, {0.2, 0.1}}) {
+    const double dz = z - cfg.camera_height_m;
+    const ViewGeometry g = sampler.viewGeometry(r, dz, 100.0, true);
+    ASSERT_TRUE(std::isfinite(g.required_distance_m)) << "r=" << r << " z=" << z;
+    EXPECT_GE(g.pitch_rad, cfg.min_pitch_rad - 1e-12);
+    EXPECT_LE(g.pitch_rad, cfg.max_pitch_rad + 1e-12);
+    const double aim = std::atan2(-dz, g.distance_m);
+    if (aim > cfg.min_pitch_rad && aim < cfg.max_pitch_rad) {
+      EXPECT_NEAR(g.pitch_rad, aim, 1e-12);
+      EXPECT_NEAR(std::hypot(g.distance_m, dz), r * line_of_sight, 1e-6) << "r=" << r << " z=" << z;
+    }
+    const Eigen::Vector3d c(0.0, 0.0, z);
+    const Eigen::Vector3d at(-g.required_distance_m - 1e-6, 0.0, cfg.camera_height_m);
+    EXPECT_EQ(fractionInView(cfg, at, c, r, g.pitch_rad), 1.0) << "r=" << r << " z=" << z;
+    // Closer, at the pitch chosen there, part of the sphere leaves the frustum.
+    const double h = 0.95 * g.required_distance_m;
+    const Eigen::Vector3d closer(-h, 0.0, cfg.camera_height_m);
+    EXPECT_LT(fractionInView(cfg, closer, c, r, sampler.pitchAt(h, dz, true)), 1.0)
+        << "r=" << r << " z=" << z;
+  }
+  // A high target: looking up frames it from nearer than the driving pitch can.
+  const ViewGeometry fixed = sampler.viewGeometry(0.3, 0.8, 100.0);
+  const ViewGeometry chosen = sampler.viewGeometry(0.3, 0.8, 100.0, true);
+  EXPECT_LT(chosen.required_distance_m, fixed.required_distance_m - 0.5);
+  EXPECT_LT(chosen.pitch_rad, 0.0);  // up
+  EXPECT_DOUBLE_EQ(fixed.pitch_rad, cfg.camera_pitch_rad);
+}
+
+TEST_F(ViewpointFixture, PitchModeSelectsTheTargetsThatChooseAPitch) {
+  const ViewTarget place = ViewTarget::sphere(testing::placeId(510), {3.0, 2.0, 1.0}, 0.3);
+  const ViewTarget lamp = ViewTarget::box(testing::placeId(511), {3.0, 2.0, 1.3}, {0.1, 0.2, 0.25});
+  const Eigen::Vector2d robot(1.0, 2.0);
+  for (const char* mode : {"fixed", "objects", "all"}) {
+    ViewpointConfig cfg;
+    cfg.pitch_mode = mode;
+    ViewpointSampler sampler(cfg, &places);
+    const auto p = sampler.sample(place, robot, 0.0);
+    const auto l = sampler.sample(lamp, robot, 0.0);
+    ASSERT_TRUE(p && l) << mode;
+    EXPECT_EQ(p->camera_pitch_rad.has_value(), std::string(mode) == "all") << mode;
+    EXPECT_EQ(l->camera_pitch_rad.has_value(), std::string(mode) != "fixed") << mode;
+    if (l->camera_pitch_rad) {
+      EXPECT_LT(*l->camera_pitch_rad, 0.0) << mode;  // the lamp is above the camera
+      EXPECT_DOUBLE_EQ(*l->camera_pitch_rad, l->geometry.pitch_rad);
+    }
+  }
 }
 
 TEST_F(ViewpointFixture, SamplesTheSectorNearestTheRobot) {
@@ -227,6 +284,18 @@ TEST(ViewpointSampler, BadConfigNamesTheKey) {
     EXPECT_NE(std::string(e.what()).find("viewpoints.num_sectors"), std::string::npos);
   }
   EXPECT_THROW(ViewpointSampler(ViewpointConfig{}, nullptr), InputError);
+  cfg = ViewpointConfig{};
+  cfg.pitch_mode = "sometimes";
+  EXPECT_THROW(ViewpointSampler(cfg, &places), InputError);
+  cfg = ViewpointConfig{};
+  cfg.min_pitch_rad = 0.5;
+  cfg.max_pitch_rad = 0.1;
+  try {
+    ViewpointSampler s(cfg, &places);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("viewpoints.min_pitch_rad"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -7,8 +7,11 @@
 // most max_turn_rate_rad_s; the position advances along the segment at max_speed_m_s only while
 // the heading error is below max_heading_error_rad (a camera looking roughly where it goes), and
 // by the fraction of the step left after turning. At the path's end the agent turns to the goal
-// heading, then is idle. The camera rides at camera_height_m above the floor, pitched down by
-// camera_pitch_rad.
+// heading, then is idle. The camera rides at camera_height_m above the floor on a tilt axis:
+// while driving or turning in place it holds camera_pitch_rad (down, so that the floor ahead
+// is seen); a path may end with a goal pitch (a viewpoint framing its target), to which the
+// camera tilts at most max_tilt_rate_rad_s during the path's last part and the final turn.
+// The agent is idle only once the goal heading and the goal pitch are both reached.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -26,7 +29,8 @@ struct AgentConfig {
   double frame_rate_hz = 5.0;        // steps (frames) per simulated second
   double max_heading_error_rad = 0.5;  // drive only when facing the segment within this
   double camera_height_m = 1.0;      // above the floor
-  double camera_pitch_rad = 0.2;     // positive looks down
+  double camera_pitch_rad = 0.2;     // positive looks down; held while driving
+  double max_tilt_rate_rad_s = 1.0;  // top tilt rate of the camera's pitch
 
   template <class V>
   void declare(V& v) {
@@ -39,6 +43,8 @@ struct AgentConfig {
     v.field("camera_height_m", camera_height_m, "camera height above the floor", Range{0.05, 3.0});
     v.field("camera_pitch_rad", camera_pitch_rad, "camera pitch, positive looks down",
             Range{-1.5, 1.5});
+    v.field("max_tilt_rate_rad_s", max_tilt_rate_rad_s, "top tilt rate of the camera pitch",
+            Range{0.01, 10.0});
   }
 };
 
@@ -55,18 +61,24 @@ class SimulatedAgent {
 
   // Replaces the current path. `path` starts anywhere (the agent first moves to path[0] in a
   // straight line if it is not there: pass paths that start at the agent). `goal_yaw_rad`, when
-  // set, is the heading to turn to at the end. Non-finite points throw InputError.
-  void setPath(std::vector<Eigen::Vector2d> path, std::optional<double> goal_yaw_rad);
-  // A turn in place by `angle_rad` (signed; e.g. 2π for a full look-around).
+  // set, is the heading to turn to at the end; `goal_pitch_rad`, when set, the camera pitch to
+  // tilt to there (positive down; else camera_pitch_rad). Non-finite values throw InputError.
+  void setPath(std::vector<Eigen::Vector2d> path, std::optional<double> goal_yaw_rad,
+               std::optional<double> goal_pitch_rad = std::nullopt);
+  // A turn in place by `angle_rad` (signed; e.g. 2π for a full look-around), the camera at
+  // camera_pitch_rad.
   void turnInPlace(double angle_rad);
+  // Drops the path and any turn; the camera keeps its current pitch.
   void stop();
 
   // Advances one step of 1 / frame_rate_hz seconds.
   void step();
-  // True when the path and any final turn are done.
+  // True when the path, any final turn and the final tilt are done.
   bool idle() const;
 
   const AgentPose& pose() const { return pose_; }
+  // Current camera pitch [rad], positive down.
+  double pitchRad() const { return pitch_rad_; }
   double timeS() const { return steps_ / config_.frame_rate_hz; }
   std::size_t steps() const { return steps_; }
   double stepS() const { return 1.0 / config_.frame_rate_hz; }
@@ -81,6 +93,8 @@ class SimulatedAgent {
  private:
   // Turns towards `target_yaw` using at most `budget_s`; returns the time used.
   double turnTowards(double target_yaw, double budget_s);
+  // Tilts the camera towards the pitch of the current phase for one step.
+  void tilt();
 
   AgentConfig config_;
   AgentPose pose_;
@@ -89,6 +103,8 @@ class SimulatedAgent {
   std::size_t next_ = 0;  // index of the next path point to reach
   std::optional<double> goal_yaw_;
   double pending_turn_rad_ = 0.0;  // remaining in-place turn (signed)
+  double pitch_rad_ = 0.0;         // current camera pitch, positive down
+  double hold_pitch_rad_ = 0.0;    // pitch once the path is done (the goal's, or the default)
   std::size_t steps_ = 0;
   double travelled_m_ = 0.0;
 };

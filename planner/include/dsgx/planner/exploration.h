@@ -1,7 +1,9 @@
 #pragma once
 // The exploration loop: the simulated robot explores a scene it has never seen. Each step of
-// simulated time (one frame at agent.frame_rate_hz) the agent moves along its current path, the
-// sensor renders what it sees, and the front end and the DSG update; the planner decides again
+// simulated time (one frame at agent.frame_rate_hz) the agent moves along its current path (and,
+// at its end, turns and tilts the camera to the goal's heading and PlanResult::goal_pitch_rad),
+// the sensor renders what it sees from the agent's camera pose, and the
+// front end and the DSG update; the planner decides again
 //   - when the goal viewpoint is reached (or the agent is otherwise idle),
 //   - when the path ahead is blocked (an observed obstacle within robot radius + margin of its
 //     next path_check_ahead_m, map navigation only),

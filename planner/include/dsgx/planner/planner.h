@@ -9,6 +9,7 @@
 // returns kAborted when the condition fired before it decided.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ struct PlanResult {
   // The planner's intended order of further goals after `goal` (may be empty); drawn in map.png.
   std::vector<Viewpoint> tour;
   std::string message;  // why, in a sentence, for logs and summary.json
+  // Camera pitch to look from the goal [rad], positive down (the agent tilts to it on
+  // arrival); nullopt = the agent's fixed driving pitch (agent.camera_pitch_rad).
+  std::optional<double> goal_pitch_rad;
 };
 
 class Planner {

@@ -7,11 +7,19 @@
 // the one whose mid-bearing is angularly closest to the bearing target -> robot. In it, a
 // bearing is drawn at random and the viewpoint is put at horizontal distance h from the centre,
 // facing it, where h is the smallest distance at which the whole sphere lies in the camera
-// frustum (both fields of view, the camera's height and downward pitch, min and max range).
+// frustum (both fields of view, the camera's height and pitch, min and max range).
 // With the camera level with the centre and no pitch that is r / sin(vfov / 2) = 2.52 r for a
 // 46.8 deg vertical FoV. h is capped by the sensor range and by the caller's cap (the room's
 // extent); a capped viewpoint reports fully_in_view = false and the radius of the part of the
 // sphere that is in view.
+//
+// Pitch: the camera tilts (builder::SimulatedAgent), so a viewpoint may also choose its pitch.
+// For the targets that pitch_mode selects (objects by default: what sits high, wall lamps,
+// upper cabinets, the tops of tall objects, is above the driving pitch's view), the pitch at
+// distance h aims the optical axis at the centre, atan2(-dz, h) (positive down), clamped to
+// [min_pitch_rad, max_pitch_rad]; then h is the smallest distance at which the sphere is in
+// the frustum of that pitch (r / sin(vfov / 2) along the line of sight while unclamped), and
+// the viewpoint carries the pitch. Other targets are seen at the fixed camera_pitch_rad.
 //
 // Acceptance (traversability, Fig. 7.9A): the viewpoint must lie in observed free space, i.e.
 // horizontally inside the sphere of some place other than the target, and (when an ESDF check
@@ -29,6 +37,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,6 +56,10 @@ struct ViewpointConfig {
   double vertical_fov_deg = 46.8;      // 640 x 480 at 60 deg horizontal
   double camera_height_m = 1.0;        // above the floor (agent config default)
   double camera_pitch_rad = 0.2;       // positive looks down (agent config default)
+  std::string pitch_mode = "objects";  // targets that choose their pitch: fixed (none),
+                                       // objects, all (places too)
+  double min_pitch_rad = -0.6;         // chosen pitch range, positive down [rad]
+  double max_pitch_rad = 0.6;
   double min_range_m = 0.1;            // sensor min range [m]
   double max_range_m = 10.0;           // sensor max range [m]: the whole sphere within it
   std::uint64_t seed = 1;
@@ -64,6 +77,12 @@ struct ViewpointConfig {
             Range{0.0, 5.0});
     v.field("camera_pitch_rad", camera_pitch_rad, "camera pitch, positive down [rad]",
             Range{-1.5, 1.5});
+    v.field("pitch_mode", pitch_mode, "targets whose viewpoint chooses the camera pitch",
+            config::OneOf{{"fixed", "objects", "all"}});
+    v.field("min_pitch_rad", min_pitch_rad, "lowest chosen pitch (looking up), positive down [rad]",
+            Range{-1.5, 1.5});
+    v.field("max_pitch_rad", max_pitch_rad, "highest chosen pitch, positive down [rad]",
+            Range{-1.5, 1.5});
     v.field("min_range_m", min_range_m, "sensor min range [m]", Range{0.0, 100.0});
     v.field("max_range_m", max_range_m, "sensor max range [m]", Range{0.01, 1000.0});
     v.field("seed", seed, "seed of the sector sampling", Range{0, 1.8e19});
@@ -76,6 +95,7 @@ struct ViewTarget {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world [m]
   double radius_m = 0.0;
   double utility = 0.0;
+  bool object = false;  // built from an object's box (pitch_mode "objects")
 
   static ViewTarget sphere(dsg::NodeId id, const Eigen::Vector3d& centre, double radius_m,
                            double utility = 0.0);
@@ -90,10 +110,12 @@ struct ViewGeometry {
   double distance_m = 0.0;           // the distance used: min(required, cap)
   bool fully_in_view = true;         // false when the cap bound (or no distance works)
   double in_view_radius_m = 0.0;     // radius of the concentric sphere in view at distance_m
+  double pitch_rad = 0.0;            // camera pitch at distance_m, positive down
 };
 
 struct ViewpointSample {
   Viewpoint viewpoint;   // pose facing the target; target id and utility
+  std::optional<double> camera_pitch_rad;  // the chosen pitch (positive down); nullopt = fixed
   int sector = 0;
   int attempts = 0;      // samples drawn in this sector until acceptance
   ViewGeometry geometry;
@@ -123,8 +145,14 @@ class ViewpointSampler {
                                             double floor_z_m,
                                             double max_distance_m = std::numeric_limits<double>::infinity());
 
-  // The view distance for a sphere of `radius_m` whose centre is `dz_m` above the camera.
-  ViewGeometry viewGeometry(double radius_m, double dz_m, double max_distance_m) const;
+  // The view distance for a sphere of `radius_m` whose centre is `dz_m` above the camera, at
+  // the fixed camera_pitch_rad or (choose_pitch) at the pitch aimed at the centre.
+  ViewGeometry viewGeometry(double radius_m, double dz_m, double max_distance_m,
+                            bool choose_pitch = false) const;
+  // The pitch a viewpoint at horizontal distance `h_m` uses (see the header comment).
+  double pitchAt(double h_m, double dz_m, bool choose_pitch) const;
+  // Whether `target`'s viewpoints choose their pitch (pitch_mode).
+  bool choosesPitch(const ViewTarget& target) const;
   // Sectors in order of angular distance from the bearing target -> robot (ties: lower index).
   std::vector<int> sectorsByProximity(const Eigen::Vector2d& target_xy,
                                       const Eigen::Vector2d& robot_xy) const;
@@ -135,13 +163,14 @@ class ViewpointSampler {
   const ViewpointConfig& config() const { return config_; }
 
  private:
-  double inViewRadius(double h, double dz) const;
-  bool accept(const Eigen::Vector2d& xy, dsg::NodeId target, double floor_z_m) const;
-
   // The camera's angles, computed once (inViewRadius runs thousands of times per target).
   struct Trig {
     double sin_pitch = 0.0, cos_pitch = 1.0, sin_half_h = 0.0, sin_half_v = 0.0, cos_half_v = 1.0;
   };
+  double inViewRadius(double h, double dz, const Trig& t) const;
+  // Radius in view at distance h with the pitch pitchAt(h, dz, choose_pitch).
+  double inViewRadiusAt(double h, double dz, bool choose_pitch) const;
+  bool accept(const Eigen::Vector2d& xy, dsg::NodeId target, double floor_z_m) const;
 
   ViewpointConfig config_;
   Trig trig_;
