@@ -86,7 +86,7 @@ TEST_P(OfficeGeneratorTest, NameAndTotalAreaMatchTheRequest) {
 
 TEST_P(OfficeGeneratorTest, RoomsAreCounterClockwiseAndDoNotOverlap) {
   const auto& rooms = gt().rooms;
-  ASSERT_GE(rooms.size(), 5u);
+  ASSERT_GE(rooms.size(), GetParam().area_m2 < 80 ? 3u : 5u);
   for (const GtRoom& room : rooms) {
     EXPECT_GT(signedArea(room.polygon), 0.0) << room.name;
     EXPECT_NEAR(room.area_m2, polygonArea(room.polygon), 1e-6) << room.name;
@@ -195,8 +195,9 @@ TEST_P(OfficeGeneratorTest, ProgrammeHasTheUsualRooms) {
   for (const GtRoom& room : gt().rooms) ++labels[room.label];
   EXPECT_GE(labels["corridor"], 1);
   EXPECT_GE(labels["office"], 1);
-  EXPECT_GE(labels["kitchen"], 1);
   EXPECT_GE(labels["bathroom"], 1);
+  if (GetParam().area_m2 < 200) return;  // small floors: SmallFloorIsACorridorWithTwoToFourRooms
+  EXPECT_GE(labels["kitchen"], 1);
   EXPECT_GE(labels["meeting_room"], 1);
   if (GetParam().area_m2 >= 1500) {
     EXPECT_GE(labels["open_office"], 1);
@@ -210,9 +211,41 @@ TEST_P(OfficeGeneratorTest, ProgrammeHasTheUsualRooms) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Areas, OfficeGeneratorTest,
-                         testing::Values(Case{200, 1}, Case{200, 7}, Case{600, 1}, Case{600, 7},
+                         testing::Values(Case{60, 1}, Case{80, 1}, Case{80, 2}, Case{100, 3},
+                                         Case{200, 1}, Case{200, 7}, Case{600, 1}, Case{600, 7},
                                          Case{1500, 3, "l_shape"}, Case{3000, 1}),
                          caseName);
+
+// The smallest floors (one spine corridor between two room bands, e.g. for an end-to-end
+// exploration that must find every room): one corridor, 2-4 furnished rooms, each with its
+// own door to the corridor.
+TEST(OfficeGenerator, SmallFloorIsACorridorWithTwoToFourRooms) {
+  for (const double area : {50.0, 60.0, 80.0}) {
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+      const GroundTruth& gt = office(area, seed).ground_truth;
+      const std::string where = "area " + std::to_string(area) + " seed " + std::to_string(seed);
+      int corridors = 0, rooms = 0;
+      std::map<int, int> doors, objects;
+      for (const GtAdjacency& adj : gt.adjacency)
+        if (adj.via == "door") ++doors[adj.room_a];
+      for (const GtObject& obj : gt.objects) ++objects[obj.room];
+      for (const GtRoom& room : gt.rooms) {
+        EXPECT_TRUE(room.counted) << where << ": " << room.name;
+        if (room.label == "corridor") {
+          ++corridors;
+          continue;
+        }
+        ++rooms;
+        EXPECT_EQ(doors[room.id], 1) << where << ": " << room.name;
+        EXPECT_GE(objects[room.id], 1) << where << ": " << room.name << " has no furniture";
+        EXPECT_GE(room.area_m2, 3.0 * 2.4) << where << ": " << room.name;
+      }
+      EXPECT_EQ(corridors, 1) << where;
+      EXPECT_GE(rooms, 2) << where;
+      EXPECT_LE(rooms, 4) << where;
+    }
+  }
+}
 
 TEST(OfficeGenerator, DefaultOfficeHasTwelveRoomsAndHundredObjects) {
   for (std::uint64_t seed : {1u, 7u}) {
@@ -282,6 +315,7 @@ void expectConfigError(const nlohmann::json& j, const std::string& key) {
 
 TEST(OfficeGenerator, ConfigErrorsNameTheKey) {
   expectConfigError({{"area_m2", 10}}, "area_m2");
+  expectConfigError({{"area_m2", 45}}, "area_m2");
   expectConfigError({{"area_m2", 1e6}}, "area_m2");
   expectConfigError({{"seed", -5}}, "seed");
   expectConfigError({{"seed", "abc"}}, "seed");

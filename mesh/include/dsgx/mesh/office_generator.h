@@ -5,7 +5,9 @@
 // cut into the walls (no leaves, so a robot can pass), windows in the outer walls and
 // furniture built from boxes. Every furniture piece is one Instance of its class, named
 // "<class>_<n>". The ground truth (rooms, door/opening adjacency, start pose in a corridor,
-// objects, navigable footprint) is filled in.
+// objects, navigable footprint) is filled in. The smallest floors (50 to about 130 m2) are one
+// spine corridor between two bands of one or two rooms each (2-4 rooms), the programme cut to
+// what fits (bathrooms first, then offices): small enough for an end-to-end exploration test.
 //
 // Deterministic: the same config (including the seed) gives byte-identical geometry on every
 // platform (std::mt19937_64 with dsgx's own mapping to numbers).
@@ -43,7 +45,7 @@ struct OfficeConfig {
   void declare(V& v) {
     using config::OneOf;
     using config::Range;
-    v.field("area_m2", area_m2, "requested floor area, m2", Range{200.0, 20000.0});
+    v.field("area_m2", area_m2, "requested floor area, m2", Range{50.0, 20000.0});
     v.field("seed", seed, "random seed");
     v.field("shape", shape, "floor plate shape", OneOf{{"auto", "rectangle", "l_shape"}});
     v.field("wall_height_m", wall_height_m, "floor to ceiling height", Range{2.2, 5.0});
