@@ -1,12 +1,14 @@
-// End-to-end exploration: the scene-graph planner explores a bundled scene it has never seen,
-// through the real sensor, front end and DSG stages, and must find every room; the same seed
-// must give the same trajectory and the same DSG.
+// End-to-end exploration: the scene-graph planner explores a scene it has never seen, through
+// the real sensor (depth noise and label confusion on), front end and DSG stages: a small
+// generated office must have every room found, the studio the rooms its segmentation can
+// separate; the same seed must give the same trajectory and the same DSG.
 #include <gtest/gtest.h>
 
 #include "dsgx/builder/mapping_session.h"
 #include "dsgx/dsg/dsg_io.h"
 #include "dsgx/eval/metrics.h"
 #include "dsgx/eval/observed_floor.h"
+#include "dsgx/mesh/office_generator.h"
 #include "dsgx/mesh/scene_io.h"
 #include "dsgx/planner/dsg_planner.h"
 #include "dsgx/planner/exploration.h"
@@ -21,8 +23,7 @@ struct Explored {
   eval::DsgMetrics metrics;
 };
 
-Explored explore(const std::string& scene_name, double budget_s, std::uint64_t seed) {
-  const mesh::Scene scene = mesh::loadScene(scene_name, {});
+Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed) {
   render::SensorConfig sensor;
   sensor.noise.depth_noise_coeff_per_m = 0.0025;
   sensor.noise.label_confusion_probability = 0.1;
@@ -54,6 +55,10 @@ Explored explore(const std::string& scene_name, double budget_s, std::uint64_t s
   return out;
 }
 
+Explored explore(const std::string& scene_name, double budget_s, std::uint64_t seed) {
+  return explore(mesh::loadScene(scene_name, {}), budget_s, seed);
+}
+
 // The studio's three counted rooms: room segmentation finds two of them even from the
 // exhaustive tour (`dsgx map --tour`: coverage 0.67), so the explorer is held to that; the
 // issue's "every room" waits for the segmentation (README, exploration targets).
@@ -65,6 +70,28 @@ TEST(Exploration, FindsTheStudiosRoomsAndObjects) {
       << run.metrics.rooms.matched << " of " << run.metrics.rooms.gt_count << " rooms; stop "
       << run.result.stop_reason;
   EXPECT_GT(run.metrics.objects.coverage, 0.5);
+  EXPECT_GT(run.metrics.objects.precision, 0.8);
+}
+
+// A generated 60 m2 office floor (a corridor and three rooms, each behind its own door; the
+// exhaustive tour finds them all): the explorer must find every room within its budget of
+// 240 s of simulated time, with a reachable goal to the end. The stop is the budget or no
+// candidates: on the generated offices the places keep candidates above the utility's epsilon
+// until the budget (README, exploration figures), unlike the studio.
+TEST(Exploration, FindsEveryRoomOfASmallGeneratedOffice) {
+  mesh::OfficeConfig office;
+  office.area_m2 = 60.0;
+  office.seed = 1;
+  const mesh::Scene scene = mesh::generateOffice(office);
+  ASSERT_EQ(scene.ground_truth.countedRooms(), 4u);
+  const Explored run = explore(scene, 240.0, 0);
+  EXPECT_EQ(run.metrics.rooms.gt_count, 4u);
+  EXPECT_EQ(run.metrics.rooms.matched, run.metrics.rooms.gt_count)
+      << run.metrics.rooms.count << " DSG rooms; stop " << run.result.stop_reason << " after "
+      << run.trajectory.back().t_s << " s";
+  EXPECT_TRUE(run.result.stop_reason == "no_candidates" || run.result.stop_reason == "budget")
+      << run.result.stop_reason << " after " << run.trajectory.back().t_s << " s: "
+      << (run.result.decisions.empty() ? "" : run.result.decisions.back().message);
   EXPECT_GT(run.metrics.objects.precision, 0.8);
 }
 
