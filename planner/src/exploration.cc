@@ -69,26 +69,6 @@ bool ExplorationLoop::pathBlocked(const EsdfClearance& clearance) const {
   return false;
 }
 
-std::vector<Eigen::Vector2d> ExplorationLoop::backoffPath() const {
-  const double backoff = config_.recovery_backoff_m;
-  std::vector<Eigen::Vector2d> path{agent_.pose().xy};
-  double length = 0.0;
-  const auto& trajectory = session_.trajectory();
-  for (auto it = trajectory.rbegin(); it != trajectory.rend() && length < backoff; ++it) {
-    const Eigen::Vector2d p = it->T_world_sensor.translation().head<2>();
-    const double d = (p - path.back()).norm();
-    if (d < 1e-6) continue;
-    if (length + d > backoff) {
-      path.push_back(path.back() + (p - path.back()) * ((backoff - length) / d));
-      break;
-    }
-    path.push_back(p);
-    length += d;
-  }
-  if (path.size() < 2) path.clear();
-  return path;
-}
-
 void ExplorationLoop::stepFrame() {
   agent_.step();
   session_.processPose(agent_.cameraPose(), agent_.pose(), agent_.timeS());
@@ -162,15 +142,8 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
           result.stop_reason = "unreachable";
           break;
         }
-        // Back off the way the robot came (first failure), else look around for more map;
-        // then decide again.
-        std::vector<Eigen::Vector2d> back = failures == 1 && config_.recovery_backoff_m > 0
-                                                ? backoffPath()
-                                                : std::vector<Eigen::Vector2d>{};
-        if (!back.empty())
-          agent_.setPath(std::move(back), std::nullopt);
-        else
-          agent_.turnInPlace(config_.recovery_turn_rad);
+        // Look around for more map, then decide again.
+        agent_.turnInPlace(config_.recovery_turn_rad);
       }
       if (config_.use_spectral_stop && session_.dsg().agentGraph().numKeyframes() >= 2) {
         const double d = spectral::DOptEvaluator::fromAgentGraph(session_.dsg().agentGraph()).dOpt();

@@ -2,18 +2,15 @@
 // The exploration loop: the simulated robot explores a scene it has never seen. Each step of
 // simulated time (one frame at agent.frame_rate_hz) the agent moves along its current path (and,
 // at its end, turns and tilts the camera to the goal's heading and PlanResult::goal_pitch_rad),
-// the sensor renders what it sees from the agent's camera pose, and the
-// front end and the DSG update; the planner decides again
+// the sensor renders what it sees from the agent's camera pose, and the front end and the DSG
+// update; the planner decides again
 //   - when the goal viewpoint is reached (or the agent is otherwise idle),
 //   - when the path ahead is blocked (an observed obstacle within robot radius + margin of its
 //     next path_check_ahead_m, map navigation only),
 //   - when the goal's target lost its utility on the way (observed before arrival), and
 //   - every replan_period_s when that is > 0 (re-decide as the utility landscape changes).
-// The run starts with a turn in place (initial_turn_rad) so that there is a map to reason over.
-// After a decision found no reachable viewpoint the agent first backs off recovery_backoff_m
-// along its own trajectory (the first failure of a streak: a goal reached close to furniture
-// can leave the robot where the ESDF, updated since, no longer has its clearance — the
-// navigator's start_not_free), and turns in place (recovery_turn_rad) after the next ones.
+// The run starts with a turn in place (initial_turn_rad) so that there is a map to reason over,
+// and turns in place again after a decision found no reachable viewpoint.
 //
 // It stops when (the reason is reported, summary.json `stop_reason`):
 //   "no_candidates"  the planner has nothing left worth visiting;
@@ -44,7 +41,6 @@ struct ExplorationConfig {
   double budget_s = 1800.0;            // simulated navigation time budget (thesis: 30 min) [s]
   double initial_turn_rad = 6.2832;    // look-around at the start [rad]
   double recovery_turn_rad = 3.1416;   // turn in place after a failed decision [rad]
-  double recovery_backoff_m = 0.5;     // back-off along the trajectory after a first failure [m]
   double replan_period_s = 0.0;        // re-decide this often while moving; 0 = on events only
   double path_check_ahead_m = 1.0;     // blocked-path look-ahead [m]
   int max_consecutive_failures = 4;    // failed decisions in a row before "unreachable"
@@ -58,9 +54,6 @@ struct ExplorationConfig {
     v.field("initial_turn_rad", initial_turn_rad, "look-around at the start [rad]", Range{0.0, 50.0});
     v.field("recovery_turn_rad", recovery_turn_rad, "turn after a failed decision [rad]",
             Range{0.0, 50.0});
-    v.field("recovery_backoff_m", recovery_backoff_m,
-            "back-off along the own trajectory after a first failed decision, 0 = none [m]",
-            Range{0.0, 10.0});
     v.field("replan_period_s", replan_period_s, "re-decision period while moving, 0 = events only [s]",
             Range{0.0, 1e6});
     v.field("path_check_ahead_m", path_check_ahead_m, "blocked-path look-ahead [m]", Range{0.0, 100.0});
@@ -104,9 +97,6 @@ class ExplorationLoop {
  private:
   PlannerState state() const;
   bool pathBlocked(const EsdfClearance& clearance) const;
-  // The way back along the agent's own trajectory, recovery_backoff_m long (current position
-  // first); empty when the agent has not moved.
-  std::vector<Eigen::Vector2d> backoffPath() const;
   void stepFrame();
 
   ExplorationConfig config_;
