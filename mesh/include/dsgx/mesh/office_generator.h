@@ -7,7 +7,8 @@
 // "<class>_<n>". The ground truth (rooms, door/opening adjacency, start pose in a corridor,
 // objects, navigable footprint) is filled in. The smallest floors (50 to about 130 m2) are one
 // spine corridor between two bands of one or two rooms each (2-4 rooms), the programme cut to
-// what fits (bathrooms first, then offices): small enough for an end-to-end exploration test.
+// what fits (two bathrooms or a kitchenette, the rest offices): small enough for an end-to-end
+// exploration test.
 //
 // Deterministic: the same config (including the seed) gives byte-identical geometry on every
 // platform (std::mt19937_64 with dsgx's own mapping to numbers).
