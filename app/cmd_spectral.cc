@@ -52,6 +52,7 @@ struct ReplayOptions {
   std::string out_dir;
   bool no_optimize = false;
   bool local_frame = false;
+  bool from_scratch = false;
 };
 
 struct CriteriaOptions {
@@ -68,6 +69,8 @@ int runReplay(const ReplayOptions& o) {
   config.max_nodes = o.max_nodes;
   config.optimize = !o.no_optimize;
   config.world_frame_information = !o.local_frame;
+  config.warm_start = !o.from_scratch;
+  config.reuse_ordering = !o.from_scratch;
   const std::string stem = std::filesystem::path(o.file).stem().string();
   const std::filesystem::path out =
       o.out_dir.empty() ? std::filesystem::path("out") / "spectral" / stem
@@ -159,6 +162,8 @@ void registerSpectralCommands(CLI::App& root, AppContext& ctx) {
   rep->add_flag("--no-optimize", replayOpts->no_optimize, "Evaluate at the file's poses");
   rep->add_flag("--local-frame", replayOpts->local_frame,
                 "Use each edge's local information instead of the world-frame Φ (diagnostic)");
+  rep->add_flag("--from-scratch", replayOpts->from_scratch,
+                "Every step cold: no warm-started eigen-solves, a fresh ordering (both paths)");
   rep->callback([&ctx, replayOpts]() {
     ctx.action = [replayOpts]() { return convertingErrors([&] { return runReplay(*replayOpts); }); };
   });
