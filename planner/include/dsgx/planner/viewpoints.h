@@ -14,10 +14,12 @@
 // sphere that is in view.
 //
 // Pitch: the camera tilts (builder::SimulatedAgent), so a viewpoint may also choose its pitch.
-// For the targets that pitch_mode selects (all by default: a place high in a room, or an
-// object's box, framed as a whole shows what sits above the driving pitch's view — wall
-// lamps, upper cabinets, the tops of pipes; studio, seed 0: object coverage 0.55 with the
-// fixed pitch, 0.625 with objects only, 0.70 with all), the pitch at
+// For the targets that pitch_mode selects (objects by default: an object's box, or with `all`
+// also a place high in a room, framed as a whole shows what sits above the driving pitch's
+// view — wall lamps, upper cabinets, the tops of pipes; studio, seed 0: object coverage 0.55
+// with the fixed pitch, 0.625 with objects only, 0.70 with all; but with `all`
+// apartment_2bed's explorations stopped `unreachable` after 90-135 s in all three seeds, so
+// `all` is not the default until that is understood), the pitch at
 // distance h aims the optical axis at the centre, atan2(-dz, h) (positive down), clamped to
 // [min_pitch_rad, max_pitch_rad]; then h is the smallest distance at which the sphere is in
 // the frustum of that pitch (r / sin(vfov / 2) along the line of sight while unclamped), and
@@ -58,7 +60,7 @@ struct ViewpointConfig {
   double vertical_fov_deg = 46.8;      // 640 x 480 at 60 deg horizontal
   double camera_height_m = 1.0;        // above the floor (agent config default)
   double camera_pitch_rad = 0.2;       // positive looks down (agent config default)
-  std::string pitch_mode = "all";      // targets that choose their pitch: fixed (none),
+  std::string pitch_mode = "objects";  // targets that choose their pitch: fixed (none),
                                        // objects, all (places too)
   double min_pitch_rad = -0.6;         // chosen pitch range, positive down [rad]
   double max_pitch_rad = 0.6;
