@@ -37,7 +37,7 @@ std::vector<NodeId> RoomFinder::roomIds() const {
   return out;
 }
 
-RoomUpdateStats RoomFinder::update(dsg::SceneGraph& graph) {
+RoomUpdateStats RoomFinder::update(dsg::SceneGraph& graph, const PassageProbe* probe) {
   core::ScopedTimer timer(timings_, "rooms/update");
   RoomUpdateStats stats;
   stats.resegmented = force_resegment_ ||
@@ -47,7 +47,7 @@ RoomUpdateStats RoomFinder::update(dsg::SceneGraph& graph) {
   std::set<NodeId> touched;
   const std::vector<NodeId> pending = syncPlaces(graph, touched, stats);
   if (stats.resegmented) {
-    resegment(graph, touched);
+    resegment(graph, touched, probe);
     stats.new_places = pending.size();
   } else {
     attachNewPlaces(graph, pending, touched, stats);
@@ -116,10 +116,11 @@ void RoomFinder::assignPlace(dsg::SceneGraph& graph, NodeId place, std::optional
   touched.insert(*room);
 }
 
-void RoomFinder::resegment(dsg::SceneGraph& graph, std::set<NodeId>& touched) {
+void RoomFinder::resegment(dsg::SceneGraph& graph, std::set<NodeId>& touched,
+                           const PassageProbe* probe) {
   core::ScopedTimer timer(timings_, "rooms/segment");
   const PlaceGraph places = PlaceGraph::fromSceneGraph(graph);
-  Segmentation seg = segmentPlaces(places, config_);
+  Segmentation seg = segmentPlaces(places, config_, probe);
 
   // Match segments to the current rooms by the number of shared places.
   std::map<std::pair<std::size_t, NodeId>, std::size_t> overlap;

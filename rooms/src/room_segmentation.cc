@@ -86,6 +86,15 @@ PlaceGraph PlaceGraph::fromSceneGraph(const dsg::SceneGraph& graph) {
   return out;
 }
 
+double PlaceGraph::floorHeight() const {
+  if (ids.empty()) return 0.0;
+  std::vector<double> below(size());
+  for (std::size_t i = 0; i < size(); ++i) below[i] = positions[i].z() - distances_m[i];
+  const auto k = static_cast<std::ptrdiff_t>(below.size() / 20);
+  std::nth_element(below.begin(), below.begin() + k, below.end());
+  return below[static_cast<std::size_t>(k)];
+}
+
 std::optional<std::size_t> PlaceGraph::findIndex(dsg::NodeId id) const {
   auto it = std::lower_bound(ids.begin(), ids.end(), id);
   if (it == ids.end() || *it != id) return std::nullopt;
@@ -329,10 +338,12 @@ struct FilterEdge {
 
 }  // namespace
 
-std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
-                                                      const RoomsConfig& config,
-                                                      double* seed_level_m) {
+std::vector<std::vector<std::size_t>> persistentSeeds(
+    const PlaceGraph& places, const RoomsConfig& config, double* seed_level_m,
+    const PassageProbe* probe, std::vector<std::pair<std::size_t, std::size_t>>* open_passages,
+    std::vector<std::pair<std::size_t, std::size_t>>* doorways) {
   const auto min_size = static_cast<std::size_t>(config.min_seed_places);
+  const double floor_z = probe ? places.floorHeight() : 0.0;
   // Every place and edge enters (no floor): a component joined to the rest only through a
   // passage narrower than any threshold of the sweep is judged like any other, instead of
   // being a room because it never dies.
@@ -377,6 +388,15 @@ std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
     const double da = places.distances_m[pa], db = places.distances_m[pb];
     return da != db ? da > db : pa < pb;
   };
+  // With a probe, a death that would make a room must be at a doorway (asked only of those: a
+  // few per map).
+  auto atDoorway = [&](const FilterEdge& e) {
+    if (!probe) return true;
+    if (!isOpenPassage(*probe, places.positions[e.a], places.positions[e.b], floor_z, config))
+      return true;
+    if (open_passages) open_passages->emplace_back(e.a, e.b);
+    return false;
+  };
   std::size_t next = 0;
   for (const FilterEdge& e : edges) {
     for (; next < order.size() && places.distances_m[order[next]] >= e.clearance_m; ++next)
@@ -390,9 +410,11 @@ std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
     const double persistence = places.distances_m[young.peak] - e.clearance_m;
     if (young.seed ||
         (persistence >= config.min_room_persistence_m && young.own.size() >= min_size &&
-         e.clearance_m <= config.max_door_clearance_m)) {
+         e.clearance_m <= config.max_door_clearance_m && atDoorway(e))) {
+      const std::size_t num_seeds = seeds.size();
       takeSeed(young, e.clearance_m);
       takeSeed(old, e.clearance_m);
+      if (doorways && seeds.size() > num_seeds) doorways->emplace_back(e.a, e.b);
     } else {
       old.own.insert(old.own.end(), young.own.begin(), young.own.end());
     }
@@ -435,13 +457,17 @@ Segmentation assignSeeds(const PlaceGraph& places,
 
 }  // namespace
 
-Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config) {
+Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config,
+                           const PassageProbe* probe) {
   Segmentation out;
   const auto min_size = static_cast<std::size_t>(config.min_room_places);
   out.sweep = distanceFiltration(places, dilationThresholds(config), min_size);
   if (config.plateau_rule == "persistence") {
     double level = 0.0;
-    const auto seeds = persistentSeeds(places, config, &level);
+    std::vector<std::pair<std::size_t, std::size_t>> open, doors;
+    const auto seeds = persistentSeeds(places, config, &level, probe, &open, &doors);
+    for (const auto& [a, b] : open) out.open_passages.emplace_back(places.ids[a], places.ids[b]);
+    for (const auto& [a, b] : doors) out.doorways.emplace_back(places.ids[a], places.ids[b]);
     if (seeds.empty()) {
       out.unassigned = places.ids;
       return out;

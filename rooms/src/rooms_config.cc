@@ -19,6 +19,11 @@ void validateRoomsConfig(const RoomsConfig& config, const std::string& prefix) {
     throw InputError("config key '" + config::detail::join(prefix, "min_dilation_m") + "': " +
                      std::to_string(config.min_dilation_m) + " is above max_dilation_m " +
                      std::to_string(config.max_dilation_m));
+  if (config.door_probe_min_height_m > config.door_probe_max_height_m)
+    throw InputError("config key '" + config::detail::join(prefix, "door_probe_min_height_m") +
+                     "': " + std::to_string(config.door_probe_min_height_m) +
+                     " is above door_probe_max_height_m " +
+                     std::to_string(config.door_probe_max_height_m));
   const ObjectRoomModel model = makeObjectRoomModel(config, prefix);
   for (const auto& [room, weight] : config.label_prior)
     if (!model.findRoomIndex(room))

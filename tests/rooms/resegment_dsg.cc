@@ -2,13 +2,15 @@
 // against the scene's ground truth with dsgx's own metrics (eval::evaluateRooms), to compare
 // room rules on the places graphs that real runs produced without re-running them.
 //
-//   rooms_resegment GT.json DSG.json [MESH.ply] [--set key=value ...] [--verbose]
+//   rooms_resegment GT.json DSG.json [MESH.ply] [--set key=value ...] [--verbose] [--no-probe]
 //   rooms_resegment --office SEED [--set ...]   (the oracle's generated 300 m² office)
 //   rooms_resegment --footprint GT.json [--set ...]   (places on GT.json's footprint)
 //
 // Keys are those of RoomsConfig (e.g. plateau_rule=persistence). The rooms and building
 // layers of the file are dropped first; one full RoomFinder update then rebuilds them. The
-// mesh (for the explored-region recall) is MESH.ply, else the DSG's own mesh, else none.
+// mesh (for the explored-region recall) is MESH.ply, else the DSG's own mesh, else none; it is
+// also the geometry behind the passages (rooms::MeshPassageProbe, 5 cm cells) unless
+// --no-probe (clearance only, as RoomFinder without a probe).
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -25,6 +27,7 @@
 #include "dsgx/eval/ply_reader.h"
 #include "dsgx/mesh/ground_truth.h"
 #include "dsgx/mesh/office_generator.h"
+#include "dsgx/rooms/passage_probe.h"
 #include "dsgx/rooms/room_finder.h"
 #include "place_fixtures.h"
 
@@ -54,18 +57,21 @@ void printRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth& gt) {
 
 int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
           const std::optional<eval::ObservedMesh>& observed_mesh, const nlohmann::json& overrides,
-          bool verbose);
+          bool verbose, bool use_probe);
 
 int run(int argc, char** argv) {
   std::vector<std::string> positional;
   nlohmann::json overrides = nlohmann::json::object();
   bool verbose = false;
+  bool use_probe = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--set" && i + 1 < argc)
       config::applyOverride(overrides, argv[++i]);
     else if (arg == "--verbose")
       verbose = true;
+    else if (arg == "--no-probe")
+      use_probe = false;
     else
       positional.push_back(arg);
   }
@@ -92,7 +98,7 @@ int run(int argc, char** argv) {
       dsg::writeDsg(fixture.graph, out);
       mesh::writeGroundTruth(gt, std::string(out) + ".gt.json");
     }
-    return score(fixture.graph, gt, std::nullopt, overrides, verbose);
+    return score(fixture.graph, gt, std::nullopt, overrides, verbose, use_probe);
   }
   if (positional.size() < 2 || positional.size() > 3) {
     std::fprintf(stderr, "usage: %s GT.json DSG.json [MESH.ply] [--set key=value ...] [--verbose]\n",
@@ -106,19 +112,25 @@ int run(int argc, char** argv) {
     observed_mesh = eval::readPlyMesh(positional[2]);
   else
     observed_mesh = eval::observedMeshFromDsg(graph);
-  return score(graph, gt, observed_mesh, overrides, verbose);
+  return score(graph, gt, observed_mesh, overrides, verbose, use_probe);
 }
 
 int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
           const std::optional<eval::ObservedMesh>& observed_mesh, const nlohmann::json& overrides,
-          bool verbose) {
+          bool verbose, bool use_probe) {
   for (dsg::NodeId id : graph.nodeIds(dsg::layout::kBuildingLayer)) graph.removeNode(id);
   for (dsg::NodeId id : graph.nodeIds(dsg::layout::kRoomLayer)) graph.removeNode(id);
 
   rooms::RoomsConfig cfg;
   config::loadConfig(cfg, overrides, "rooms");
   rooms::RoomFinder finder(cfg);
-  const rooms::RoomUpdateStats stats = finder.update(graph);
+  std::optional<rooms::MeshPassageProbe> probe;
+  if (use_probe && observed_mesh && !observed_mesh->empty()) {
+    const double floor = rooms::PlaceGraph::fromSceneGraph(graph).floorHeight();
+    probe.emplace(observed_mesh->vertices, observed_mesh->faces, 0.05,
+                  floor + cfg.door_probe_min_height_m, floor + cfg.door_probe_max_height_m);
+  }
+  const rooms::RoomUpdateStats stats = finder.update(graph, probe ? &*probe : nullptr);
 
   const eval::EvalConfig eval_cfg;
   const eval::ObservedFloor floor =
@@ -136,6 +148,16 @@ int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
       std::printf("\n");
     }
     printRooms(graph, gt);
+    auto printEdge = [&](const char* what, dsg::NodeId a, dsg::NodeId b) {
+      const Eigen::Vector3d& x = graph.getNode(a).attributes().position;
+      const Eigen::Vector3d& y = graph.getNode(b).attributes().position;
+      std::printf("  %s: (%.2f, %.2f, %.2f) - (%.2f, %.2f, %.2f)\n", what, x.x(), x.y(), x.z(),
+                  y.x(), y.y(), y.z());
+    };
+    if (const auto& seg = finder.lastSegmentation()) {
+      for (const auto& [a, b] : seg->doorways) printEdge("doorway", a, b);
+      for (const auto& [a, b] : seg->open_passages) printEdge("open passage (no doorway)", a, b);
+    }
   }
   return 0;
 }

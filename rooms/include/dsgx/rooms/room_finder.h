@@ -28,6 +28,7 @@
 
 #include "dsgx/core/timing.h"
 #include "dsgx/dsg/scene_graph.h"
+#include "dsgx/rooms/passage_probe.h"
 #include "dsgx/rooms/room_labeler.h"
 #include "dsgx/rooms/room_segmentation.h"
 #include "dsgx/rooms/rooms_config.h"
@@ -49,8 +50,11 @@ class RoomFinder {
   // Validates `config` (InputError naming the key under "rooms"). `timings` may be null.
   explicit RoomFinder(const RoomsConfig& config = {}, core::Timings* timings = nullptr);
 
-  // One update of the rooms and building layers (timer "rooms/update").
-  RoomUpdateStats update(dsg::SceneGraph& graph);
+  // One update of the rooms and building layers (timer "rooms/update"). `probe` (may be null:
+  // clearance only) is the geometry behind the places (passage_probe.h: the live map's
+  // VoxelMapPassageProbe, or a mesh's MeshPassageProbe), asked by a full resegmentation with
+  // the persistence rule whether a passage is a doorway or a gap between furniture.
+  RoomUpdateStats update(dsg::SceneGraph& graph, const PassageProbe* probe = nullptr);
   // Makes the next update a full resegmentation.
   void requestResegmentation() { force_resegment_ = true; }
 
@@ -70,7 +74,8 @@ class RoomFinder {
   // those whose room parent edge is missing), sorted.
   std::vector<dsg::NodeId> syncPlaces(const dsg::SceneGraph& graph, std::set<dsg::NodeId>& touched,
                                       RoomUpdateStats& stats);
-  void resegment(dsg::SceneGraph& graph, std::set<dsg::NodeId>& touched);
+  void resegment(dsg::SceneGraph& graph, std::set<dsg::NodeId>& touched,
+                 const PassageProbe* probe);
   void attachNewPlaces(dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& pending,
                        std::set<dsg::NodeId>& touched, RoomUpdateStats& stats);
   void assignPlace(dsg::SceneGraph& graph, dsg::NodeId place, std::optional<dsg::NodeId> room,

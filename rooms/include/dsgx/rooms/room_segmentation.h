@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "dsgx/dsg/scene_graph.h"
+#include "dsgx/rooms/passage_probe.h"
 #include "dsgx/rooms/rooms_config.h"
 
 namespace dsgx::rooms {
@@ -34,6 +35,10 @@ struct PlaceGraph {
   // The PlaceNodeAttributes nodes of layout::kPlaceLayer and the edges among them.
   static PlaceGraph fromSceneGraph(const dsg::SceneGraph& graph);
   std::size_t size() const { return ids.size(); }
+  // The floor under the places [m]: the 5th percentile of z - distance (a place's clearance is
+  // never more than its height above the floor, and places near the floor reach it; on the
+  // tours the ESDF puts it 0.05-0.1 m below the true floor, a few outliers 0.3 m). 0 when empty.
+  double floorHeight() const;
   std::optional<std::size_t> findIndex(dsg::NodeId id) const;
 };
 
@@ -48,6 +53,10 @@ struct Segmentation {
   // Child places of each room (sorted ids); rooms ordered by their smallest place id.
   std::vector<std::vector<dsg::NodeId>> rooms;
   std::vector<dsg::NodeId> unassigned;  // places no seed reaches (sorted)
+  // Rule persistence: the saddle edges (place id pairs) where a room was cut (doorways), and,
+  // with a probe, those judged open (no doorway) that the clearance alone would have cut at.
+  std::vector<std::pair<dsg::NodeId, dsg::NodeId>> doorways;
+  std::vector<std::pair<dsg::NodeId, dsg::NodeId>> open_passages;
 };
 
 // The thresholds of the sweep: min, min + step, ..., <= max (+1e-9).
@@ -112,11 +121,19 @@ std::vector<std::vector<std::size_t>> mergeWeakSeeds(
 // Unlike one threshold for the whole map, each room is cut at its own doorway, so a bathroom
 // (low peak) and a hall (high peak) both seed. `seed_level_m` (when not null) receives the
 // lowest saddle at which a seed was taken (or the lowest seed place of a never-dying one).
-std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
-                                                      const RoomsConfig& config,
-                                                      double* seed_level_m = nullptr);
+// With a `probe` (passage_probe.h), a death that would make a room is also required to be at a
+// doorway: a saddle edge that isOpenPassage at jamb height (a gap between furniture, open plan)
+// cuts no room, and the component joins the elder one as if its persistence were too low.
+// `open_passages` (when not null) receives the saddle edges so rejected and `doorways` those
+// where a seed was taken (place indices).
+std::vector<std::vector<std::size_t>> persistentSeeds(
+    const PlaceGraph& places, const RoomsConfig& config, double* seed_level_m = nullptr,
+    const PassageProbe* probe = nullptr,
+    std::vector<std::pair<std::size_t, std::size_t>>* open_passages = nullptr,
+    std::vector<std::pair<std::size_t, std::size_t>>* doorways = nullptr);
 
-// The whole segmentation.
-Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config);
+// The whole segmentation (`probe`: see persistentSeeds; the sweep rules ignore it).
+Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config,
+                           const PassageProbe* probe = nullptr);
 
 }  // namespace dsgx::rooms

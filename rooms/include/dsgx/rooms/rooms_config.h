@@ -46,6 +46,15 @@ struct RoomsConfig {
   // fragments the places layer left apart (a few places seen through a window, a patch of a
   // room cut off from the rest) and keep no room.
   int min_isolated_room_places = 30;
+  // Rule "persistence", when RoomFinder::update is given a PassageProbe (passage_probe.h): a
+  // passage is a doorway only if, at some height door_probe_min_height_m ..
+  // door_probe_max_height_m above the floor (step door_probe_step_m; above furniture, below the
+  // top of a door), some horizontal chord through it is shorter than max_door_width_m (walls on
+  // both sides). Elsewhere it is a gap between furniture or open plan and cuts no room [m].
+  double door_probe_min_height_m = 1.5;
+  double door_probe_max_height_m = 1.9;
+  double door_probe_step_m = 0.2;
+  double max_door_width_m = 1.2;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
@@ -84,6 +93,17 @@ struct RoomsConfig {
     v.field("min_isolated_room_places", min_isolated_room_places,
             "persistence rule: least places of a places-graph component that is a room alone",
             Range{1, 100000});
+    v.field("door_probe_min_height_m", door_probe_min_height_m,
+            "persistence rule with a probe: lowest height above the floor probed for jambs, m",
+            Range{0.0, 10.0});
+    v.field("door_probe_max_height_m", door_probe_max_height_m,
+            "persistence rule with a probe: highest height above the floor probed, m",
+            Range{0.0, 10.0});
+    v.field("door_probe_step_m", door_probe_step_m, "step between probed heights, m",
+            Range{0.01, 10.0});
+    v.field("max_door_width_m", max_door_width_m,
+            "persistence rule with a probe: a doorway has a chord this short at jamb height, m",
+            Range{0.0, 10.0});
     v.field("resegment_every_n_updates", resegment_every_n_updates,
             "full filtration every n updates (1 = every update)", Range{1, 1000000});
     v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",

@@ -1,0 +1,77 @@
+#pragma once
+// The geometry behind a passage of the places graph, for what clearance alone cannot tell: a
+// doorway from a gap between furniture. Both are narrow where the robot passes, but a doorway
+// is a hole in a wall: at door-jamb height (above furniture, below the top of a door, ~1.5-1.9 m
+// above the floor) walls stand on both sides of it, a door's width apart. A gap between two
+// tables, or a table and a wall, is open at that height on at least one side: some horizontal
+// chord through it is as long as the room. `isOpenPassage` probes the chords; the
+// `persistence` rule (room_segmentation.h) cuts no room at an open passage.
+//
+// Probes: `MeshPassageProbe` (a triangle mesh rasterised into voxels: a run's mesh.ply, the
+// DSG's mesh, analytic test scenes) and `VoxelMapPassageProbe` (the live occupancy map).
+// Unobserved space stops a ray like a wall does: a passage is open only where the map has seen
+// open space, so without observations the clearance-only rule stands.
+#include <array>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/rooms/rooms_config.h"
+
+namespace dsgx::places {
+class VoxelMap;
+}
+
+namespace dsgx::rooms {
+
+class PassageProbe {
+ public:
+  virtual ~PassageProbe() = default;
+  // Distance [m] from `origin` along the horizontal unit `direction` (x, y) to the first surface
+  // or unobserved point, or `max_range_m` when the ray stays in observed free space that far.
+  virtual double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
+                                double max_range_m) const = 0;
+};
+
+// Triangles rasterised into cubes of `resolution_m` (only those reaching into [z_min_m, z_max_m]).
+// Outside the mesh everything is free: the mesh is taken as the observed world.
+class MeshPassageProbe : public PassageProbe {
+ public:
+  MeshPassageProbe(const std::vector<Eigen::Vector3d>& vertices,
+                   const std::vector<std::array<std::uint32_t, 3>>& faces, double resolution_m,
+                   double z_min_m, double z_max_m);
+  double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
+                        double max_range_m) const override;
+  std::size_t numOccupied() const { return occupied_.size(); }
+
+ private:
+  bool occupiedAt(const Eigen::Vector3d& p) const;
+  double resolution_m_;
+  std::unordered_set<std::uint64_t> occupied_;
+};
+
+// The occupancy layer of a live map: a voxel stops the ray when it is unobserved or its
+// occupancy probability is above 0.5. The map must outlive the probe.
+class VoxelMapPassageProbe : public PassageProbe {
+ public:
+  explicit VoxelMapPassageProbe(const places::VoxelMap& map);
+  double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
+                        double max_range_m) const override;
+
+ private:
+  const places::VoxelMap& map_;
+  double step_m_;
+};
+
+// Whether the passage along the segment a-b (place centres) is open at door-jamb height: at
+// every height floor_z_m + door_probe_min_height_m .. door_probe_max_height_m (step
+// door_probe_step_m) and every sample along the segment (every 0.1 m, both ends included),
+// every horizontal chord through the sample (kProbeDirections directions) is at least
+// max_door_width_m long. False as soon as one chord is shorter (walls a door's width apart).
+inline constexpr int kProbeDirections = 16;
+bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double floor_z_m, const RoomsConfig& config);
+
+}  // namespace dsgx::rooms

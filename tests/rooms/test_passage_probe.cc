@@ -1,0 +1,199 @@
+// Passage probes on analytic geometry: a doorway in a wall vs a gap between two tables, the
+// same gap for the places graph (clearance only cannot tell them apart), and the probes' rays
+// against exact distances (a triangle mesh; a voxel map integrated from analytic frames).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "../places/synthetic_frames.h"
+#include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/places/voxel_map.h"
+#include "dsgx/render/camera.h"
+#include "dsgx/rooms/passage_probe.h"
+#include "dsgx/rooms/room_finder.h"
+#include "place_fixtures.h"
+
+namespace dsgx::rooms {
+namespace {
+
+// Triangle soup of axis-aligned solid boxes.
+struct BoxMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<std::uint32_t, 3>> faces;
+
+  void add(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    for (int k = 0; k < 8; ++k)
+      vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    // Two triangles per face (corner bits: x = 1, y = 2, z = 4).
+    static constexpr std::array<std::array<std::uint32_t, 4>, 6> kQuads = {
+        {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}}};
+    for (const auto& q : kQuads) {
+      faces.push_back({base + q[0], base + q[1], base + q[2]});
+      faces.push_back({base + q[0], base + q[2], base + q[3]});
+    }
+  }
+  MeshPassageProbe probe() const { return MeshPassageProbe(vertices, faces, 0.05, 0.0, 2.6); }
+};
+
+// An 8.2 m x 4 m room, 2.5 m high, walls 0.1 m thick outside it.
+BoxMesh roomShell() {
+  BoxMesh m;
+  m.add({-0.1, -0.1, 0.0}, {0.0, 4.1, 2.5});
+  m.add({8.2, -0.1, 0.0}, {8.3, 4.1, 2.5});
+  m.add({0.0, -0.1, 0.0}, {8.2, 0.0, 2.5});
+  m.add({0.0, 4.0, 0.0}, {8.2, 4.1, 2.5});
+  m.add({-0.1, -0.1, 2.5}, {8.3, 4.1, 2.6});  // ceiling
+  return m;
+}
+
+// A wall at x in [4.0, 4.2] across the room with a 0.8 m doorway (y in [1.6, 2.4]) 2.0 m high.
+BoxMesh doorScene() {
+  BoxMesh m = roomShell();
+  m.add({4.0, 0.0, 0.0}, {4.2, 1.6, 2.5});
+  m.add({4.0, 2.4, 0.0}, {4.2, 4.0, 2.5});
+  m.add({4.0, 1.6, 2.0}, {4.2, 2.4, 2.5});  // lintel
+  return m;
+}
+
+// The same footprint as two tables 0.75 m high: the 0.8 m gap between them is open above.
+BoxMesh tablesScene() {
+  BoxMesh m = roomShell();
+  m.add({3.6, 0.0, 0.0}, {4.6, 1.6, 0.75});
+  m.add({3.6, 2.4, 0.0}, {4.6, 4.0, 0.75});
+  return m;
+}
+
+// The places both scenes give (the tables are as wide as the wall, so the graph is the same):
+// lattices at z = 1 m either side of x = 4.1, clearance min(distance to the box sides, 1 m to
+// the floor), and one place in the gap (clearance 0.4 m: half its width). The clearance alone
+// makes two rooms of it (persistence 0.6 m above a 0.4 m passage).
+struct GapPlaces {
+  dsg::SceneGraph graph;
+  std::vector<dsg::NodeId> west, east;
+  dsg::NodeId gap = 0;
+};
+
+std::vector<dsg::NodeId> lattice(dsg::SceneGraph& g, const test::Box& box, std::uint64_t first) {
+  std::vector<dsg::NodeId> ids;
+  const int n = 8;  // 0.5 m spacing, 0.25 m margin over 4 m
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      const Eigen::Vector2d p(box.x0 + 0.25 + 0.5 * ix, box.y0 + 0.25 + 0.5 * iy);
+      ids.push_back(test::addPlace(g, first + ids.size(), {p.x(), p.y(), 1.0},
+                                   std::min(box.clearance(p), 1.0)));
+    }
+  auto at = [&](int ix, int iy) { return ids[static_cast<std::size_t>(iy * n + ix)]; };
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      if (ix + 1 < n) test::connectPlaces(g, at(ix, iy), at(ix + 1, iy));
+      if (iy + 1 < n) test::connectPlaces(g, at(ix, iy), at(ix, iy + 1));
+    }
+  return ids;
+}
+
+GapPlaces gapPlaces() {
+  GapPlaces t;
+  t.west = lattice(t.graph, test::Box{0.0, 0.0, 4.0, 4.0}, 0);
+  t.east = lattice(t.graph, test::Box{4.2, 0.0, 8.2, 4.0}, 100);
+  t.gap = test::addPlace(t.graph, 200, {4.1, 2.0, 1.0}, 0.4);
+  // Row y = 1.75 and 2.25 (rows 3 and 4): the west lattice's last column, the east's first.
+  for (int row : {3, 4}) {
+    test::connectPlaces(t.graph, t.west[static_cast<std::size_t>(row * 8 + 7)], t.gap);
+    test::connectPlaces(t.graph, t.gap, t.east[static_cast<std::size_t>(row * 8)]);
+  }
+  return t;
+}
+
+TEST(MeshPassageProbe, RaysStopAtTheMeshWithinACell) {
+  const BoxMesh m = doorScene();
+  const MeshPassageProbe probe = m.probe();
+  // From (1, 1, 1.7): the west wall is 1 m away, the partition 3 m, the south wall 1 m.
+  const Eigen::Vector3d o(1.0, 1.0, 1.7);
+  EXPECT_NEAR(probe.castHorizontal(o, {-1.0, 0.0}, 5.0), 1.0, 0.05);
+  EXPECT_NEAR(probe.castHorizontal(o, {1.0, 0.0}, 5.0), 3.0, 0.05);
+  EXPECT_NEAR(probe.castHorizontal(o, {0.0, -1.0}, 5.0), 1.0, 0.05);
+  EXPECT_DOUBLE_EQ(probe.castHorizontal(o, {1.0, 0.0}, 2.0), 2.0);  // capped at the range
+  // Through the doorway at jamb height: nothing until the east wall (8.2 - 1 m).
+  EXPECT_NEAR(probe.castHorizontal({1.0, 2.0, 1.7}, {1.0, 0.0}, 10.0), 7.2, 0.05);
+  // At 2.2 m the lintel closes it.
+  EXPECT_NEAR(probe.castHorizontal({1.0, 2.0, 2.2}, {1.0, 0.0}, 10.0), 3.0, 0.05);
+}
+
+TEST(PassageProbe, ADoorwayHasWallsOnBothSidesAndAFurnitureGapDoesNot) {
+  const RoomsConfig config;
+  const Eigen::Vector3d a(3.75, 1.75, 1.0), b(4.1, 2.0, 1.0);
+  EXPECT_FALSE(isOpenPassage(doorScene().probe(), a, b, 0.0, config));
+  EXPECT_TRUE(isOpenPassage(tablesScene().probe(), a, b, 0.0, config));
+  // Probed below the table tops, the gap between the tables is as narrow as the doorway.
+  RoomsConfig low = config;
+  low.door_probe_min_height_m = 0.5;
+  low.door_probe_max_height_m = 0.5;
+  EXPECT_FALSE(isOpenPassage(tablesScene().probe(), a, b, 0.0, low));
+  // A floor estimate 1 m too low probes the same heights as `low`.
+  EXPECT_FALSE(isOpenPassage(tablesScene().probe(), a, b, -1.0, config));
+}
+
+std::size_t numRooms(const dsg::SceneGraph& g) { return g.numNodes(dsg::layout::kRoomLayer); }
+
+TEST(RoomFinder, TwoTablesFormingANarrowGapStayOneRoom) {
+  GapPlaces t = gapPlaces();
+  // Clearance alone: two rooms cut at the gap.
+  RoomFinder blind;
+  blind.update(t.graph);
+  EXPECT_EQ(numRooms(t.graph), 2u);
+  EXPECT_TRUE(blind.lastSegmentation()->open_passages.empty());
+  ASSERT_EQ(blind.lastSegmentation()->doorways.size(), 1u);
+
+  GapPlaces u = gapPlaces();
+  const MeshPassageProbe probe = tablesScene().probe();
+  RoomFinder finder;
+  finder.update(u.graph, &probe);
+  ASSERT_EQ(numRooms(u.graph), 1u);
+  const auto room = finder.findRoomOf(u.west[0]);
+  ASSERT_TRUE(room);
+  EXPECT_EQ(finder.findRoomOf(u.east[63]), room);
+  EXPECT_EQ(finder.findRoomOf(u.gap), room);
+  EXPECT_EQ(finder.lastSegmentation()->open_passages.size(), 1u);
+  EXPECT_TRUE(finder.lastSegmentation()->doorways.empty());
+}
+
+TEST(RoomFinder, TwoRoomsJoinedByADoorStayTwoWithTheProbe) {
+  GapPlaces t = gapPlaces();
+  const MeshPassageProbe probe = doorScene().probe();
+  RoomFinder finder;
+  finder.update(t.graph, &probe);
+  ASSERT_EQ(numRooms(t.graph), 2u);
+  EXPECT_NE(finder.findRoomOf(t.west[0]), finder.findRoomOf(t.east[0]));
+  EXPECT_TRUE(finder.lastSegmentation()->open_passages.empty());
+  // The floor of the places: every lattice place at 1 m with 1 m clearance touches it.
+  EXPECT_DOUBLE_EQ(PlaceGraph::fromSceneGraph(t.graph).floorHeight(), 0.0);
+}
+
+TEST(VoxelMapPassageProbe, RaysStopAtObservedWallsAndAtUnobservedSpace) {
+  places::testing::SyntheticScene scene;
+  scene.addRoom({0.0, 0.0, 0.0}, {4.0, 3.0, 2.5});
+  places::VoxelMap map;
+  const auto k = places::testing::intrinsics(160, 120, 90.0);
+  for (int i = 0; i < 8; ++i)
+    for (double pitch : {0.0, 0.4})
+      map.integrate(scene.render(k, render::sensorPose({2.0, 1.5, 1.7}, 2 * M_PI * i / 8, pitch)));
+  const VoxelMapPassageProbe probe(map);
+  // From (2.5, 1.0, 1.7) (0.7 m from the sensor, whose own voxels are never observed) the walls
+  // are 1.5 m east, 2.5 m west and 2 m north: within one voxel (0.1 m) and the occupancy's
+  // spread around the surface.
+  const Eigen::Vector3d o(2.5, 1.0, 1.7);
+  EXPECT_NEAR(probe.castHorizontal(o, {1.0, 0.0}, 5.0), 1.5, 0.15);
+  EXPECT_NEAR(probe.castHorizontal(o, {-1.0, 0.0}, 5.0), 2.5, 0.15);
+  EXPECT_NEAR(probe.castHorizontal(o, {0.0, 1.0}, 5.0), 2.0, 0.15);
+  EXPECT_DOUBLE_EQ(probe.castHorizontal(o, {1.0, 0.0}, 1.0), 1.0);
+  // Outside the room nothing was observed: the ray stops at once.
+  EXPECT_DOUBLE_EQ(probe.castHorizontal({6.0, 1.5, 1.7}, {1.0, 0.0}, 5.0), 0.0);
+}
+
+}  // namespace
+}  // namespace dsgx::rooms
