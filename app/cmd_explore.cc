@@ -110,6 +110,7 @@ int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
                        {"max", cpu_ms.empty() ? 0.0 : cpu_ms.back()}}},
       {"decision_share_of_sim_time",
        session.lastTimeS() > 0 ? result.decision_cpu_s / session.lastTimeS() : 0.0},
+      {"planner_upkeep_time_s", result.upkeep_cpu_s},
       {"distance_m", agent.distanceTravelledM()},
       {"decision_log", decisions}};
   const fs::path dir(opt.out);

@@ -270,6 +270,10 @@ const std::vector<MetricRow>& tableRows() {
        F::kMeters, "objects.matched", false},
       {"Decision-making time (s)", "Decision CPU time (s)", "summary", "decision_time_s",
        Better::kLower, F::kSeconds, "", true},
+      // A strategy's own map upkeep per frame (SSMI's semantic octree), not ranked: the
+      // published comparisons time the decision only; shown so that nothing is hidden.
+      {"Decision-making time (s)", "Own map upkeep CPU (s)", "summary", "planner_upkeep_time_s",
+       Better::kNone, F::kSeconds, "", true},
       {"Run", "Simulated time (s)", "summary", "sim_time_s", Better::kNone, F::kSeconds, "", false},
   };
   return rows;
@@ -299,7 +303,9 @@ std::string renderMarkdown(const ComparisonTable& table) {
         "best planner of each row in **bold** (higher precision, coverage, recall, degree and "
         "paths found; lower errors, disconnected and outside places and decision time). The "
         "exhaustive tour is one deterministic run, the ceiling, and is not ranked. Decision time "
-        "is the deciding thread's CPU time.\n";
+        "is the deciding thread's CPU time in plan() and the re-plan polls; own map upkeep is "
+        "its CPU time in a strategy's per-frame map update (SSMI's semantic octree; zero for "
+        "planners that read only the shared front end and DSG).\n";
   for (const auto& t : table.scenes) {
     md += fmt::format("\n## {} (budget {:g} s simulated, seeds {})\n\n", t.scene, t.budget_s,
                       fmt::join(t.seeds, ", "));

@@ -72,7 +72,13 @@ bool ExplorationLoop::pathBlocked(const EsdfClearance& clearance) const {
 void ExplorationLoop::stepFrame() {
   agent_.step();
   session_.processPose(agent_.cameraPose(), agent_.pose(), agent_.timeS());
+  observe();
+}
+
+void ExplorationLoop::observe() {
+  const double cpu0 = threadCpuSeconds();
   planner_.observe(session_.lastFrame());
+  upkeep_cpu_s_ += threadCpuSeconds() - cpu0;
 }
 
 ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
@@ -85,7 +91,7 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
 
   // The first frame from the start pose, then a look-around.
   session_.processPose(agent_.cameraPose(), agent_.pose(), agent_.timeS());
-  planner_.observe(session_.lastFrame());
+  observe();
   if (config_.initial_turn_rad > 0) agent_.turnInPlace(config_.initial_turn_rad);
   bool has_goal = false;
   int failures = 0;
@@ -159,6 +165,7 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
     stepFrame();
     if (on_step) on_step(agent_.timeS());
   }
+  result.upkeep_cpu_s = upkeep_cpu_s_;
   return result;
 }
 

@@ -81,6 +81,8 @@ void expectExploresDeterministically(const std::string& name) {
   EXPECT_GT(static_cast<double>(a.observed_end), 1.2 * static_cast<double>(a.observed_after_turn))
       << name << ": " << a.observed_after_turn << " -> " << a.observed_end;
   for (const auto& d : a.result.decisions) EXPECT_NE(d.status, "aborted");
+  // Frontier planners keep no map of their own: their upkeep is only the timing itself.
+  EXPECT_LT(a.result.upkeep_cpu_s, 0.01) << name;
   const Run b = explore(name, 30.0, 2);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size()) << name;
   for (std::size_t i = 0; i < a.trajectory.size(); ++i)

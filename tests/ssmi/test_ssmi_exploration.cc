@@ -45,6 +45,9 @@ TEST(SsmiExploration, ExploresTheStudio) {
   for (const auto& d : result.decisions) found += d.status == "goal_found" ? 1 : 0;
   EXPECT_GE(found, 2u) << result.stop_reason;
   EXPECT_GT(agent.distanceTravelledM(), 2.0);
+  // The octree integration of every frame (hundreds of rays each) is timed as SSMI's own map
+  // upkeep, apart from its decision time.
+  EXPECT_GT(result.upkeep_cpu_s, 0.1);
   ASSERT_FALSE(result.decisions.empty());
   EXPECT_NE(result.decisions.front().message.find("frontiers"), std::string::npos);
   // The camera's own cell, crossed by every ray of the last frame, is free.

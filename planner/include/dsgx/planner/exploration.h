@@ -77,6 +77,10 @@ struct ExplorationResult {
   std::string stop_reason;
   std::vector<DecisionRecord> decisions;
   double decision_cpu_s = 0.0;
+  // The deciding thread's CPU time in Planner::observe(): a strategy's own map upkeep (SSMI's
+  // semantic octree), kept apart from decision time as the published comparisons do; zero for
+  // planners that read only the shared front end and DSG.
+  double upkeep_cpu_s = 0.0;
   std::vector<Viewpoint> goals;      // viewpoints the robot was sent to, in order
   std::vector<Viewpoint> last_tour;  // the planner's last intended order
 };
@@ -98,6 +102,7 @@ class ExplorationLoop {
   PlannerState state() const;
   bool pathBlocked(const EsdfClearance& clearance) const;
   void stepFrame();
+  void observe();  // Planner::observe on the last frame, timed into upkeep_cpu_s_
 
   ExplorationConfig config_;
   builder::MappingSession& session_;
@@ -106,6 +111,7 @@ class ExplorationLoop {
   ClearanceConfig clearance_config_;
   const mesh::GroundTruth* ground_truth_;
   std::uint64_t decisions_ = 0;
+  double upkeep_cpu_s_ = 0.0;
 };
 
 // CPU time of the calling thread [s].
