@@ -79,28 +79,61 @@ double VoxelMapPassageProbe::castHorizontal(const Eigen::Vector3d& origin,
   return max_range_m;
 }
 
+namespace {
+
+// Grid points (spacing_m) within radius_m of the segment a-b in the plane, nearest to the segment
+// first (ties in grid order: deterministic).
+std::vector<Eigen::Vector2d> samplesNear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                         double radius_m, double spacing_m) {
+  const Eigen::Vector2d lo = a.cwiseMin(b).array() - radius_m;
+  const Eigen::Vector2d hi = a.cwiseMax(b).array() + radius_m;
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  std::vector<std::pair<double, Eigen::Vector2d>> out;
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / spacing_m));
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / spacing_m));
+  for (int iy = 0; iy <= ny; ++iy)
+    for (int ix = 0; ix <= nx; ++ix) {
+      const Eigen::Vector2d q = lo + spacing_m * Eigen::Vector2d(ix, iy);
+      const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d = (q - (a + t * ab)).norm();
+      if (d <= radius_m) out.emplace_back(d, q);
+    }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(out.size());
+  for (const auto& [d, q] : out) points.push_back(q);
+  return points;
+}
+
+}  // namespace
+
 bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double floor_z_m, const RoomsConfig& config) {
-  constexpr double kSampleSpacingM = 0.1;
-  const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
-  const int samples =
-      std::max(1, static_cast<int>(std::ceil((b2 - a2).norm() / kSampleSpacingM)));
+  // Half a wall's thickness: a point inside every doorway's opening is sampled.
+  constexpr double kSampleSpacingM = 0.05;
   const double width = config.max_door_width_m;
+  std::vector<double> heights;
   for (double h = config.door_probe_min_height_m; h <= config.door_probe_max_height_m + 1e-9;
-       h += config.door_probe_step_m) {
-    for (int s = 0; s <= samples; ++s) {
-      const Eigen::Vector2d q = a2 + (b2 - a2) * (static_cast<double>(s) / samples);
-      const Eigen::Vector3d origin(q.x(), q.y(), floor_z_m + h);
-      for (int k = 0; k < kProbeDirections; ++k) {
+       h += config.door_probe_step_m)
+    heights.push_back(floor_z_m + h);
+  std::array<double, 2 * kProbeDirections> ray{};
+  for (const Eigen::Vector2d& q :
+       samplesNear(a.head<2>(), b.head<2>(), config.door_search_radius_m, kSampleSpacingM))
+    for (double z : heights) {
+      const Eigen::Vector3d origin(q.x(), q.y(), z);
+      for (int k = 0; k < 2 * kProbeDirections; ++k) {
         const double theta = std::numbers::pi * k / kProbeDirections;
-        const Eigen::Vector2d u(std::cos(theta), std::sin(theta));
-        const double forward = probe.castHorizontal(origin, u, width);
-        if (forward >= width) continue;
-        if (forward + probe.castHorizontal(origin, -u, width - forward) < width) return false;
+        ray[static_cast<std::size_t>(k)] =
+            probe.castHorizontal(origin, {std::cos(theta), std::sin(theta)}, width);
       }
+      // A point a robot could not pass (beside a wall, on furniture) is no doorway's middle:
+      // its chords along the surface it touches are no evidence.
+      if (*std::min_element(ray.begin(), ray.end()) < config.door_probe_clearance_m) continue;
+      for (std::size_t k = 0; k < kProbeDirections; ++k)
+        if (ray[k] + ray[k + kProbeDirections] < width) return false;
     }
-    if (config.door_probe_step_m <= 0.0) break;
-  }
   return true;
 }
 

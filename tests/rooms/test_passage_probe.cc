@@ -134,7 +134,7 @@ TEST(PassageProbe, ADoorwayHasWallsOnBothSidesAndAFurnitureGapDoesNot) {
   low.door_probe_min_height_m = 0.5;
   low.door_probe_max_height_m = 0.5;
   EXPECT_FALSE(isOpenPassage(tablesScene().probe(), a, b, 0.0, low));
-  // A floor estimate 1 m too low probes the same heights as `low`.
+  // A floor estimate 1 m too low probes 0.7 m (within the tables' height) and 0.9 m.
   EXPECT_FALSE(isOpenPassage(tablesScene().probe(), a, b, -1.0, config));
 }
 

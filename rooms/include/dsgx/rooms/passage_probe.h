@@ -1,7 +1,7 @@
 #pragma once
 // The geometry behind a passage of the places graph, for what clearance alone cannot tell: a
 // doorway from a gap between furniture. Both are narrow where the robot passes, but a doorway
-// is a hole in a wall: at door-jamb height (above furniture, below the top of a door, ~1.5-1.9 m
+// is a hole in a wall: at door-jamb height (above furniture, below the top of a door, ~1.7-1.9 m
 // above the floor) walls stand on both sides of it, a door's width apart. A gap between two
 // tables, or a table and a wall, is open at that height on at least one side: some horizontal
 // chord through it is as long as the room. `isOpenPassage` probes the chords; the
@@ -65,12 +65,16 @@ class VoxelMapPassageProbe : public PassageProbe {
   double step_m_;
 };
 
-// Whether the passage along the segment a-b (place centres) is open at door-jamb height: at
-// every height floor_z_m + door_probe_min_height_m .. door_probe_max_height_m (step
-// door_probe_step_m) and every sample along the segment (every 0.1 m, both ends included),
-// every horizontal chord through the sample (kProbeDirections directions) is at least
-// max_door_width_m long. False as soon as one chord is shorter (walls a door's width apart).
-inline constexpr int kProbeDirections = 16;
+// Whether the passage along the segment a-b (place centres: the saddle edge) is open at
+// door-jamb height: at every height floor_z_m + door_probe_min_height_m ..
+// door_probe_max_height_m (step door_probe_step_m) and every point within door_search_radius_m
+// of the segment (a 5 cm grid, nearest first: the narrowest spot of a passage can lie just
+// inside a room, beside its door) at least door_probe_clearance_m from every surface (a point
+// grazing a wall sees chords along its bumps), every horizontal chord through the point
+// (kProbeDirections directions over 180 deg) is at least max_door_width_m long. False as soon
+// as one chord is shorter (walls a door's width apart). Cost: a doorway is usually found at the
+// first points; an open passage tests them all (~1e6 cell lookups).
+inline constexpr int kProbeDirections = 8;
 bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double floor_z_m, const RoomsConfig& config);
 

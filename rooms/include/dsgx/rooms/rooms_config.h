@@ -51,10 +51,15 @@ struct RoomsConfig {
   // door_probe_max_height_m above the floor (step door_probe_step_m; above furniture, below the
   // top of a door), some horizontal chord through it is shorter than max_door_width_m (walls on
   // both sides). Elsewhere it is a gap between furniture or open plan and cuts no room [m].
-  double door_probe_min_height_m = 1.5;
+  double door_probe_min_height_m = 1.7;
   double door_probe_max_height_m = 1.9;
   double door_probe_step_m = 0.2;
   double max_door_width_m = 1.2;
+  // ... probed within this distance of the saddle edge (the edge's ends are places, up to half
+  // a door from the door's plane) [m].
+  double door_search_radius_m = 0.5;
+  // ... from points at least this far from any surface (where the robot's centre could pass) [m].
+  double door_probe_clearance_m = 0.25;
   // A full resegmentation (sweep + seeded growth + id matching) runs on every n-th update;
   // the updates in between only attach new places to the room of their neighbours.
   int resegment_every_n_updates = 10;
@@ -104,6 +109,12 @@ struct RoomsConfig {
     v.field("max_door_width_m", max_door_width_m,
             "persistence rule with a probe: a doorway has a chord this short at jamb height, m",
             Range{0.0, 10.0});
+    v.field("door_search_radius_m", door_search_radius_m,
+            "persistence rule with a probe: jambs are searched this far around the passage, m",
+            Range{0.0, 5.0});
+    v.field("door_probe_clearance_m", door_probe_clearance_m,
+            "persistence rule with a probe: least clearance of a probed point, m",
+            Range{0.0, 5.0});
     v.field("resegment_every_n_updates", resegment_every_n_updates,
             "full filtration every n updates (1 = every update)", Range{1, 1000000});
     v.field("label_prior", label_prior, "prior weight per room class (missing: 1)",
