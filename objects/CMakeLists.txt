@@ -7,7 +7,9 @@ add_library(dsgx_objects
   src/object_extractor.cc
   src/objects_config.cc
   src/place_attachment.cc
+  src/row_split.cc
   src/surface_voxels.cc
+  src/wall_completion.cc
 )
 add_library(dsgx::objects ALIAS dsgx_objects)
 target_include_directories(dsgx_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -10,6 +10,7 @@
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/mesh/ground_truth_builder.h"
 #include "dsgx/mesh/labels.h"
+#include "dsgx/objects/wall_completion.h"
 
 namespace dsgx::objects {
 
@@ -124,11 +125,12 @@ dsg::ObjectNodeAttributes makeObjectAttributes(const ObjectSummary& s) {
   const mesh::ClassId cls{s.class_id};
   a.name = std::string(mesh::className(cls));
   a.semantic_label = s.class_id;
-  a.position = s.centroid();
+  a.position = s.centroid() + s.wall_extension / 2;
+  const mesh::OrientedBox box = extendBox(s.obb, s.wall_extension);
   a.bounding_box.type = dsg::BoundingBox::Type::kObb;
-  a.bounding_box.dimensions = 2.0 * s.obb.half_extents_m;
-  a.bounding_box.center = s.obb.center;
-  a.bounding_box.rotation = Eigen::Quaterniond(s.obb.rotation).normalized();
+  a.bounding_box.dimensions = 2.0 * box.half_extents_m;
+  a.bounding_box.center = box.center;
+  a.bounding_box.rotation = Eigen::Quaterniond(box.rotation).normalized();
   a.orientation = a.bounding_box.rotation;
   const auto rgb = mesh::classColor(cls);
   a.color = dsg::Color{rgb[0], rgb[1], rgb[2], 255};

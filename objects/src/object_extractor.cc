@@ -12,7 +12,9 @@
 #include "dsgx/mesh/labels.h"
 #include "dsgx/objects/euclidean_clustering.h"
 #include "dsgx/objects/place_attachment.h"
+#include "dsgx/objects/row_split.h"
 #include "dsgx/objects/surface_voxels.h"
+#include "dsgx/objects/wall_completion.h"
 
 namespace dsgx::objects {
 
@@ -28,6 +30,8 @@ struct ObjectExtractor::Pending {
   std::set<dsg::NodeId> created;
   std::set<dsg::NodeId> removed;  // support vanished
   std::set<dsg::NodeId> merged;   // merged into another object
+  // The cluster each id's voxels were cut from (row_split.h): pieces of one row never merge.
+  std::map<dsg::NodeId, std::size_t> source;
   std::unordered_map<GlobalIndex, SurfaceVoxel, places::GlobalIndexHash> surface;
 };
 
@@ -105,15 +109,37 @@ bool ObjectExtractor::shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_vo
                                   std::uint16_t a_class, const Eigen::AlignedBox3d& b,
                                   std::size_t b_voxels, std::uint16_t b_class) const {
   if (containment(a, b) >= config_.merge_containment_ratio) return true;
-  // A fragment: same class, close, and much smaller than the object it lies beside.
-  if (a_class != b_class || config_.fragment_gap_m <= 0.0) return false;
+  // A fragment: same class, close, and smaller than the object it lies beside.
+  if (a_class != b_class) return false;
   const double small = static_cast<double>(std::min(a_voxels, b_voxels));
   const double large = static_cast<double>(std::max(a_voxels, b_voxels));
-  if (small > config_.fragment_max_ratio * large || boxGap(a, b) > config_.fragment_gap_m)
+  const double gap = boxGap(a, b);
+  // A small piece touching its object (within one voxel).
+  const double touch_ratio = instanceWidthM(a_class) > 0 ? config_.fragment_touch_max_ratio_rows
+                                                         : config_.fragment_touch_max_ratio;
+  if (small <= touch_ratio * large && gap <= config_.fragment_touch_gap_m + 1e-6) return true;
+  if (config_.fragment_gap_m <= 0.0 || small > config_.fragment_max_ratio * large ||
+      gap > config_.fragment_gap_m)
     return false;
   const Eigen::AlignedBox3d& smaller = a_voxels <= b_voxels ? a : b;
   const Eigen::AlignedBox3d& larger = a_voxels <= b_voxels ? b : a;
   return footprintShare(smaller, larger) >= config_.fragment_min_footprint_overlap;
+}
+
+Eigen::Vector3d ObjectExtractor::wallExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,
+                                                 const mesh::OrientedBox& box) const {
+  const std::string name(mesh::className(mesh::ClassId{class_id}));
+  const auto& classes = config_.wall_completion_classes;
+  if (std::find(classes.begin(), classes.end(), name) == classes.end()) return Eigen::Vector3d::Zero();
+  const WallCompletion c{config_.wall_completion_max_m, config_.wall_completion_lateral_m,
+                         config_.wall_completion_min_voxels};
+  return wallExtension(box, map, c).value_or(Eigen::Vector3d::Zero());
+}
+
+double ObjectExtractor::instanceWidthM(std::uint16_t class_id) const {
+  const auto it = config_.instance_width_per_class_m.find(
+      std::string(mesh::className(mesh::ClassId{class_id})));
+  return it == config_.instance_width_per_class_m.end() ? 0.0 : it->second;
 }
 
 double ObjectExtractor::maxExtentM(std::uint16_t class_id) const {
@@ -166,6 +192,7 @@ ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::S
   for (auto& [id, object] : objects_)
     if (object.voxels_at_obb_search == 0) {
       object.summary.obb = orientedVoxelBox(object.voxels, grid_);
+      object.summary.wall_extension = wallExtensionOf(map, object.summary.class_id, object.summary.obb);
       object.voxels_at_obb_search = object.voxels.size();
       ++stats.obb_searches;
       writeNode(graph, object);
@@ -192,6 +219,11 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
   if (dirty.empty()) return stats;
   Pending pending;
   const places::GridGeometry& g = map.geometry();
+  // Whether the pending object `id` was cut from the cluster `source` (a sibling piece).
+  const auto same_source = [&](dsg::NodeId id, std::size_t source) {
+    const auto it = pending.source.find(id);
+    return it != pending.source.end() && it->second == source;
+  };
   const SurfaceFilter filter(config_, map);
 
   // Region: dirty blocks, dilated, plus the blocks of the objects they touch.
@@ -215,6 +247,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
   stats.region_blocks = region.size();
 
   std::vector<std::vector<std::vector<GlobalIndex>>> clusters_by_class;
+  std::vector<std::vector<std::size_t>> source_of_cluster;  // per group, per cluster
   std::vector<std::uint16_t> class_of_group;
   {
     core::ScopedTimer cluster_timer(timings, "objects/cluster");
@@ -228,14 +261,27 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       pending.surface.emplace(s.index, s);
       ++stats.surface_voxels;
     }
+    std::size_t next_source = 0;
     for (const auto& [cls, voxels] : by_class) {
-      auto clusters = euclideanClusters(voxels, config_.cluster_tolerance_m, g.voxel_size_m);
-      std::erase_if(clusters, [&](const Voxels& c) {
-        return c.size() < static_cast<std::size_t>(config_.min_points) ||
-               voxelCubesAabb(c, g).sizes().maxCoeff() > maxExtentM(cls);
-      });
+      const RowSplit split{instanceWidthM(cls), config_.split_min_instances,
+                           static_cast<std::size_t>(config_.min_points)};
+      std::vector<Voxels> clusters;
+      std::vector<std::size_t> sources;
+      for (Voxels& c : euclideanClusters(voxels, config_.cluster_tolerance_m, g.voxel_size_m)) {
+        if (c.size() < static_cast<std::size_t>(config_.min_points) ||
+            voxelCubesAabb(c, g).sizes().maxCoeff() > maxExtentM(cls))
+          continue;
+        auto pieces = splitRow(c, g, split);
+        stats.split += pieces.size() - 1;
+        for (Voxels& piece : pieces) {
+          clusters.push_back(std::move(piece));
+          sources.push_back(next_source);
+        }
+        ++next_source;
+      }
       stats.clusters += clusters.size();
       clusters_by_class.push_back(std::move(clusters));
+      source_of_cluster.push_back(std::move(sources));
       class_of_group.push_back(cls);
     }
   }
@@ -265,6 +311,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
     if (pending.voxels.count(c.id) || assigned.count({c.group, c.cluster})) continue;
     pending.voxels[c.id] = clusters_by_class[c.group][c.cluster];
     pending.classes[c.id] = class_of_group[c.group];
+    pending.source[c.id] = source_of_cluster[c.group][c.cluster];
     assigned.insert({c.group, c.cluster});
   }
 
@@ -274,6 +321,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       if (assigned.count({gi, ci})) continue;
       const Voxels& cluster = clusters_by_class[gi][ci];
       const std::uint16_t cls = class_of_group[gi];
+      const std::size_t source = source_of_cluster[gi][ci];
       const Eigen::AlignedBox3d box = voxelCubesAabb(cluster, g);
       std::optional<dsg::NodeId> match;
       double best = config_.match_centroid_tolerance_m;
@@ -285,10 +333,12 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       if (match) {
         pending.voxels[*match] = cluster;
         pending.classes[*match] = cls;
+        pending.source[*match] = source;
         continue;
       }
       for (const auto& [id, voxels] : pending.voxels)
         if ((config_.merge_across_classes || pending.classes.at(id) == cls) &&
+            !same_source(id, source) &&
             containment(voxelCubesAabb(voxels, g), box) >= config_.merge_containment_ratio) {
           match = id;
           break;
@@ -313,6 +363,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       const dsg::NodeId id = newId(graph);
       pending.voxels[id] = cluster;
       pending.classes[id] = cls;
+      pending.source[id] = source;
       pending.created.insert(id);
     }
   for (const dsg::NodeId id : involved)
@@ -327,6 +378,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       std::optional<dsg::NodeId> other;
       for (const auto& [oid, ovoxels] : pending.voxels)
         if (oid != id && (config_.merge_across_classes || pending.classes.at(oid) == cls) &&
+            !(pending.source.count(id) && same_source(oid, pending.source.at(id))) &&
             shouldMerge(voxelCubesAabb(ovoxels, g), ovoxels.size(), pending.classes.at(oid), box,
                         voxels.size(), cls)) {
           other = oid;
@@ -354,6 +406,9 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       keep_voxels = unite(keep_voxels, drop_voxels);
       pending.voxels.erase(drop);
       pending.classes.erase(drop);
+      if (pending.source.count(drop) && !pending.source.count(keep))
+        pending.source[keep] = pending.source.at(drop);
+      pending.source.erase(drop);
       if (pending.created.erase(drop) == 0) pending.merged.insert(drop);
       changed = true;
       break;
@@ -416,6 +471,7 @@ void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph
       s.obb = uprightVoxelBox(voxels, g);
       object.voxels_at_obb_search = 0;  // search owed
     }
+    s.wall_extension = wallExtensionOf(map, s.class_id, s.obb);
     object.voxels = std::move(voxels);
     if (existed) forget(id);
     ++(pending.created.count(id) ? stats.added : stats.updated);

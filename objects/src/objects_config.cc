@@ -16,6 +16,14 @@ void validateObjectsConfig(const ObjectsConfig& config, const std::string& prefi
     if (!mesh::findClass(name))
       throw InputError("config key '" + key("max_extent_per_class_m") + "': '" + name +
                        "' is not a class of the label set");
+  for (const std::string& name : config.wall_completion_classes)
+    if (!mesh::findClass(name))
+      throw InputError("config key '" + key("wall_completion_classes") + "': '" + name +
+                       "' is not a class of the label set");
+  for (const auto& [name, width] : config.instance_width_per_class_m)
+    if (!mesh::findClass(name))
+      throw InputError("config key '" + key("instance_width_per_class_m") + "': '" + name +
+                       "' is not a class of the label set");
   if (config.max_extent_m <= config.cluster_tolerance_m)
     throw InputError("config key '" + key("max_extent_m") + "': " +
                      std::to_string(config.max_extent_m) +

@@ -211,6 +211,128 @@ TEST(ObjectExtractor, ToleranceSeparatesBoxesHalfAMetreApartAndJoinsTouchingOnes
   EXPECT_EQ(chairsFound(0.05), 1u);
 }
 
+// Boxes of class `c` along a wall, touching, each `width_m` wide along x (0.6 m deep,
+// `height_m` high), first at x = 1.0; the nodes found and the centre of each box.
+struct Row {
+  std::vector<dsg::NodeId> ids;
+  std::vector<Eigen::Vector3d> centres;
+  dsg::SceneGraph graph;
+};
+Row rowOf(Cls c, std::initializer_list<double> widths_m, double height_m, bool incremental) {
+  SyntheticScene scene;
+  scene.addRoom({0, 0, 0}, {5, 4, 2.6});
+  Row row;
+  double x = 1.0;
+  std::uint32_t instance = 10;
+  for (const double w : widths_m) {
+    scene.addBox({x, 3.4, 0}, {x + w, 4.0, height_m}, c, instance++);
+    row.centres.emplace_back(x + w / 2, 3.7, height_m / 2);
+    x += w;
+  }
+  Mapped run;
+  ObjectExtractor extractor;
+  const auto poses = aroundRoom({2.2, 1.5, 1.3});
+  integrate(scene, poses, run, incremental ? &extractor : nullptr);
+  if (!incremental) extractor.updateAll(run.map, run.graph);
+  row.ids = objectIds(run.graph);
+  row.graph = std::move(run.graph);
+  return row;
+}
+
+// Each box of the row has a node of its class within `tolerance_m` along the row (one-to-one,
+// nearest).
+void expectOneNodePerBox(const Row& row, Cls c, double tolerance_m) {
+  ASSERT_EQ(row.ids.size(), row.centres.size());
+  std::set<dsg::NodeId> used;
+  for (const Eigen::Vector3d& centre : row.centres) {
+    const auto id = nearestObject(row.graph, c, centre);
+    ASSERT_TRUE(id);
+    EXPECT_TRUE(used.insert(*id).second);
+    const Eigen::Vector3d p = attrs(row.graph, *id).position;
+    // Along the row (x) the cut decides; across it the unseen back face biases the centre.
+    EXPECT_LT(std::abs(p.x() - centre.x()), tolerance_m) << centre.transpose() << " vs " << p.transpose();
+    EXPECT_LT((p - centre).head<2>().norm(), 2 * tolerance_m);
+  }
+}
+
+TEST(ObjectExtractor, RowsOfTouchingInstancesSplitByTheClassWidth) {
+  // Three kitchen cabinet modules (0.6 m) touching: one cluster, cut into three.
+  for (const bool incremental : {false, true}) {
+    const Row cabinets = rowOf(cls("cabinet"), {0.6, 0.6, 0.6}, 0.85, incremental);
+    expectOneNodePerBox(cabinets, cls("cabinet"), 0.15);
+  }
+  // Three chairs (0.45 m) pushed together.
+  expectOneNodePerBox(rowOf(cls("chair"), {0.45, 0.45, 0.45}, 0.9, false), cls("chair"), 0.15);
+  // Four modules of unequal widths: equal cuts (no seam shows in the voxels), each node still
+  // within 0.15 m of its module.
+  expectOneNodePerBox(rowOf(cls("cabinet"), {0.5, 0.7, 0.6, 0.6}, 0.85, false), cls("cabinet"), 0.15);
+}
+
+TEST(ObjectExtractor, LongObjectsWithoutARowPriorOrShortRowsStayWhole) {
+  // A 2.4 m sofa (no instance width) and a 1.2 m chest (two cabinet widths) are one object.
+  EXPECT_EQ(rowOf(cls("sofa"), {2.4}, 0.85, false).ids.size(), 1u);
+  EXPECT_EQ(rowOf(cls("cabinet"), {1.2}, 0.8, false).ids.size(), 1u);
+  // Two touching chairs are one cluster only 2 widths long: not cut.
+  EXPECT_EQ(rowOf(cls("chair"), {0.45, 0.45}, 0.9, false).ids.size(), 1u);
+  // With the prior switched off the cabinet row is one object.
+  {
+    SyntheticScene scene;
+    scene.addRoom({0, 0, 0}, {5, 4, 2.6});
+    for (int i = 0; i < 3; ++i)
+      scene.addBox({1.0 + 0.6 * i, 3.4, 0}, {1.6 + 0.6 * i, 4.0, 0.85}, cls("cabinet"), 10 + i);
+    Mapped run;
+    integrate(scene, aroundRoom({2.2, 1.5, 1.3}), run, nullptr);
+    ObjectsConfig cfg;
+    cfg.instance_width_per_class_m.clear();
+    ObjectExtractor extractor(cfg);
+    extractor.updateAll(run.map, run.graph);
+    EXPECT_EQ(objectIds(run.graph).size(), 1u);
+  }
+}
+
+// A 1.0 x 0.6 x 1.8 m wardrobe against the wall y = 4 (or `gap_m` in front of it), seen
+// from the poses; the node's position with box completion on or off.
+Eigen::Vector3d wardrobeSeen(const std::vector<Eigen::Isometry3d>& poses, double gap_m, bool complete) {
+  SyntheticScene scene;
+  scene.addRoom({0, 0, 0}, {5, 4, 2.6});
+  scene.addBox({2.0, 3.4 - gap_m, 0}, {3.0, 4.0 - gap_m, 1.8}, cls("wardrobe"), 10);
+  Mapped run;
+  integrate(scene, poses, run, nullptr);
+  ObjectsConfig cfg;
+  cfg.wall_completion_max_m = complete ? 0.6 : 0.0;
+  ObjectExtractor extractor(cfg);
+  extractor.updateAll(run.map, run.graph);
+  const auto id = nearestObject(run.graph, cls("wardrobe"), {2.5, 3.7 - gap_m, 0.9});
+  return id ? attrs(run.graph, *id).position : Eigen::Vector3d::Constant(1e9);
+}
+
+std::vector<Eigen::Isometry3d> frontViews() {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const double x : {1.8, 2.5, 3.2}) poses.push_back(places::testing::lookAt({x, 1.2, 1.3}, {2.5, 3.7, 0.9}));
+  return poses;
+}
+
+TEST(ObjectExtractor, OneSidedBoxesAreCompletedToTheWallBehindThem) {
+  const Eigen::Vector3d truth(2.5, 3.7, 0.9);
+  // Seen only from the front: the observed box is the front face and the top's edge.
+  const Eigen::Vector3d observed = wardrobeSeen(frontViews(), 0.0, false);
+  const Eigen::Vector3d completed = wardrobeSeen(frontViews(), 0.0, true);
+  EXPECT_GT(std::abs(observed.y() - truth.y()), 0.15);
+  EXPECT_LT(std::abs(completed.y() - truth.y()), 0.08) << completed.transpose();
+  EXPECT_LT(std::abs(completed.x() - truth.x()), 0.08);
+}
+
+TEST(ObjectExtractor, BoxesWithSeenFreeSpaceBehindAreNotCompleted) {
+  // 0.4 m in front of the wall and seen from the side too: the gap behind it was observed
+  // free, so the box stays as observed.
+  auto poses = frontViews();
+  poses.push_back(places::testing::lookAt({4.6, 3.6, 1.3}, {2.5, 3.6, 0.9}));
+  poses.push_back(places::testing::lookAt({0.4, 3.6, 1.3}, {2.5, 3.6, 0.9}));
+  const Eigen::Vector3d on = wardrobeSeen(poses, 0.4, true);
+  const Eigen::Vector3d off = wardrobeSeen(poses, 0.4, false);
+  EXPECT_LT((on - off).norm(), 1e-9) << on.transpose() << " vs " << off.transpose();
+}
+
 TEST(ObjectExtractor, ReobservationKeepsNodeIds) {
   const SyntheticScene scene = furnishedRoom();
   const auto poses = aroundRoom({3.0, 2.4, 1.3});

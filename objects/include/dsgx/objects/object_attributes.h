@@ -48,12 +48,16 @@ struct ObjectSummary {
   mesh::OrientedBox obb;
   std::map<std::string, double> class_probabilities;
   std::size_t num_points = 0;
+  // Outward move of one box face to the wall the object stands against (wall_completion.h),
+  // zero when the box is as observed [m].
+  Eigen::Vector3d wall_extension = Eigen::Vector3d::Zero();
   Eigen::Vector3d centroid() const { return aabb.center(); }
 };
 
 // ObjectNodeAttributes: name = class name, semantic_label = class id, position = centroid
-// (centre of the axis-aligned bounds, as the ground truth defines it), bounding_box = the
-// OBB (type kObb), orientation = its rotation, color = mesh::classColor, metadata
+// (centre of the axis-aligned bounds, as the ground truth defines it) moved by half the wall
+// extension, bounding_box = the OBB (type kObb) extended to the wall (extendBox),
+// orientation = its rotation, color = mesh::classColor, metadata
 // class_probabilities, aabb {"min", "max"}, num_points.
 dsg::ObjectNodeAttributes makeObjectAttributes(const ObjectSummary& summary);
 

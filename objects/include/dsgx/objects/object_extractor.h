@@ -14,7 +14,9 @@
 // of the same class within match_centroid_tolerance_m; a match keeps the node id (re-
 // observation), a cluster that no object matches and whose box is contained in an object's
 // box joins it, any other becomes a new node, and a reclustered object that no cluster matches
-// lost its support and is removed. Objects whose boxes contain each other
+// lost its support and is removed. Before matching, a cluster of a class with an instance
+// width (instance_width_per_class_m) that is a row of several instances is cut into pieces
+// (row_split.h); pieces of one cluster never merge with each other. Objects whose boxes contain each other
 // (merge_containment_ratio), and fragments beside a much larger object of their class
 // (fragment_gap_m, fragment_max_ratio), then merge into the smaller id. Objects never seen
 // changing again keep their nodes. Iteration is in sorted order throughout: the same frames give the same
@@ -59,6 +61,7 @@ struct ObjectUpdateStats {
   std::size_t region_blocks = 0;   // blocks whose voxels were reclustered
   std::size_t surface_voxels = 0;  // candidate voxels clustered
   std::size_t clusters = 0;        // clusters large enough (and small enough) to be objects
+  std::size_t split = 0;           // pieces cut off rows of one class (row_split.h)
   std::size_t added = 0;
   std::size_t updated = 0;  // existing nodes rewritten
   std::size_t removed = 0;  // support vanished
@@ -106,9 +109,14 @@ class ObjectExtractor {
                                               const Eigen::Vector3d* sensor_m) const;
   void markSeen(const places::VoxelMap& map, const std::vector<places::BlockIndex>& blocks);
   double maxExtentM(std::uint16_t class_id) const;
+  double instanceWidthM(std::uint16_t class_id) const;  // 0: no width prior
+  // The box's completion against a wall (wall_completion.h; zero when none or when the class
+  // is not in wall_completion_classes).
+  Eigen::Vector3d wallExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,
+                                  const mesh::OrientedBox& box) const;
   // Whether two objects (boxes, voxel counts, classes) merge: their boxes contain each other
   // (merge_containment_ratio), or one is a fragment of the other (fragment_gap_m,
-  // fragment_max_ratio; same class only).
+  // fragment_max_ratio; same class only), or a small piece touching it (fragment_touch_*).
   bool shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_voxels, std::uint16_t a_class,
                    const Eigen::AlignedBox3d& b, std::size_t b_voxels, std::uint16_t b_class) const;
   void commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,

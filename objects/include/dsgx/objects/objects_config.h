@@ -29,6 +29,18 @@ struct ObjectsConfig {
   double max_extent_m = 6.0;   // clusters whose largest AABB edge exceeds this are no objects
   std::map<std::string, double> max_extent_per_class_m;  // overrides of max_extent_m per class
 
+  // --- Rows of one class (row_split.h) ----------------------------------------------------
+  // Typical width of one instance of the classes that stand in rows of touching instances,
+  // from common furniture dimensions (not from any scene): kitchen cabinet modules are 0.6 m
+  // wide (0.3-0.9 m), dining chairs 0.40-0.50 m, bar stools 0.35-0.45 m. A cluster of such a
+  // class at least split_min_instances widths long is cut into round(length / width) pieces
+  // at the thinnest slices of its occupancy profile. 3 keeps clusters of up to three widths
+  // whole: a chest is as long as two cabinet modules (with a TV unit beside it, three), an
+  // armchair as two chairs; 2.5 gave more false positives on the bundled apartments.
+  std::map<std::string, double> instance_width_per_class_m = {
+      {"cabinet", 0.6}, {"chair", 0.5}, {"stool", 0.4}};
+  double split_min_instances = 3.0;
+
   // --- Incremental update ---------------------------------------------------------------
   // Only changed map blocks within this distance of the sensor (block box to sensor) are
   // reclustered in an update, with the blocks around them and the objects they touch.
@@ -59,8 +71,28 @@ struct ObjectsConfig {
   double fragment_gap_m = 0.3;
   double fragment_max_ratio = 1.0;
   double fragment_min_footprint_overlap = 0.3;
+  // A small piece touching an object of its class (boxes at most fragment_touch_gap_m apart:
+  // one empty voxel between them) joins it whatever the footprints: the legs or edge of a
+  // table seen past chairs beside the top, the side of a wardrobe, the arm of an armchair.
+  // The piece may have at most fragment_touch_max_ratio of the object's voxels, or
+  // fragment_touch_max_ratio_rows for the classes that stand in rows of touching instances
+  // (instance_width_per_class_m: a chair seen partly behind its neighbour is a chair).
+  double fragment_touch_gap_m = 0.1;
+  double fragment_touch_max_ratio = 0.6;
+  double fragment_touch_max_ratio_rows = 0.25;
 
   // --- Attributes -----------------------------------------------------------------------
+  // Box completion against a wall (wall_completion.h): an object seen from one side whose box
+  // face has unobserved space behind it up to a wall (wall surface voxels within
+  // wall_completion_lateral_m beside or behind the face) gets its box extended to that wall,
+  // by at most wall_completion_max_m (0.6 m is a wardrobe's depth); 0 disables, the default:
+  // on the bundled scenes' tours it raised the mean centroid error (objects/README.md). Only the classes of furniture that stands
+  // against walls are completed (a chair or a pipe in front of a wall is not its depth).
+  double wall_completion_max_m = 0.0;
+  std::vector<std::string> wall_completion_classes = {"bed",   "bookshelf", "cabinet", "desk",
+                                                       "dresser", "shelf", "sofa", "wardrobe"};
+  double wall_completion_lateral_m = 0.4;
+  int wall_completion_min_voxels = 4;
   // Classes whose mean probability is below this are folded into "other" in the
   // class_probabilities metadata.
   double min_listed_probability = 0.01;
@@ -85,6 +117,11 @@ struct ObjectsConfig {
     v.field("max_extent_m", max_extent_m, "largest AABB edge of an object", Range{1e-3, 1e4});
     v.field("max_extent_per_class_m", max_extent_per_class_m, "max_extent_m per class name",
             Range{1e-3, 1e4});
+    v.field("instance_width_per_class_m", instance_width_per_class_m,
+            "typical instance width of classes that stand in rows (0: never split)",
+            Range{0.0, 100.0});
+    v.field("split_min_instances", split_min_instances,
+            "cut a row only when it is this many instance widths long", Range{1.0, 1e3});
     v.field("active_radius_m", active_radius_m, "reclustered blocks lie this close to the sensor",
             Range{0.1, 1e4});
     v.field("match_centroid_tolerance_m", match_centroid_tolerance_m,
@@ -102,6 +139,20 @@ struct ObjectsConfig {
             "largest voxel-count ratio of a fragment to its object", Range{0.0, 1.0});
     v.field("fragment_min_footprint_overlap", fragment_min_footprint_overlap,
             "share of a fragment's footprint inside its object's", Range{0.0, 1.0});
+    v.field("fragment_touch_gap_m", fragment_touch_gap_m,
+            "largest box gap of a small touching fragment and its object", Range{0.0, 10.0});
+    v.field("fragment_touch_max_ratio", fragment_touch_max_ratio,
+            "largest voxel-count ratio of a touching fragment to its object", Range{0.0, 1.0});
+    v.field("fragment_touch_max_ratio_rows", fragment_touch_max_ratio_rows,
+            "fragment_touch_max_ratio for classes with an instance width", Range{0.0, 1.0});
+    v.field("wall_completion_max_m", wall_completion_max_m,
+            "farthest wall a one-sided box is extended to (0: off)", Range{0.0, 10.0});
+    v.field("wall_completion_classes", wall_completion_classes,
+            "classes whose one-sided boxes are completed to the wall");
+    v.field("wall_completion_lateral_m", wall_completion_lateral_m,
+            "the wall is sought this far beside the box face", Range{0.0, 10.0});
+    v.field("wall_completion_min_voxels", wall_completion_min_voxels,
+            "wall surface voxels in a slice that make a wall", Range{1, 1e6});
     v.field("min_listed_probability", min_listed_probability,
             "classes below this mean probability are folded into 'other'", Range{0.0, 1.0});
     v.field("attach_to_places", attach_to_places, "give each object its nearest place as parent");
