@@ -264,7 +264,7 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
     std::size_t next_source = 0;
     for (const auto& [cls, voxels] : by_class) {
       const RowSplit split{instanceWidthM(cls), config_.split_min_instances,
-                           static_cast<std::size_t>(config_.min_points)};
+                           static_cast<std::size_t>(config_.min_points), config_.cluster_tolerance_m};
       std::vector<Voxels> clusters;
       std::vector<std::size_t> sources;
       for (Voxels& c : euclideanClusters(voxels, config_.cluster_tolerance_m, g.voxel_size_m)) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "dsgx/mesh/ground_truth_builder.h"
+#include "dsgx/objects/euclidean_clustering.h"
 
 namespace dsgx::objects {
 
@@ -46,6 +47,26 @@ long thinnestColumn(const std::vector<std::size_t>& profile, long lo, long hi, l
     if (key(j) < key(best)) best = j;
   }
   return best;
+}
+
+// Appends the connected parts of `slice` with at least min_points voxels (the others joined to
+// the largest), or the slice whole when it has at most one such part.
+void appendParts(Voxels& slice, const places::GridGeometry& grid, const RowSplit& split,
+                 std::vector<Voxels>& out) {
+  if (slice.empty()) return;
+  auto parts = euclideanClusters(slice, split.cluster_tolerance_m, grid.voxel_size_m);
+  std::stable_sort(parts.begin(), parts.end(),
+                   [](const Voxels& a, const Voxels& b) { return a.size() > b.size(); });
+  std::size_t big = 0;
+  while (big < parts.size() && parts[big].size() >= split.min_points) ++big;
+  if (big <= 1) {
+    out.push_back(std::move(slice));
+    return;
+  }
+  for (std::size_t p = big; p < parts.size(); ++p)
+    parts[0].insert(parts[0].end(), parts[p].begin(), parts[p].end());
+  std::sort(parts[0].begin(), parts[0].end());
+  for (std::size_t p = 0; p < big; ++p) out.push_back(std::move(parts[p]));
 }
 
 }  // namespace
@@ -88,11 +109,13 @@ std::vector<Voxels> splitRow(const Voxels& cluster, const places::GridGeometry& 
     previous = thinnestColumn(profile, lo, hi, std::clamp(nominal, lo, hi));
     cuts.push_back(previous);
   }
-  std::vector<Voxels> pieces(cuts.size() + 1);
+  std::vector<Voxels> slices(cuts.size() + 1);
   for (std::size_t i = 0; i < cluster.size(); ++i) {
     const auto piece = std::lower_bound(cuts.begin(), cuts.end(), column[i]) - cuts.begin();
-    pieces[static_cast<std::size_t>(piece)].push_back(cluster[i]);
+    slices[static_cast<std::size_t>(piece)].push_back(cluster[i]);
   }
+  std::vector<Voxels> pieces;
+  for (Voxels& slice : slices) appendParts(slice, grid, split, pieces);
   // Pieces too small to be objects join the previous piece (the first joins the next).
   for (std::size_t p = 0; p < pieces.size() && pieces.size() > 1;) {
     if (pieces[p].size() >= split.min_points) {

@@ -86,6 +86,31 @@ TEST(RowSplit, SmallPiecesJoinTheirNeighbour) {
   EXPECT_EQ(total, row.size());
 }
 
+TEST(RowSplit, SlicesOfARingGiveOnePiecePerSide) {
+  // Two rows of 18 columns (y 0..3 and y 8..11), joined at the x = 0 end (a U round a table):
+  // each piece lies on one side.
+  Voxels ring;
+  for (int x = 0; x < 18; ++x)
+    for (const int y0 : {0, 8})
+      for (int y = y0; y < y0 + 4; ++y)
+        for (int z = 0; z < 4; ++z) ring.push_back({x, y, z});
+  for (int y = 4; y < 8; ++y)
+    for (int z = 0; z < 4; ++z) ring.push_back({0, y, z});
+  ring = sorted(ring);
+  const auto pieces = splitRow(ring, kGrid, {0.6, 2.5, 8, 0.18});
+  ASSERT_GE(pieces.size(), 5u);  // 3 slices, the two far ones in two parts each
+  std::size_t total = 0;
+  for (const auto& p : pieces) {
+    total += p.size();
+    int y_lo = p.front().y, y_hi = p.front().y;
+    for (const auto& v : p) y_lo = std::min(y_lo, v.y), y_hi = std::max(y_hi, v.y);
+    if (xRange(p).first > 0) {
+      EXPECT_TRUE(y_hi <= 3 || y_lo >= 8) << y_lo << ".." << y_hi;
+    }
+  }
+  EXPECT_EQ(total, ring.size());
+}
+
 TEST(RowSplit, RotatedRowsAreCutAlongTheirLongAxis) {
   // A row along y (x <-> y swapped): the cut is across y.
   Voxels row;
