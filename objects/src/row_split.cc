@@ -75,6 +75,15 @@ std::vector<Voxels> splitRow(const Voxels& cluster, const places::GridGeometry& 
                              const RowSplit& split) {
   if (split.width_m <= 0.0 || cluster.size() < 2) return {cluster};
   const double v = grid.voxel_size_m;
+  // Early out (no box search): no horizontal extent exceeds the footprint's diagonal.
+  Eigen::Vector2d foot_lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d foot_hi = -foot_lo;
+  for (const GlobalIndex& g : cluster) {
+    const Eigen::Vector2d c = grid.centerOf(g).head<2>();
+    foot_lo = foot_lo.cwiseMin(c);
+    foot_hi = foot_hi.cwiseMax(c);
+  }
+  if ((foot_hi - foot_lo).norm() + 2 * v < split.min_instances * split.width_m) return {cluster};
   const Eigen::Vector3d u = longAxis(cluster, grid);
   std::vector<double> t(cluster.size());
   double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
