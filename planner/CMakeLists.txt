@@ -4,6 +4,7 @@ set(DSGX_PLANNER_CORE_SOURCES
   src/dsg_planner.cc
   src/exploration.cc
   src/planner.cc
+  src/target_memory.cc
   src/trajectory_terms.cc
 )
 # Utility of the DSG's entities (thesis eq. 7.17-7.31).

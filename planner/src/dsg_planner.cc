@@ -10,6 +10,7 @@
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/planner/trajectory_terms.h"
 #include "dsgx/spectral/trajectory_utility.h"
+#include "target_memory.h"
 
 namespace dsgx::planner {
 namespace layout = dsg::layout;
@@ -48,7 +49,9 @@ DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel mo
       timings_(timings),
       utility_(config_.utility, std::move(model)),
       place_paths_(config_.place_graph, timings),
-      navigator_(config_.navigation, timings) {}
+      navigator_(config_.navigation, timings),
+      memory_(std::make_unique<detail::TargetMemory>(config_.target_match_distance_m,
+                                                      config_.target_match_radius_fraction)) {}
 
 DsgPlanner::~DsgPlanner() = default;
 
@@ -56,7 +59,10 @@ std::vector<DsgPlanner::Group> DsgPlanner::groupCandidates(
     const dsg::SceneGraph& graph, const std::vector<Candidate>& candidates) const {
   std::map<dsg::NodeId, Group> by_room;
   for (const Candidate& c : candidates) {
-    if (dropped_.count(c.id)) continue;
+    if (!dropped_.empty()) {
+      const auto target = targetOf(graph, c);
+      if (target && dropped_.count(memory_->canonicalId(*target))) continue;
+    }
     const dsg::NodeId room = roomOfCandidate(graph, c.id);
     Group& g = by_room[room];
     g.room = room;
@@ -149,30 +155,42 @@ double DsgPlanner::roomExtentM(const dsg::SceneGraph& graph, dsg::NodeId room) c
 std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph& graph,
                                                           const Group& group,
                                                           const PlannerState& state,
-                                                          const EsdfClearance& clearance) {
-  (void)clearance;
+                                                          std::vector<ViewTarget>& keyed) {
   std::vector<ViewpointSample> out;
+  keyed.clear();
   const double cap = roomExtentM(graph, group.room);
   for (const Candidate& c : group.candidates) {
     if (static_cast<int>(out.size()) >= config_.max_viewpoints) break;
-    const auto target = targetOf(graph, c);
+    auto target = targetOf(graph, c);
     if (!target) continue;
-    if (visits_[c.id] >= config_.max_visits_per_target) {
-      dropped_.insert(c.id);
+    // Sectors, visits and drops by the remembered id: the sampler sees the same target (and
+    // draws the same bearings) when a re-extracted place comes back under a new id.
+    target->id = memory_->canonicalId(*target);
+    const dsg::NodeId key = target->id;
+    if (visits_[key] >= config_.max_visits_per_target) {
+      dropped_.insert(key);
       continue;
     }
     std::optional<ViewpointSample> s =
-        visited_.count(c.id)
+        visited_.count(key)
             ? sampler_->nextSector(*target, state.robot.xy, state.floor_z_m, cap)
             : sampler_->sample(*target, state.robot.xy, state.floor_z_m, cap);
-    visited_.erase(c.id);  // the next sector is taken once per visit
+    visited_.erase(key);  // the next sector is taken once per visit
     if (!s) {
-      dropped_.insert(c.id);  // every sector used or blacklisted
+      dropped_.insert(key);  // every sector used or blacklisted
       continue;
     }
+    s->viewpoint.target = c.id;  // the node the goal serves (replan poll, logs)
     out.push_back(*s);
+    keyed.push_back(*target);
   }
   return out;
+}
+
+void DsgPlanner::countVisit(const ViewTarget& keyed) {
+  memory_->remember(keyed.id, keyed);
+  visited_.insert(keyed.id);
+  ++visits_[keyed.id];
 }
 
 std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
@@ -237,7 +255,8 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
   last_.groups = groups.size();
   while (!groups.empty()) {
     const Group* group = chooseGroup(groups, state);
-    std::vector<ViewpointSample> samples = sampleViewpoints(graph, *group, state, *clearance_);
+    std::vector<ViewTarget> keyed;
+    std::vector<ViewpointSample> samples = sampleViewpoints(graph, *group, state, keyed);
     if (samples.empty()) {
       // No viewpoint for this room's candidates: try the next room.
       if (current_room_ == group->room) current_room_.reset();
@@ -294,8 +313,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
       if (!nav.ok()) {
         nav_failures_[toString(nav.status)] += 1;
         // Unreachable from here: this sample's sector will not be tried again for the target.
-        visited_.insert(s.viewpoint.target);
-        ++visits_[s.viewpoint.target];
+        countVisit(keyed[tour.order[k] - 1]);
         continue;
       }
       result.status = PlannerStatus::kGoalFound;
@@ -313,6 +331,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
           nav.length_m, n, tour.exact ? " (exact TSP)" : "");
       current_room_ = group->room;
       current_goal_ = s.viewpoint;
+      current_keyed_ = keyed[tour.order[k] - 1];
       return result;
     }
     // Nothing in this room was reachable: the next room.
@@ -350,11 +369,9 @@ void DsgPlanner::goalFinished(const PlannerState& state, bool reached) {
   (void)reached;
   // Reached with utility left, or given up on: either way the target's next sector is used
   // the next time it is a candidate (passive visibility check, Sec. 7.4.3).
-  if (current_goal_) {
-    visited_.insert(current_goal_->target);
-    ++visits_[current_goal_->target];
-  }
+  if (current_keyed_) countVisit(*current_keyed_);
   current_goal_.reset();
+  current_keyed_.reset();
 }
 
 }  // namespace dsgx::planner

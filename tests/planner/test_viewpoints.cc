@@ -10,6 +10,7 @@
 #include "dsgx/planner/viewpoints.h"
 #include "dsgx/render/camera.h"
 #include "navigation_fixtures.h"
+#include "target_memory.h"
 
 namespace dsgx::planner {
 namespace {
@@ -296,6 +297,48 @@ TEST(ViewpointSampler, BadConfigNamesTheKey) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("viewpoints.min_pitch_rad"), std::string::npos);
   }
+}
+
+
+// TargetMemory (planner/src/target_memory.h): DsgPlanner's visits are kept by where a target
+// is, so a place re-extracted under a new id at the same spot is the visited target again.
+TEST(TargetMemory, AReExtractedPlaceIsTheRememberedTarget) {
+  detail::TargetMemory memory(0.5, 1.0);
+  const ViewTarget visited = ViewTarget::sphere(101, {2.0, 1.0, 1.0}, 0.3);
+  EXPECT_EQ(memory.canonicalId(visited), 101u);  // nothing remembered: its own id
+  memory.remember(101, visited);
+  // The same spot under a new id (moved 0.4 m < 0.5 m) is 101; 0.6 m away it is not.
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(205, {2.4, 1.0, 1.0}, 0.3)), 101u);
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(206, {2.6, 1.0, 1.0}, 0.3)), 206u);
+  // An object at the place's centre is another kind of target.
+  EXPECT_EQ(memory.canonicalId(ViewTarget::box(207, {2.0, 1.0, 1.0}, {0.2, 0.2, 0.2})), 207u);
+  EXPECT_EQ(memory.size(), 1u);
+}
+
+TEST(TargetMemory, LargeSpheresMatchWhenEachCentreIsInsideTheOther) {
+  const ViewTarget tall = ViewTarget::sphere(10, {5.0, 2.5, 2.0}, 1.2);
+  const ViewTarget near = ViewTarget::sphere(11, {5.0, 3.4, 1.6}, 1.0);  // 0.985 m away
+  detail::TargetMemory whole(0.5, 1.0), half(0.5, 0.5);
+  whole.remember(10, tall);
+  half.remember(10, tall);
+  EXPECT_EQ(whole.canonicalId(near), 10u);  // 0.985 < min(1.2, 1.0)
+  EXPECT_EQ(half.canonicalId(near), 11u);   // 0.985 > 0.5 x 1.0
+  // A small place 0.985 m from the tall one's centre: the smaller radius decides.
+  EXPECT_EQ(whole.canonicalId(ViewTarget::sphere(12, {5.0, 3.4, 1.6}, 0.3)), 12u);
+}
+
+TEST(TargetMemory, NearestEntryWinsAndEntriesKeepTheirFirstCentre) {
+  detail::TargetMemory memory(0.6, 1.0);
+  memory.remember(7, ViewTarget::sphere(7, {0.0, 0.0, 1.0}, 0.2));
+  memory.remember(3, ViewTarget::sphere(3, {1.0, 0.0, 1.0}, 0.2));
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(20, {0.25, 0.0, 1.0}, 0.2)), 7u);
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(21, {0.75, 0.0, 1.0}, 0.2)), 3u);
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(22, {0.5, 0.0, 1.0}, 0.2)), 3u);  // tie: lower id
+  // Remembering a moved target under its entry's id does not move the entry.
+  memory.remember(7, ViewTarget::sphere(7, {-0.5, 0.0, 1.0}, 0.2));
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(23, {-0.75, 0.0, 1.0}, 0.2)), 23u);
+  // A remembered id is always itself, wherever the node is now.
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(3, {9.0, 9.0, 1.0}, 0.2)), 3u);
 }
 
 }  // namespace

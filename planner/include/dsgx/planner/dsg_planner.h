@@ -16,7 +16,10 @@
 //     robot already visited that still has utility gets the next sector (passive visibility);
 //     a target whose sectors are all used or blacklisted, or that was given
 //     max_visits_per_target viewpoints (its remaining voxels are not observable from where the
-//     robot can stand), is dropped for good.
+//     robot can stand), is dropped for good. Visits, sectors and drops are kept by where the
+//     target is, not by its node id (target_memory.h): re-extraction gives places new ids at
+//     the same spot, and id-keyed visits let the robot revisit one room's unobservable voxels
+//     until the budget ran out.
 //  4. Order: TSP (Held–Karp up to tsp.exact_max_nodes) over the robot and the viewpoints; leg
 //     costs from shortest paths over the places graph (PlaceGraphPaths, cached) plus turning;
 //     with w_trajectory > 0 each viewpoint's utility gains w_trajectory × the relative D-opt
@@ -46,6 +49,10 @@
 
 namespace dsgx::planner {
 
+namespace detail {
+class TargetMemory;  // target_memory.h
+}
+
 struct DsgPlannerConfig {
   UtilityConfig utility;
   ViewpointConfig viewpoints;
@@ -59,6 +66,14 @@ struct DsgPlannerConfig {
   int max_viewpoints = 12;             // viewpoints ordered per decision
   int max_navigation_attempts = 4;     // viewpoints tried in order until one is reachable
   int max_visits_per_target = 1;       // viewpoints given to one entity before it is dropped
+  // A candidate is the target of an earlier visit (same kind: place or object) when their
+  // centres are closer than target_match_distance_m or than target_match_radius_fraction x
+  // the smaller radius (1: each centre inside the other's sphere); 0.5 m = the places'
+  // compression distance, within which re-extraction moves a place. Generated 80 m² office,
+  // quick profile, 300 s: with 1, 104 s in the room that took 240 s with id-keyed visits,
+  // three rooms entered instead of two, objects coverage 0.52 -> 0.70 (0.52 with 0.5).
+  double target_match_distance_m = 0.5;
+  double target_match_radius_fraction = 1.0;
 
   template <class V>
   void declare(V& v) {
@@ -78,6 +93,11 @@ struct DsgPlannerConfig {
             "viewpoints tried in order until one is reachable", Range{1, 200});
     v.field("max_visits_per_target", max_visits_per_target,
             "viewpoints given to one entity before it is dropped", Range{1, 100});
+    v.field("target_match_distance_m", target_match_distance_m,
+            "centres closer than this are one target [m]", Range{0.0, 10.0});
+    v.field("target_match_radius_fraction", target_match_radius_fraction,
+            "centres closer than this fraction of the smaller radius are one target",
+            Range{0.0, 2.0});
   }
 };
 
@@ -128,8 +148,12 @@ class DsgPlanner : public Planner {
   const Group* chooseGroup(const std::vector<Group>& groups, const PlannerState& state);
   std::optional<ViewTarget> targetOf(const dsg::SceneGraph& graph, const Candidate& c) const;
   double roomExtentM(const dsg::SceneGraph& graph, dsg::NodeId room) const;
+  // The group's viewpoints; `keyed` gets each one's target under the id it is remembered by.
   std::vector<ViewpointSample> sampleViewpoints(const dsg::SceneGraph& graph, const Group& group,
-                                                const PlannerState& state, const EsdfClearance& clearance);
+                                                const PlannerState& state,
+                                                std::vector<ViewTarget>& keyed);
+  // Counts a visit (reached or given up on) of the target remembered as keyed.id.
+  void countVisit(const ViewTarget& keyed);
   std::vector<double> trajectoryGains(const PlannerState& state,
                                       const std::vector<ViewpointSample>& samples);
 
@@ -141,11 +165,14 @@ class DsgPlanner : public Planner {
   std::unique_ptr<ViewpointSampler> sampler_;
   std::unique_ptr<EsdfClearance> clearance_;  // rebuilt when the ESDF object changes
   const places::EsdfIntegrator* clearance_esdf_ = nullptr;
+  // By the id a target is remembered under (TargetMemory::canonicalId), not its node id.
+  std::unique_ptr<detail::TargetMemory> memory_;
   std::set<dsg::NodeId> visited_;   // targets whose viewpoint was reached
   std::map<dsg::NodeId, int> visits_;  // viewpoints reached or given up on, per target
   std::set<dsg::NodeId> dropped_;   // targets with no sector left
   std::optional<dsg::NodeId> current_room_;
   std::optional<Viewpoint> current_goal_;
+  std::optional<ViewTarget> current_keyed_;  // the goal's target under its remembered id
   DecisionInfo last_;
   std::map<std::string, int> nav_failures_;  // of the current decision, by status
 };
