@@ -13,6 +13,7 @@ set(DSGX_PLANNER_UTILITY_SOURCES
   src/utility_config.cc
   src/utility_evaluator.cc
   src/utility_inputs.cc
+  src/utility_region_voxels.cc
   src/utility_regions.cc
   src/utility_segments.cc
   src/utility_terms.cc

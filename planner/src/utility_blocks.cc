@@ -58,7 +58,9 @@ const BlockInterestCache::Local& BlockInterestCache::local(const BlockIndex& b) 
   return l;
 }
 
-const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b) {
+const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b,
+                                                           const Entry* hint) {
+  if (hint != nullptr && hint->checked == stamp_) return *hint;
   auto [it, inserted] = entries_.try_emplace(b);
   Entry& e = it->second;
   if (!inserted && e.checked == stamp_) return e;

@@ -42,8 +42,11 @@ class BlockInterestCache {
 
   // Starts an update over `layer`: entries are validated at most once per update.
   void beginUpdate(const OccupancyLayer& layer);
-  // The up-to-date entry of block `b` (computed when missing or stale).
-  const Entry& entry(const places::BlockIndex& b);
+  // The up-to-date entry of block `b` (computed when missing or stale). `hint`, when not
+  // null, is the entry an earlier call returned for `b` (entries live until endUpdate drops
+  // those not asked for during the update): once validated this update, it is returned
+  // without a look-up.
+  const Entry& entry(const places::BlockIndex& b, const Entry* hint = nullptr);
   // Whether any of the voxels (all in one block) is observed with p >= occupied_min.
   bool anySettledOccupied(std::span<const VoxelRef> voxels);
   // The block's Block::generation in the layer of this update (a constant when absent).

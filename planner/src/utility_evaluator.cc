@@ -8,6 +8,7 @@
 #include "dsgx/planner/utility.h"
 #include "utility_blocks.h"
 #include "utility_inputs.h"
+#include "utility_region_voxels.h"
 #include "utility_regions.h"
 #include "utility_segments.h"
 
@@ -15,25 +16,24 @@ namespace dsgx::planner {
 
 namespace layout = dsg::layout;
 
-// A region's voxels (rebuilt when its geometry or its segments' blocking changes) and, per
-// block, the partial sum of the last evaluation with the block entry's version it saw.
+// A region's primitives of the last update and its voxels (utility_region_voxels.h).
 struct UtilityEvaluator::RegionCache {
-  struct Part {
-    detail::BlockVoxels voxels;
-    std::uint64_t version = 0;  // 0: never evaluated
-    double entropy = 0.0;
-    std::size_t num_voxels = 0;
-  };
   // One sphere's or shell's voxels, keyed by its kind and numbers.
   struct Primitive {
     std::array<double, 8> key{};
-    std::shared_ptr<const std::vector<detail::VoxelRef>> voxels;
+    detail::VoxelList voxels;
+    // A sphere's squared radii with the same voxels about the same centre (empty for shells).
+    double lo2 = 0.0;
+    double hi2 = 0.0;
   };
   std::vector<double> key;
-  std::vector<bool> blocked;  // per segment
   bool built = false;
   std::vector<Primitive> primitives;  // spheres and shells of the last build
-  std::vector<Part> parts;
+  // The segments of `key`, in the input's order: kept while the key holds (no look-ups).
+  std::vector<std::shared_ptr<detail::SharedSegment>> segments;
+  // The voxel list each segment was counted with (null: blocked), in the same order.
+  std::vector<const std::vector<detail::VoxelRef>*> counted;
+  detail::RegionVoxels voxels;
   detail::RegionEntropy result;
 };
 
@@ -41,89 +41,111 @@ namespace {
 
 using Cache = UtilityEvaluator::RegionCache;
 
-// Rebuilds the voxel lists when the geometry or a segment's blocking changed; returns whether
-// it did. Segments come from the shared cache (checked there once per update).
+// Brings the region's primitives to the input's (segments from the shared cache, checked
+// there once per update) and its voxels to their union; returns whether a voxel entered or
+// left the region.
 bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
                   const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
                   detail::SegmentCache& segments) {
-  std::vector<const detail::SharedSegment*> segs;
-  segs.reserve(in.segments.size());
-  std::vector<bool> blocked;
-  blocked.reserve(in.segments.size());
-  for (const detail::SegmentKey& k : in.segments) {
-    segs.push_back(&segments.get(k, tube_radius_m, geometry, blocks));
-    blocked.push_back(segs.back()->blocked);
-  }
-  if (cache.built && cache.key == in.key && cache.blocked == blocked) return false;
-  cache.key = in.key;
-  cache.blocked = std::move(blocked);
-  cache.built = true;
-  // Spheres and shells that did not change keep their voxel lists.
-  std::vector<Cache::Primitive> old_primitives = std::move(cache.primitives);
-  cache.primitives.clear();
-  const auto add = [&](const std::array<double, 8>& key, const auto& primitive) {
-    for (Cache::Primitive& o : old_primitives)
-      if (o.key == key && o.voxels) {
-        cache.primitives.push_back(std::move(o));
-        return;
+  const bool same = cache.built && cache.key == in.key;
+  if (same) {
+    // The same primitives: only a segment's blocking can have changed.
+    bool changed = false;
+    for (std::size_t k = 0; k < cache.segments.size(); ++k) {
+      detail::SharedSegment& s = *cache.segments[k];
+      segments.refresh(s, tube_radius_m, geometry, blocks);
+      changed = changed || (s.blocked ? nullptr : s.voxels.get()) != cache.counted[k];
+    }
+    if (!changed) return false;
+  } else {
+    // Segments kept from the last build (the same order: the other places' ids) without a
+    // look-up: the next one or the one after (a neighbour left).
+    std::vector<std::shared_ptr<detail::SharedSegment>> kept = std::move(cache.segments);
+    cache.segments.clear();
+    cache.segments.reserve(in.segments.size());
+    std::size_t next = 0;
+    for (const detail::SegmentKey& k : in.segments) {
+      std::shared_ptr<detail::SharedSegment> found;
+      for (std::size_t t = next; t < std::min(next + 2, kept.size()) && !found; ++t)
+        if (kept[t]->key == k) {
+          found = std::move(kept[t]);
+          next = t + 1;
+        }
+      if (found)
+        segments.refresh(*found, tube_radius_m, geometry, blocks);
+      else
+        found = segments.get(k, tube_radius_m, geometry, blocks);
+      cache.segments.push_back(std::move(found));
+    }
+    // Spheres and shells that did not change keep their voxel lists (and so their counts):
+    std::vector<Cache::Primitive> old = std::move(cache.primitives);
+    cache.primitives.clear();
+    // by key; a sphere about the same centre whose radius stayed within the range of the
+    // same voxels; else by content.
+    const auto reuse = [&](const std::array<double, 8>& key) -> Cache::Primitive* {
+      for (Cache::Primitive& o : old)
+        if (o.voxels && o.key == key) return &o;
+      if (key[0] != 0) return nullptr;
+      const double r2 = key[4] * key[4];
+      for (Cache::Primitive& o : old)
+        if (o.voxels && o.key[0] == 0 && o.key[1] == key[1] && o.key[2] == key[2] &&
+            o.key[3] == key[3] && o.lo2 <= r2 && r2 < o.hi2)
+          return &o;
+      return nullptr;
+    };
+    const auto keep = [&](const std::array<double, 8>& key, detail::VoxelList voxels,
+                          double lo2, double hi2) {
+      for (Cache::Primitive& o : old)
+        if (o.voxels && o.key[0] == key[0] && *o.voxels == *voxels) {
+          voxels = std::move(o.voxels);
+          break;
+        }
+      cache.primitives.push_back({key, std::move(voxels), lo2, hi2});
+    };
+    for (const detail::Sphere& p : in.region.spheres) {
+      const std::array<double, 8> key{0, p.centre.x(), p.centre.y(), p.centre.z(), p.radius_m,
+                                      0, 0, 0};
+      if (Cache::Primitive* o = reuse(key)) {
+        cache.primitives.push_back({key, std::move(o->voxels), o->lo2, o->hi2});
+        continue;
       }
-    cache.primitives.push_back(
-        {key, std::make_shared<const std::vector<detail::VoxelRef>>(
-                  detail::primitiveVoxels(primitive, geometry))});
-  };
-  for (const detail::Sphere& p : in.region.spheres)
-    add({0, p.centre.x(), p.centre.y(), p.centre.z(), p.radius_m, 0, 0, 0}, p);
-  for (const detail::Shell& p : in.region.shells)
-    add({2, p.lo.x(), p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z(), p.thickness_m}, p);
-  std::vector<const std::vector<detail::VoxelRef>*> lists;
-  for (const Cache::Primitive& p : cache.primitives) lists.push_back(p.voxels.get());
-  for (const detail::SharedSegment* s : segs)
-    if (!s->blocked) lists.push_back(s->voxels.get());
-  // Parts whose voxels did not change keep their partial sums (both lists sorted by block).
-  std::vector<Cache::Part> old = std::move(cache.parts);
-  cache.parts.clear();
-  auto o = old.begin();
-  const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
-  for (detail::BlockVoxels& v : detail::unionByBlock(lists, n * n * n)) {
-    while (o != old.end() && o->voxels.block < v.block) ++o;
-    if (o != old.end() && o->voxels.block == v.block && o->voxels.linear == v.linear)
-      cache.parts.push_back(std::move(*o));
-    else
-      cache.parts.push_back({std::move(v), 0, 0.0, 0});
+      double lo2 = 0.0, hi2 = 0.0;
+      auto voxels = std::make_shared<const std::vector<detail::VoxelRef>>(
+          detail::primitiveVoxels(p, geometry, &lo2, &hi2));
+      keep(key, std::move(voxels), lo2, hi2);
+    }
+    for (const detail::Shell& p : in.region.shells) {
+      const std::array<double, 8> key{2,           p.lo.x(), p.lo.y(), p.lo.z(),
+                                      p.hi.x(),    p.hi.y(), p.hi.z(), p.thickness_m};
+      if (Cache::Primitive* o = reuse(key)) {
+        cache.primitives.push_back({key, std::move(o->voxels), 0.0, 0.0});
+        continue;
+      }
+      keep(key,
+           std::make_shared<const std::vector<detail::VoxelRef>>(
+               detail::primitiveVoxels(p, geometry)),
+           0.0, 0.0);
+    }
+    cache.key = in.key;
+    cache.built = true;
   }
-  return true;
+  std::vector<detail::VoxelList> lists;
+  lists.reserve(cache.primitives.size() + cache.segments.size());
+  for (const Cache::Primitive& p : cache.primitives) lists.push_back(p.voxels);
+  cache.counted.clear();
+  for (const auto& s : cache.segments) {
+    cache.counted.push_back(s->blocked ? nullptr : s->voxels.get());
+    if (!s->blocked) lists.push_back(s->voxels);
+  }
+  const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
+  return cache.voxels.assign(std::move(lists), n * n * n);
 }
 
-// Re-sums the parts whose block entry changed, then the region, in block order (equal inputs
-// give bit-identical sums however the cache got there). Returns the voxels read.
+// Re-sums the parts whose block entry changed, then the region. Returns the voxels read.
 std::size_t evaluate(Cache& cache, detail::BlockInterestCache& blocks,
                      const detail::VoxelInterest& interest) {
-  const double log2 = std::log(2.0);
-  std::size_t visited = 0;
-  detail::RegionEntropy r;
-  for (Cache::Part& part : cache.parts) {
-    const detail::BlockInterestCache::Entry& e = blocks.entry(part.voxels.block);
-    if (part.version != e.version) {
-      part.version = e.version;
-      part.entropy = 0.0;
-      part.num_voxels = 0;
-      for (const std::uint32_t i : part.voxels.linear) {
-        const detail::VoxelCode code = e.codes[i];
-        if (code == detail::VoxelCode::kNone) continue;
-        bool of_interest = false;
-        part.entropy +=
-            code == detail::VoxelCode::kUnobserved ? log2 : interest.entropy(&e.block->voxel(i), of_interest);
-        ++part.num_voxels;
-      }
-      visited += part.voxels.linear.size();
-    }
-    r.entropy += part.entropy;
-    r.num_voxels += part.num_voxels;
-    r.region_voxels += part.voxels.linear.size();
-  }
-  r.visited = visited;
-  cache.result = r;
-  return visited;
+  cache.result = cache.voxels.evaluate(blocks, interest);
+  return cache.result.visited;
 }
 
 bool isKnownClass(const std::string& name, const rooms::ObjectRoomModel& model) {

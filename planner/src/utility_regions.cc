@@ -1,9 +1,8 @@
 #include "utility_regions.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <iterator>
+#include <limits>
 
 namespace dsgx::planner::detail {
 namespace {
@@ -37,24 +36,9 @@ bool contains(const Shell& s, const Eigen::Vector3d& x) {
 }
 
 // Appends the voxels of `box` (centres possibly outside; a superset) whose centre `inside`
-// accepts, as (block, linear) pairs.
-template <class Inside>
-void addVoxels(const Box& box, const GridGeometry& g, Inside&& inside,
-               std::vector<VoxelRef>& out) {
-  const Eigen::Vector3i lo = (box.lo / g.voxel_size_m).array().floor().cast<int>() - 1;
-  const Eigen::Vector3i hi = (box.hi / g.voxel_size_m).array().floor().cast<int>() + 1;
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const places::GlobalIndex v(x, y, z);
-        if (!inside(g.centerOf(v))) continue;
-        out.emplace_back(g.blockOf(v), static_cast<std::uint32_t>(g.linear(g.voxelOf(v))));
-      }
-}
-
-// The same, generated in (block, linear) order: blocks in index order, then each block's part
-// of the box z, y, x (increasing linear index). Each voxel is visited once, so the output is
-// sorted and unique without a sort.
+// accepts, as (block, linear) pairs in (block, linear) order: blocks in index order, then each
+// block's part of the box z, y, x (increasing linear index). Each voxel is visited once, so
+// the output is sorted and unique without a sort.
 template <class Inside>
 void addVoxelsSorted(const Box& box, const GridGeometry& g, Inside&& inside,
                      std::vector<VoxelRef>& out) {
@@ -103,52 +87,29 @@ std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geome
   return out;
 }
 
-std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geometry) {
+std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geometry, double* lo2,
+                                      double* hi2) {
+  const double r2 = s.radius_m * s.radius_m;
+  // A voxel outside the scanned box is more than radius + voxel / 2 away along an axis.
+  const double outside = s.radius_m + 0.49 * geometry.voxel_size_m;
+  *lo2 = -std::numeric_limits<double>::infinity();
+  *hi2 = outside * outside;
   std::vector<VoxelRef> out;
-  addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
+  addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) {
+    const double d2 = (c - s.centre).squaredNorm();
+    if (d2 <= r2) {
+      *lo2 = std::max(*lo2, d2);
+      return true;
+    }
+    *hi2 = std::min(*hi2, d2);
+    return false;
+  }, out);
   return out;
 }
 
-std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists,
-                                      std::size_t voxels_per_block) {
-  // One bit per voxel of each block the lists touch (one flat buffer): a voxel in several
-  // lists sets its bit once, and reading the bits in order gives each block's indices sorted,
-  // without merging.
-  const std::size_t words = (voxels_per_block + 63) / 64;
-  std::vector<BlockIndex> blocks;
-  std::vector<std::uint64_t> bits;
-  for (const auto* l : lists) {
-    std::size_t slot = 0;
-    bool have = false;
-    for (const auto& [block, linear] : *l) {
-      if (!have || !(blocks[slot] == block)) {
-        slot = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), block) - blocks.begin());
-        if (slot == blocks.size()) {
-          blocks.push_back(block);
-          bits.resize(bits.size() + words, 0);
-        }
-        have = true;
-      }
-      bits[slot * words + linear / 64] |= std::uint64_t{1} << (linear % 64);
-    }
-  }
-  std::vector<std::size_t> order(blocks.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return blocks[a] < blocks[b]; });
-  std::vector<BlockVoxels> out;
-  out.reserve(blocks.size());
-  for (const std::size_t k : order) {
-    const std::uint64_t* set = bits.data() + k * words;
-    std::size_t count = 0;
-    for (std::size_t w = 0; w < words; ++w) count += static_cast<std::size_t>(std::popcount(set[w]));
-    BlockVoxels v{blocks[k], {}};
-    v.linear.reserve(count);
-    for (std::size_t w = 0; w < words; ++w)
-      for (std::uint64_t x = set[w]; x != 0; x &= x - 1)
-        v.linear.push_back(static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(x))));
-    out.push_back(std::move(v));
-  }
+std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geometry) {
+  std::vector<VoxelRef> out;
+  addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) { return contains(s, c); }, out);
   return out;
 }
 

@@ -70,17 +70,11 @@ using VoxelRef = std::pair<places::BlockIndex, std::uint32_t>;
 // The voxels whose centre lies in one primitive, sorted. Only the voxels near the primitive
 // are tested (its bounding box).
 std::vector<VoxelRef> primitiveVoxels(const Sphere& sphere, const places::GridGeometry& geometry);
+// The same, with the squared radii [m^2] for which a sphere of the same centre holds the same
+// voxels: [*lo2, *hi2) (the contains test compares each voxel's squared distance, computed the
+// same way, with radius^2).
+std::vector<VoxelRef> primitiveVoxels(const Sphere& sphere, const places::GridGeometry& geometry,
+                                      double* lo2, double* hi2);
 std::vector<VoxelRef> primitiveVoxels(const Shell& shell, const places::GridGeometry& geometry);
-
-// The voxels of a region that lie in one block: linear indices, increasing.
-struct BlockVoxels {
-  places::BlockIndex block;
-  std::vector<std::uint32_t> linear;
-};
-
-// The union of voxel lists (each grouped by block: a block's voxels consecutive), grouped by
-// block, blocks and indices sorted. `voxels_per_block` bounds the linear indices.
-std::vector<BlockVoxels> unionByBlock(const std::vector<const std::vector<VoxelRef>*>& lists,
-                                      std::size_t voxels_per_block);
 
 }  // namespace dsgx::planner::detail

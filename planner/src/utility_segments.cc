@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace dsgx::planner::detail {
 namespace {
@@ -44,27 +46,59 @@ bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
+  std::vector<Eigen::Vector3i> samples;
+  // The voxel holding 0.5 + d * i / steps (the first voxel's centre is 0.5), in integers:
+  // floor((steps + 2 d i) / (2 steps)).
+  const int steps = std::max(1, static_cast<int>(std::ceil(d.cast<double>().norm() / 0.25)));
+  const std::int64_t den = 2 * static_cast<std::int64_t>(steps);
+  const auto floorDiv = [den](std::int64_t a) { return a >= 0 ? a / den : -((-a + den - 1) / den); };
+  samples.reserve(static_cast<std::size_t>(d.cwiseAbs().sum()) + 1);
+  for (std::int64_t i = 0; i <= steps; ++i) {
+    Eigen::Vector3i v;
+    for (int a = 0; a < 3; ++a) v[a] = static_cast<int>(floorDiv(steps + 2 * d[a] * i));
+    if (samples.empty() || samples.back() != v) samples.push_back(v);
+  }
+  return samples;
+}
+
+std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
+                                         const std::vector<Eigen::Vector3i>& samples) {
+  // A point of the segment is within 1/8 voxel of a sample, and a sample within 1/2 voxel
+  // (per axis) of its sample voxel, so a voxel of the tube is within w = radius_v + 5/8 voxels
+  // (per axis) of a sample voxel. Per row (y, z) of the bounding box, those candidates form
+  // one run of x (the sample voxels near a row are consecutive along the line, a step apart
+  // in x): only they are tested, in z, y, x order.
+  const int w = static_cast<int>(std::floor(radius_v + 0.625 + 1e-9));
+  const Eigen::Vector3i lo = d.cwiseMin(Eigen::Vector3i::Zero()) - Eigen::Vector3i::Constant(w);
+  const Eigen::Vector3i hi = d.cwiseMax(Eigen::Vector3i::Zero()) + Eigen::Vector3i::Constant(w);
+  const int ny = hi.y() - lo.y() + 1, nz = hi.z() - lo.z() + 1;
+  std::vector<std::pair<int, int>> rows(static_cast<std::size_t>(ny) * nz,
+                                        {std::numeric_limits<int>::max(),
+                                         std::numeric_limits<int>::min()});
+  for (const Eigen::Vector3i& v : samples)
+    for (int z = v.z() - w; z <= v.z() + w; ++z)
+      for (int y = v.y() - w; y <= v.y() + w; ++y) {
+        auto& [x0, x1] = rows[static_cast<std::size_t>(y - lo.y()) +
+                              static_cast<std::size_t>(ny) * static_cast<std::size_t>(z - lo.z())];
+        x0 = std::min(x0, v.x() - w);
+        x1 = std::max(x1, v.x() + w);
+      }
+  const double r2 = radius_v * radius_v;
+  std::vector<Eigen::Vector3i> tube;
+  Eigen::Vector3i o;
+  std::size_t k = 0;
+  for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
+    for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k)
+      for (o.x() = rows[k].first; o.x() <= rows[k].second; ++o.x())
+        if (squaredDistance(o, d) <= r2) tube.push_back(o);
+  return tube;
+}
+
 SegmentTemplate segmentTemplate(const Eigen::Vector3i& d, double radius_v) {
   SegmentTemplate t;
-  // Tube: the voxel centres within radius_v of the segment (a superset: its bounding box).
-  const int r = static_cast<int>(std::ceil(radius_v));
-  const Eigen::Vector3i lo = d.cwiseMin(Eigen::Vector3i::Zero()) - Eigen::Vector3i::Constant(r);
-  const Eigen::Vector3i hi = d.cwiseMax(Eigen::Vector3i::Zero()) + Eigen::Vector3i::Constant(r);
-  const double r2 = radius_v * radius_v;
-  Eigen::Vector3i o;
-  for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
-    for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y())
-      for (o.x() = lo.x(); o.x() <= hi.x(); ++o.x())
-        if (squaredDistance(o, d) <= r2) t.tube.push_back(o);
-  // Samples: the voxel holding 0.5 + d * i / steps (the first voxel's centre is 0.5).
-  const Eigen::Vector3d dv = d.cast<double>();
-  const int steps = std::max(1, static_cast<int>(std::ceil(dv.norm() / 0.25)));
-  for (int i = 0; i <= steps; ++i) {
-    const Eigen::Vector3d x =
-        (Eigen::Vector3d::Constant(0.5) + dv * (static_cast<double>(i) / steps)).array().floor();
-    const Eigen::Vector3i v = x.cast<int>();
-    if (t.samples.empty() || t.samples.back() != v) t.samples.push_back(v);
-  }
+  t.samples = segmentSamples(d);
+  t.tube = segmentTube(d, radius_v, t.samples);
   return t;
 }
 
@@ -79,22 +113,28 @@ void SegmentCache::beginUpdate(bool full) {
   built_ = 0;
 }
 
-const SharedSegment& SegmentCache::get(const SegmentKey& key, double radius_m,
-                                       const places::GridGeometry& geometry,
-                                       BlockInterestCache& blocks) {
-  auto [it, inserted] = entries_.try_emplace(key);
-  SharedSegment& s = it->second;
-  s.used = updates_;
-  const double radius_v = radius_m / geometry.voxel_size_m;
-  if (radius_v != template_radius_v_) {
-    templates_.clear();
-    template_radius_v_ = radius_v;
+std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double radius_m,
+                                                 const places::GridGeometry& geometry,
+                                                 BlockInterestCache& blocks) {
+  std::shared_ptr<SharedSegment>& s = entries_[key];
+  if (!s) {
+    s = std::make_shared<SharedSegment>();
+    s->key = key;
   }
-  if (inserted || s.segment.radius_m != radius_m) {
+  refresh(*s, radius_m, geometry, blocks);
+  return s;
+}
+
+void SegmentCache::refresh(SharedSegment& s, double radius_m,
+                           const places::GridGeometry& geometry, BlockInterestCache& blocks) {
+  s.used = updates_;
+  if (s.samples.empty() || s.segment.radius_m != radius_m) {
+    const SegmentKey key = s.key;
     s = SharedSegment{};
+    s.key = key;
     s.used = updates_;
     s.segment = {geometry.centerOf(key.lo), geometry.centerOf(key.hi), radius_m, false};
-    s.samples = translate(templateOf(key, radius_v).samples, key.lo, geometry, false);
+    s.samples = translate(segmentSamples((key.hi - key.lo).vec()), key.lo, geometry, false);
     ++built_;
   }
   if (s.checked != stamp_) {
@@ -114,17 +154,12 @@ const SharedSegment& SegmentCache::get(const SegmentKey& key, double radius_m,
     }
     s.segment.blocked = s.blocked;
   }
-  if (!s.blocked && !s.voxels)
+  if (!s.blocked && !s.voxels) {
+    const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
     s.voxels = std::make_shared<const std::vector<VoxelRef>>(
-        translate(templateOf(key, radius_v).tube, key.lo, geometry, true));
-  return s;
-}
-
-const SegmentTemplate& SegmentCache::templateOf(const SegmentKey& key, double radius_v) {
-  const places::GlobalIndex d = key.hi - key.lo;
-  auto [it, inserted] = templates_.try_emplace(d);
-  if (inserted) it->second = segmentTemplate(d.vec(), radius_v);
-  return it->second;
+        translate(segmentTube(d, radius_m / geometry.voxel_size_m, segmentSamples(d)), s.key.lo,
+                  geometry, true));
+  }
 }
 
 void SegmentCache::endUpdate() {
@@ -132,7 +167,7 @@ void SegmentCache::endUpdate() {
   // updates after its last use.
   if (updates_ % kKeepUpdates != 0) return;
   for (auto it = entries_.begin(); it != entries_.end();)
-    it = updates_ - it->second.used < kKeepUpdates ? std::next(it) : entries_.erase(it);
+    it = updates_ - it->second->used < kKeepUpdates ? std::next(it) : entries_.erase(it);
 }
 
 }  // namespace dsgx::planner::detail

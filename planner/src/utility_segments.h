@@ -6,9 +6,10 @@
 // A segment runs between the centres of its two voxels, from the lexicographically smaller
 // voxel index `lo` to the larger `hi` (its canonical direction: both places see the same
 // samples and the same voxels). Its voxels and its centre line's samples are those of the
-// offset hi - lo, translated by lo, and computed once per offset in voxel units (exactly: a
-// voxel is in the tube when its centre's squared distance to the segment, from integer
-// cross/dot products, is at most (radius / voxel size)^2). Its blocking check (whether the
+// offset hi - lo in voxel units, translated by lo (exactly: a voxel is in the tube when its
+// centre's squared distance to the segment, from integer cross/dot products, is at most
+// (radius / voxel size)^2); only voxels near the line's samples are tested. A segment is
+// built once and shared; regions hold it while they count it. Its blocking check (whether the
 // centre line crosses a settled occupied voxel) stands while the blocks it read keep their
 // Block::generation.
 #include <cstddef>
@@ -45,9 +46,11 @@ SegmentKey segmentKey(const places::GlobalIndex& p, const places::GlobalIndex& q
 
 // One shared segment.
 struct SharedSegment {
+  SegmentKey key;
   Segment segment;  // centre of `lo`'s voxel to centre of `hi`'s
   bool blocked = false;
-  std::shared_ptr<const std::vector<VoxelRef>> voxels;  // sorted; built on first use
+  // Sorted; built on first use. A region counts this list (by address) while unblocked.
+  std::shared_ptr<const std::vector<VoxelRef>> voxels;
   // The centre line's samples (every quarter voxel, from lo to hi) as voxels, in sampling
   // order (a block's voxels consecutive), each once. Built once.
   std::vector<VoxelRef> samples;
@@ -58,9 +61,13 @@ struct SharedSegment {
   std::uint64_t used = 0;     // update number of the last use
 };
 
-// The voxels of the segment from voxel 0 to voxel `d` (voxel units): the tube's (centre
-// within `radius_v` of the segment, sorted by z, y, x) and the centre line's samples (every
-// quarter voxel from 0 to d, in sampling order, each voxel once).
+// The voxels of the segment from voxel 0 to voxel `d` (voxel units): the centre line's
+// samples (every quarter voxel from 0 to d, in sampling order, each voxel once) and the
+// tube's (centre within `radius_v` of the segment, sorted by z, y, x; `samples` are the
+// line's).
+std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d);
+std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
+                                         const std::vector<Eigen::Vector3i>& samples);
 struct SegmentTemplate {
   std::vector<Eigen::Vector3i> tube;
   std::vector<Eigen::Vector3i> samples;
@@ -75,30 +82,25 @@ class SegmentCache {
 
   // Starts an update (or a poll: `full` false, nothing is forgotten at its end).
   void beginUpdate(bool full);
-  // The segment `key`, its blocking checked against `blocks`' layer (after
-  // BlockInterestCache::beginUpdate) and, when unblocked, its voxel list. The reference stays
-  // valid until endUpdate.
-  const SharedSegment& get(const SegmentKey& key, double radius_m,
-                           const places::GridGeometry& geometry, BlockInterestCache& blocks);
+  // The segment `key`, refreshed (below). Regions keep the pointer while their key holds
+  // (no look-up); a segment forgotten by the cache stays valid for them.
+  std::shared_ptr<SharedSegment> get(const SegmentKey& key, double radius_m,
+                                     const places::GridGeometry& geometry,
+                                     BlockInterestCache& blocks);
+  // Marks the segment used and, once per update, checks its blocking against `blocks`' layer
+  // (after BlockInterestCache::beginUpdate); builds its voxel list when unblocked.
+  void refresh(SharedSegment& s, double radius_m, const places::GridGeometry& geometry,
+               BlockInterestCache& blocks);
   // Forgets, every kKeepUpdates full updates, the entries not used for kKeepUpdates of them.
   void endUpdate();
-  void clear() {
-    entries_.clear();
-    templates_.clear();
-  }
+  void clear() { entries_.clear(); }
 
   std::size_t size() const { return entries_.size(); }
   std::size_t checksThisUpdate() const { return checks_; }
   std::size_t builtThisUpdate() const { return built_; }
 
  private:
-  const SegmentTemplate& templateOf(const SegmentKey& key, double radius_v);
-
-  std::unordered_map<SegmentKey, SharedSegment, SegmentKeyHash> entries_;
-  // Per offset hi - lo; kept until clear() (bounded by the offsets within edge_max_length_m,
-  // a few hundred bytes each).
-  std::unordered_map<places::GlobalIndex, SegmentTemplate, places::GlobalIndexHash> templates_;
-  double template_radius_v_ = -1.0;  // the radius the templates were built for
+  std::unordered_map<SegmentKey, std::shared_ptr<SharedSegment>, SegmentKeyHash> entries_;
   std::uint64_t stamp_ = 0;    // every beginUpdate
   std::uint64_t updates_ = 0;  // full updates
   std::size_t checks_ = 0;     // blocking checks re-sampled this update

@@ -6,3 +6,5 @@ dsgx_add_test(test_planner_viewpoints SOURCES test_viewpoints.cc LIBS dsgx::plan
 target_include_directories(test_planner_viewpoints PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 dsgx_add_test(test_planner_exploration SOURCES test_exploration.cc
               LIBS dsgx::planner dsgx::builder dsgx::eval dsgx::mesh LABELS long)
+dsgx_add_test(test_planner_utility_internals SOURCES test_utility_internals.cc LIBS dsgx::planner)
+target_include_directories(test_planner_utility_internals PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -430,6 +430,31 @@ class UtilityRandom : public ::testing::Test {
     return h;
   }
 
+  // Whether `incremental` equals, bit for bit, a fresh evaluator's update of the same graph
+  // and map (every entity's values and the total).
+  ::testing::AssertionResult equalsFresh(const UtilityEvaluator& incremental) const {
+    UtilityEvaluator fresh(config_);
+    fresh.update(graph_, map_);
+    if (incremental.entities().size() != fresh.entities().size())
+      return ::testing::AssertionFailure() << incremental.entities().size() << " entities, fresh "
+                                           << fresh.entities().size();
+    for (const auto& [id, e] : fresh.entities()) {
+      const EntityUtility* i = incremental.findEntity(id);
+      if (i == nullptr) return ::testing::AssertionFailure() << dsg::symbolName(id) << " missing";
+      if (i->geometric_entropy != e.geometric_entropy || i->num_voxels != e.num_voxels ||
+          i->region_voxels != e.region_voxels || i->utility != e.utility)
+        return ::testing::AssertionFailure()
+               << dsg::symbolName(id) << ": entropy " << i->geometric_entropy << " vs "
+               << e.geometric_entropy << ", voxels " << i->num_voxels << "/" << i->region_voxels
+               << " vs " << e.num_voxels << "/" << e.region_voxels << ", utility " << i->utility
+               << " vs " << e.utility;
+    }
+    if (incremental.total() != fresh.total())
+      return ::testing::AssertionFailure() << "total " << incremental.total() << " vs "
+                                           << fresh.total();
+    return ::testing::AssertionSuccess();
+  }
+
   places::VoxelMap map_{mapConfig()};
   dsg::SceneGraph graph_;
   UtilityConfig config_ = [] {
@@ -466,17 +491,7 @@ TEST_F(UtilityRandom, IncrementalEqualsFullRecompute) {
   // Move one place: its region (and its neighbours' segments) change.
   graph_.getNode(dsg::NodeSymbol('p', 2)).attributes().position.x() += 0.13;
   incremental.update(graph_, map_);
-  UtilityEvaluator full(config_);
-  full.update(graph_, map_);
-  ASSERT_EQ(incremental.entities().size(), full.entities().size());
-  for (const auto& [id, e] : full.entities()) {
-    SCOPED_TRACE(dsg::symbolName(id));
-    const EntityUtility& i = incremental.getEntity(id);
-    EXPECT_EQ(i.geometric_entropy, e.geometric_entropy);  // bit-identical
-    EXPECT_EQ(i.utility, e.utility);
-    EXPECT_EQ(i.num_voxels, e.num_voxels);
-  }
-  EXPECT_EQ(incremental.total(), full.total());
+  EXPECT_TRUE(equalsFresh(incremental));
   // Removing a node forgets it.
   graph_.removeNode(dsg::NodeSymbol('O', 2));
   incremental.update(graph_, map_);
@@ -501,11 +516,7 @@ TEST_F(UtilityRandom, SegmentChecksFollowTheMap) {
     const double before = incremental.total();
     incremental.update(graph_, map_);
     blocked_changes += incremental.total() != before ? 1 : 0;
-    UtilityEvaluator full(config_);
-    full.update(graph_, map_);
-    ASSERT_EQ(incremental.total(), full.total()) << "round " << round;
-    for (const auto& [id, e] : full.entities())
-      ASSERT_EQ(incremental.getEntity(id).geometric_entropy, e.geometric_entropy);
+    ASSERT_TRUE(equalsFresh(incremental)) << "round " << round;
   }
   EXPECT_GT(blocked_changes, 0);
   for (const auto& [id, e] : incremental.entities())
@@ -593,21 +604,50 @@ TEST_F(UtilityRandom, SharedSegmentsFollowARecordedSequence) {
         }
     }
     incremental.update(graph_, map_);
-    UtilityEvaluator full(config_);
-    full.update(graph_, map_);
-    ASSERT_EQ(incremental.entities().size(), full.entities().size());
-    for (const auto& [id, e] : full.entities()) {
-      SCOPED_TRACE(dsg::symbolName(id));
-      const EntityUtility& i = incremental.getEntity(id);
-      ASSERT_EQ(i.geometric_entropy, e.geometric_entropy);
-      ASSERT_EQ(i.num_voxels, e.num_voxels);
-      ASSERT_EQ(i.region_voxels, e.region_voxels);
+    ASSERT_TRUE(equalsFresh(incremental));
+    for (const auto& [id, e] : incremental.entities())
       if (layout::isPlace(id)) {
+        SCOPED_TRACE(dsg::symbolName(id));
         EXPECT_NEAR(e.geometric_entropy, reference(id), 1e-9);
       }
-    }
-    EXPECT_EQ(incremental.total(), full.total());
   }
+}
+
+// A place's radius (its distance to obstacles) changes at every map update, mostly by less
+// than it takes to reach another voxel centre: the sphere keeps its voxels while its radius
+// stays between the nearest voxel centre in and the nearest out, and follows exactly when it
+// crosses one (bit-identical to a fresh evaluator, equal to brute force).
+TEST_F(UtilityRandom, SphereRadiusChangesWithinAndAcrossVoxelCentres) {
+  // Places at voxel centres, as the places layer puts them.
+  for (const dsg::NodeId id : graph_.nodeIds(layout::kPlaceLayer)) {
+    auto& a = graph_.getNode(id).attributes();
+    a.position = snapped(a.position);
+  }
+  UtilityEvaluator incremental(config_);
+  incremental.update(graph_, map_);
+  std::mt19937 rng(13);
+  const auto ids = graph_.nodeIds(layout::kPlaceLayer);
+  int unchanged = 0, changed = 0;
+  for (int round = 0; round < 24; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    const dsg::NodeId pick = ids[rng() % ids.size()];
+    auto& attrs = *graph_.getNode(pick).as<dsg::PlaceNodeAttributes>();
+    const double before = incremental.getEntity(pick).region_voxels;
+    // 1 mm (usually no voxel centre crossed) or 4-6 cm (usually some).
+    const double step = round % 3 == 2 ? 0.04 + 0.02 * (rng() % 100) / 100.0 : 0.001;
+    attrs.distance = std::max(0.05, attrs.distance + (rng() % 2 ? step : -step));
+    const UtilityUpdateStats stats = incremental.update(graph_, map_);
+    ASSERT_TRUE(equalsFresh(incremental));
+    EXPECT_NEAR(incremental.getEntity(pick).geometric_entropy, reference(pick), 1e-9);
+    if (incremental.getEntity(pick).region_voxels == before) {
+      ++unchanged;
+      EXPECT_EQ(stats.regions_rebuilt, 0u);  // no voxel entered or left any region
+    } else {
+      ++changed;
+    }
+  }
+  EXPECT_GT(unchanged, 0);
+  EXPECT_GT(changed, 0);
 }
 
 // The frontier filter reads face neighbours across block faces (blocks of 8 voxels here):
@@ -632,10 +672,7 @@ TEST_F(UtilityRandom, FrontierOnlyMatchesBruteForceAcrossBlocks) {
   }
   incremental.update(graph_, map_);
   check(incremental);
-  UtilityEvaluator full(config_);
-  full.update(graph_, map_);
-  for (const auto& [id, e] : full.entities())
-    EXPECT_EQ(incremental.getEntity(id).geometric_entropy, e.geometric_entropy);
+  EXPECT_TRUE(equalsFresh(incremental));
 }
 
 // An unobserved voxel on a block face becomes of interest when the voxel across the face (in a

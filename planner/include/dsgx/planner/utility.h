@@ -35,13 +35,17 @@
 // Incremental: a segment (one per unordered pair of voxels) is built once -- its voxel list
 // and its centre line's voxels depend only on its ends -- and its blocking is re-read only
 // when a block its centre line reads changed (Block::generation); segments stay cached for a
-// few updates after their places left. Each occupancy block's voxel codes (of interest: unobserved at the frontier,
-// uncertain) are computed once per change of the block or of a face neighbour
-// (Block::generation) and shared by every region over the block. A region keeps its voxel list
-// per block (rebuilt only when its geometry -- position, radius, box, nearby places -- or the
-// blocking of a segment changed) with one partial sum per block, re-summed only when that
-// block's codes changed. Sums run in block order, so the incremental values are bit-identical
-// to a fresh evaluation. Semantic terms are recomputed every update (no voxels).
+// few updates after their places left. Each occupancy block's voxel codes (of interest:
+// unobserved at the frontier, uncertain) are computed once per change of the block or of a
+// face neighbour (Block::generation) and shared by every region over the block. A region
+// keeps its primitives (sphere or shell, and pointers to its segments while its key -- position,
+// radius, box, nearby places' voxels -- holds) and, per block, how many of them cover each
+// voxel: when primitives come or go (a neighbour moved, a segment got blocked) only theirs are
+// counted in or out and only the blocks they touch are re-listed; a sphere whose radius
+// changed without crossing a voxel centre keeps its voxels. Each block's partial sum is
+// re-summed only when that block's voxel list or codes changed. Sums run in block order, so
+// the incremental values are bit-identical to a fresh evaluation. Semantic terms are
+// recomputed every update (no voxels).
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -110,7 +114,7 @@ struct Candidate {
 struct UtilityUpdateStats {
   std::size_t regions = 0;             // place and object regions in the graph
   std::size_t regions_recomputed = 0;  // of which recomputed from voxels this update
-  std::size_t regions_rebuilt = 0;     // of which whose voxel lists were rebuilt (geometry)
+  std::size_t regions_rebuilt = 0;     // of which a voxel entered or left (geometry)
   std::size_t voxels_visited = 0;      // voxels read by the recomputation
   std::size_t blocks_recomputed = 0;   // occupancy blocks whose voxel codes were recomputed
   std::size_t segments = 0;            // potential-edge segments cached (one per place pair)
