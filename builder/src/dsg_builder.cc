@@ -6,6 +6,7 @@
 
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/place_queries.h"
+#include "dsgx/rooms/passage_probe.h"
 #include "dsgx/spectral/pose_graph.h"
 
 namespace dsgx::builder {
@@ -73,7 +74,9 @@ DsgUpdateStats DsgBuilder::update(const places::FrontEnd& front_end,
   }
   if (frame % static_cast<std::size_t>(config_.rooms_every_n_frames) == 0) {
     const auto t = Clock::now();
-    stats.rooms = rooms_.update(graph_);
+    // Doorway or furniture gap: the live occupancy map tells (unobserved = wall).
+    const rooms::VoxelMapPassageProbe probe(front_end.map());
+    stats.rooms = rooms_.update(graph_, &probe);
     stats.rooms_ran = true;
     stats.rooms_s = since(t);
   }
@@ -103,7 +106,8 @@ DsgUpdateStats DsgBuilder::finish(const places::FrontEnd& front_end, double time
   stats.agent_s = since(t);
   t = Clock::now();
   rooms_.requestResegmentation();
-  stats.rooms = rooms_.update(graph_);
+  const rooms::VoxelMapPassageProbe probe(front_end.map());
+  stats.rooms = rooms_.update(graph_, &probe);
   stats.rooms_ran = true;
   stats.rooms_s = since(t);
   stats.total_s = since(t0);
