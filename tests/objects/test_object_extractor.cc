@@ -559,6 +559,12 @@ TEST(ObjectExtractor, IgnoredClassesAndBadConfig) {
   bad.max_extent_per_class_m = {{"unicorn", 1.0}};
   EXPECT_NE(message(bad).find("objects.max_extent_per_class_m"), std::string::npos);
   bad = {};
+  bad.wall_completion_classes = {"unicorn"};
+  EXPECT_NE(message(bad).find("objects.wall_completion_classes"), std::string::npos);
+  bad = {};
+  bad.instance_width_per_class_m = {{"unicorn", 0.5}};
+  EXPECT_NE(message(bad).find("objects.instance_width_per_class_m"), std::string::npos);
+  bad = {};
   bad.max_extent_m = 0.1;
   EXPECT_NE(message(bad).find("objects.max_extent_m"), std::string::npos);
 }
