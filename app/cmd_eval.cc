@@ -91,13 +91,14 @@ int runEval(const GlobalOptions& global, const EvalOptions& opt) {
   const auto& p = metrics.places;
   const auto& o = metrics.objects;
   std::cout << fmt::format(
-      "rooms: precision {:.2f}, coverage {:.2f}, recall {:.2f} ({} DSG / {} GT, {} explored)\n"
+      "rooms: precision {:.2f}, coverage {:.2f}, recall {:.2f} ({} DSG, {} in uncounted rooms / "
+      "{} GT, {} explored)\n"
       "places: {} nodes, {} edges, {:.1f}% disconnected, {:.1f}% outside, paths found {:.1f}%\n"
       "objects: {} detected, precision {:.2f}, coverage {:.2f}, mean error {:.2f} m\n"
       "wrote {}\n",
-      r.precision, r.coverage, r.recall, r.count, r.gt_count, r.explored_gt_count, p.count, p.edges,
-      100 * p.disconnected_fraction, 100 * p.outside_fraction, 100 * p.paths_found, o.count,
-      o.precision, o.coverage, o.mean_error_m, opt.out);
+      r.precision, r.coverage, r.recall, r.count, r.in_uncounted, r.gt_count, r.explored_gt_count,
+      p.count, p.edges, 100 * p.disconnected_fraction, 100 * p.outside_fraction,
+      100 * p.paths_found, o.count, o.precision, o.coverage, o.mean_error_m, opt.out);
   return 0;
 }
 

@@ -12,7 +12,7 @@ nlohmann::json DsgMetrics::toJson() const {
         {"connectivity_precision", r.connectivity_precision},
         {"connectivity_recall", r.connectivity_recall}, {"label_accuracy", r.label_accuracy},
         {"count", r.count}, {"gt_count", r.gt_count}, {"explored_gt_count", r.explored_gt_count},
-        {"matched", r.matched}, {"edges", r.edges}, {"gt_edges", r.gt_edges}}},
+        {"matched", r.matched}, {"in_uncounted", r.in_uncounted}, {"edges", r.edges}, {"gt_edges", r.gt_edges}}},
       {"places",
        {{"count", p.count}, {"edges", p.edges}, {"avg_degree", p.avg_degree},
         {"disconnected_fraction", p.disconnected_fraction}, {"clusters_gt5", p.clusters_gt5},

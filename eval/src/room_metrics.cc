@@ -35,6 +35,23 @@ std::string dsgRoomLabel(const dsg::Node& node) {
   return it != md.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
+// Centres of a DSG room's child places (real places only).
+std::vector<Eigen::Vector3d> placeCentres(const dsg::SceneGraph& graph, dsg::NodeId room,
+                                          const std::set<dsg::NodeId>& place_set) {
+  std::vector<Eigen::Vector3d> centres;
+  for (const dsg::NodeId c : graph.children(room))
+    if (place_set.count(c)) centres.push_back(graph.getNode(c).attributes().position);
+  return centres;
+}
+
+// Fraction of `centres` inside GT room `r` (0 for no centres).
+double fractionInside(const mesh::GtRoom& r, const std::vector<Eigen::Vector3d>& centres,
+                      const EvalConfig& cfg) {
+  std::size_t in = 0;
+  for (const auto& p : centres) in += detail::insideRoom(r, p, cfg.room_z_tolerance_m);
+  return detail::ratio(in, centres.size());
+}
+
 // GT room id matched to each matched DSG room.
 std::map<dsg::NodeId, int> matchRooms(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& rooms,
@@ -44,20 +61,37 @@ std::map<dsg::NodeId, int> matchRooms(const dsg::SceneGraph& graph,
   const std::set<dsg::NodeId> place_set(places.begin(), places.end());
   CostMatrix cost(rooms.size(), std::vector<std::optional<double>>(counted.size()));
   for (std::size_t i = 0; i < rooms.size(); ++i) {
-    std::vector<Eigen::Vector3d> centres;
-    for (const dsg::NodeId c : graph.children(rooms[i]))
-      if (place_set.count(c)) centres.push_back(graph.getNode(c).attributes().position);
+    const auto centres = placeCentres(graph, rooms[i], place_set);
     if (centres.empty()) continue;
     for (std::size_t j = 0; j < counted.size(); ++j) {
-      std::size_t in = 0;
-      for (const auto& p : centres) in += detail::insideRoom(*counted[j], p, cfg.room_z_tolerance_m);
-      const double fraction = detail::ratio(in, centres.size());
+      const double fraction = fractionInside(*counted[j], centres, cfg);
       if (fraction >= cfg.room_match_min_fraction) cost[i][j] = 1.0 - fraction;
     }
   }
   std::map<dsg::NodeId, int> match;
   for (const auto& [i, j] : optimalAssignment(cost)) match[rooms[i]] = counted[j]->id;
   return match;
+}
+
+// Unmatched DSG rooms that lie in a room the ground truth does not count (a terrace behind a
+// door, a hall): at least `room_match_min_fraction` of their places inside one uncounted GT
+// room. Such a room is neither right nor wrong, so it leaves precision's denominator, as the
+// uncounted GT room leaves coverage's.
+std::size_t countInUncounted(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& rooms,
+                             const std::map<dsg::NodeId, int>& match, const mesh::GroundTruth& gt,
+                             const EvalConfig& cfg) {
+  const auto places = detail::realPlaces(graph);
+  const std::set<dsg::NodeId> place_set(places.begin(), places.end());
+  std::size_t n = 0;
+  for (const dsg::NodeId room : rooms) {
+    if (match.count(room)) continue;
+    const auto centres = placeCentres(graph, room, place_set);
+    if (centres.empty()) continue;
+    n += std::any_of(gt.rooms.begin(), gt.rooms.end(), [&](const mesh::GtRoom& r) {
+      return !r.counted && fractionInside(r, centres, cfg) >= cfg.room_match_min_fraction;
+    });
+  }
+  return n;
 }
 
 // GT edges: pairs of distinct counted rooms joined by a passable door or opening, directly or
@@ -109,13 +143,14 @@ RoomMetrics evaluateRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth&
   m.gt_count = counted.size();
   m.explored_gt_count = explored.size();
   m.matched = match.size();
+  m.in_uncounted = countInUncounted(graph, rooms, match, gt, cfg);
   std::size_t explored_matched = 0, labels_right = 0;
   for (const auto& [node, gt_id] : match) {
     explored_matched += explored.count(gt_id);
     labels_right += normaliseLabel(dsgRoomLabel(graph.getNode(node))) ==
                     normaliseLabel(gt.findRoom(gt_id)->label);
   }
-  m.precision = detail::ratio(m.matched, m.count);
+  m.precision = detail::ratio(m.matched, m.count - m.in_uncounted);
   m.coverage = detail::ratio(m.matched, m.gt_count);
   m.recall = detail::ratio(explored_matched, m.explored_gt_count);
   m.label_accuracy = detail::ratio(labels_right, m.matched);

@@ -36,20 +36,24 @@ ObservedFloor observedABD() {
   return f;
 }
 
+// Places of radius 0.5 m at height 1 m over the (x, y) points, ids n, n + 1, ...; advances n.
+std::vector<std::size_t> addPlacesAt(dsg::SceneGraph& g, std::size_t& n,
+                                     const std::vector<Eigen::Vector2d>& xy) {
+  std::vector<std::size_t> ids;
+  for (const auto& p : xy) {
+    addPlace(g, n, {p.x(), p.y(), 1.0}, 0.5);
+    ids.push_back(n++);
+  }
+  return ids;
+}
+
 // R0: 4 places in A ("kitchen"); R1: 3 in B + 1 in A ("living_room", wrong label); R2: 2 in
 // A + 2 in B (straddles: 50 % in each, loses both to R0/R1); R3: 3 in D ("Bathroom"); R4: no
 // places. Edges R0-R1 (A-B, true), R1-R3 (B-D, false), R0-R2 (unmatched end: not judged).
 dsg::SceneGraph roomGraph() {
   dsg::SceneGraph g;
   std::size_t n = 0;
-  auto places = [&](std::vector<Eigen::Vector2d> xy) {
-    std::vector<std::size_t> ids;
-    for (const auto& p : xy) {
-      addPlace(g, n, {p.x(), p.y(), 1.0}, 0.5);
-      ids.push_back(n++);
-    }
-    return ids;
-  };
+  auto places = [&](const std::vector<Eigen::Vector2d>& xy) { return addPlacesAt(g, n, xy); };
   addRoom(g, 0, "kitchen", places({{1, 1}, {2, 1}, {1, 2}, {2, 2}}));
   addRoom(g, 1, "living_room", places({{5, 1}, {6, 1}, {5, 2}, {3, 3}}));
   addRoom(g, 2, "kitchen", places({{3, 1}, {3, 2}, {5, 3}, {6, 3}}));
@@ -75,6 +79,23 @@ TEST(RoomMetrics, StraddlingRoomWrongLabelAndEdges) {
   EXPECT_EQ(m.gt_edges, 3u);                // A-B, A-D, B-E
   EXPECT_DOUBLE_EQ(m.connectivity_precision, 0.5);  // R0-R1 right, R1-R3 wrong
   EXPECT_DOUBLE_EQ(m.connectivity_recall, 0.5);     // explored GT edges A-B (found), A-D
+}
+
+// A DSG room in the uncounted garden C is neither right nor wrong: it leaves precision's
+// denominator. One with a quarter of its places in the garden and its majority in bedroom B,
+// which only one DSG room can match, still counts against precision when unmatched.
+TEST(RoomMetrics, RoomsInUncountedRoomsAreNeutral) {
+  dsg::SceneGraph g = roomGraph();
+  std::size_t n = 100;
+  auto places = [&](const std::vector<Eigen::Vector2d>& xy) { return addPlacesAt(g, n, xy); };
+  addRoom(g, 5, "terrace", places({{9, 1}, {9, 2}, {9, 3}}));       // all in C
+  addRoom(g, 6, "storage", places({{7.5, 1}, {8.5, 1}, {7.5, 2}, {7.5, 3}}));  // 3 of 4 in B
+  const RoomMetrics m = evaluateRooms(g, fiveRooms(), observedABD(), EvalConfig{});
+  EXPECT_EQ(m.count, 7u);
+  EXPECT_EQ(m.matched, 3u);       // R1 and R6 tie for B; one of them stays unmatched
+  EXPECT_EQ(m.in_uncounted, 1u);  // R5 only
+  EXPECT_DOUBLE_EQ(m.precision, 3.0 / 6.0);
+  EXPECT_DOUBLE_EQ(m.coverage, 3.0 / 4.0);
 }
 
 TEST(RoomMetrics, ThresholdsAndExploredRegion) {

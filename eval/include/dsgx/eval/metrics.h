@@ -21,7 +21,7 @@
 namespace dsgx::eval {
 
 struct RoomMetrics {
-  double precision = 0.0;               // matched DSG rooms / DSG rooms
+  double precision = 0.0;               // matched DSG rooms / (DSG rooms - in_uncounted)
   double coverage = 0.0;                // matched GT rooms / counted GT rooms
   double recall = 0.0;                  // matched explored GT rooms / explored GT rooms
   double connectivity_precision = 0.0;  // true DSG room edges / DSG edges between matched rooms
@@ -31,6 +31,7 @@ struct RoomMetrics {
   std::size_t gt_count = 0;             // counted GT rooms
   std::size_t explored_gt_count = 0;    // counted GT rooms in the explored region
   std::size_t matched = 0;
+  std::size_t in_uncounted = 0;         // unmatched DSG rooms inside an uncounted GT room
   std::size_t edges = 0;                // DSG room-room edges
   std::size_t gt_edges = 0;             // GT edges between counted rooms
 };
