@@ -11,7 +11,11 @@
 //
 // Usage: objects_diagnose SCENE [--seed N] [--max-frames N] [--set objects.key=value ...]
 //        [--tour.key=value via --set tour.key=value] [--quiet]
+//        [--map-cache FILE]  reads the tour's map from FILE, or maps and writes it there
+//        [--variant objects.k=v,objects.k=v ...]  scores one more extraction per variant
+//                            (the --set overrides plus the variant's) on the same map
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -41,6 +45,9 @@ struct Options {
   std::uint64_t seed = 0;
   std::size_t max_frames = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> sets;
+  std::vector<std::string> variants;  // each "k=v,k=v": one more extraction of the same map
+  std::string map_cache;              // file holding the tour's map (written when missing)
+  std::string list_class;             // lists every node and GT object of this class
   bool quiet = false;
 };
 
@@ -62,6 +69,119 @@ bool insideBox(const mesh::OrientedBox& b, const Eigen::Vector3d& p, double marg
   const Eigen::Vector3d local = b.rotation.transpose() * (p - b.center);
   return (local.cwiseAbs() - b.half_extents_m).maxCoeff() <= margin_m;
 }
+
+// The tour's map and seen pixels, cached in a file so that extraction variants (another
+// config, another build of the extractor) can be compared on one map: mapping the office tour
+// takes minutes. Raw voxel bytes: the file is only read by the binary that wrote it.
+template <typename V>
+void writeLayer(std::FILE* f, const places::Layer<V>& layer) {
+  const auto blocks = layer.sortedBlockIndices();
+  const std::uint64_t n = blocks.size();
+  std::fwrite(&n, sizeof n, 1, f);
+  for (const auto& b : blocks) {
+    const places::Block<V>& block = *layer.findBlock(b);
+    const int xyz[3] = {b.x, b.y, b.z};
+    std::fwrite(xyz, sizeof xyz, 1, f);
+    std::fwrite(&block.generation, sizeof block.generation, 1, f);
+    std::fwrite(block.voxels().data(), sizeof(V), block.voxels().size(), f);
+  }
+}
+
+template <typename V>
+bool readLayer(std::FILE* f, places::Layer<V>& layer) {
+  std::uint64_t n = 0;
+  if (std::fread(&n, sizeof n, 1, f) != 1) return false;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    int xyz[3];
+    std::uint64_t generation = 0;
+    if (std::fread(xyz, sizeof xyz, 1, f) != 1 || std::fread(&generation, sizeof generation, 1, f) != 1)
+      return false;
+    places::Block<V>& block = layer.allocateBlock(places::BlockIndex(xyz[0], xyz[1], xyz[2]));
+    block.generation = generation;
+    block.updated = true;
+    if (std::fread(block.voxels().data(), sizeof(V), block.voxels().size(), f) != block.voxels().size())
+      return false;
+  }
+  return true;
+}
+
+void writeCache(const std::string& path, const places::VoxelMap& map, std::size_t frames,
+                const std::map<std::uint32_t, std::size_t>& seen) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return;
+  const std::uint64_t header[2] = {frames, seen.size()};
+  std::fwrite(header, sizeof header, 1, f);
+  for (const auto& [instance, px] : seen) {
+    const std::uint64_t kv[2] = {instance, px};
+    std::fwrite(kv, sizeof kv, 1, f);
+  }
+  writeLayer(f, map.tsdf());
+  writeLayer(f, map.occupancy());
+  writeLayer(f, map.semantics());
+  std::fclose(f);
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+bool readCache(const std::string& path, places::VoxelMap& map, std::size_t& frames,
+               std::map<std::uint32_t, std::size_t>& seen) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  std::uint64_t header[2];
+  bool ok = std::fread(header, sizeof header, 1, f) == 1;
+  for (std::uint64_t i = 0; ok && i < header[1]; ++i) {
+    std::uint64_t kv[2];
+    ok = std::fread(kv, sizeof kv, 1, f) == 1;
+    if (ok) seen[static_cast<std::uint32_t>(kv[0])] = kv[1];
+  }
+  ok = ok && readLayer(f, map.tsdf()) && readLayer(f, map.occupancy()) && readLayer(f, map.semantics());
+  std::fclose(f);
+  frames = header[0];
+  return ok;
+}
+
+// What fills the space between two boxes (the box spanning their gap, within their common
+// height): observed free / unknown / other voxels and the MAP classes of the labelled ones.
+std::string gapContents(const places::VoxelMap& map, const Eigen::AlignedBox3d& a,
+                        const Eigen::AlignedBox3d& b) {
+  Eigen::AlignedBox3d gap;
+  for (int d = 0; d < 3; ++d) {
+    const double lo = std::max(a.min()[d], b.min()[d]), hi = std::min(a.max()[d], b.max()[d]);
+    // Separated along d: the span between the faces; overlapping: the overlap.
+    gap.min()[d] = lo <= hi ? lo : hi;
+    gap.max()[d] = lo <= hi ? hi : lo;
+  }
+  const double v = map.geometry().voxel_size_m;
+  std::size_t free = 0, unknown = 0, near_surface = 0;
+  std::map<std::string, std::size_t> classes;
+  for (double x = gap.min().x() + v / 2; x < gap.max().x(); x += v)
+    for (double y = gap.min().y() + v / 2; y < gap.max().y(); y += v)
+      for (double z = gap.min().z() + v / 2; z < gap.max().z(); z += v) {
+        const Eigen::Vector3d p(x, y, z);
+        const auto d = map.distanceAt(p);
+        if (!d) ++unknown;
+        else if (*d > 1.5 * v) ++free;
+        else ++near_surface;
+        const std::uint16_t c = map.classAt(p);
+        if (c != places::SemanticVoxel::kNoClass) ++classes[std::string(mesh::className(mesh::ClassId{c}))];
+      }
+  std::string out = fmt::format(" | gap: free {} unknown {} surface {}", free, unknown, near_surface);
+  for (const auto& [c, n] : classes) out += fmt::format(" {}:{}", c, n);
+  return out;
+}
+
+ObjectsConfig objectsConfig(const std::vector<std::string>& sets) {
+  nlohmann::json doc = {{"objects", config::dumpConfig(ObjectsConfig{})}};
+  for (const auto& s : sets)
+    if (s.rfind("objects.", 0) == 0) config::applyOverride(doc, s);
+  ObjectsConfig ocfg;
+  config::loadConfig(ocfg, doc["objects"], "objects");
+  return ocfg;
+}
+
+int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMap& map,
+          std::size_t frames, const std::map<std::uint32_t, std::size_t>& seen_pixels,
+          const ObjectsConfig& ocfg, bool quiet);
 
 int run(const Options& opt) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
@@ -92,17 +212,39 @@ int run(const Options& opt) {
   places::VoxelMap map;
   const double max_range = map.config().max_integration_range_m;
   std::map<std::uint32_t, std::size_t> seen_pixels;
-  const std::size_t frames = std::min(tour.size(), opt.max_frames);
-  for (std::size_t i = 0; i < frames; ++i) {
-    const Eigen::Vector3d eye(tour[i].xy.x(), tour[i].xy.y(), floor_z + camera_height_m);
-    const render::Frame f =
-        sensor.render(render::sensorPose(eye, tour[i].yaw_rad, camera_pitch_rad - tour[i].tilt_up_rad), i);
-    for (std::size_t p = 0; p < f.pixelCount(); ++p)
-      if (f.instance_id[p] != 0 && f.depth_m[p] > 0 && f.depth_m[p] <= max_range)
-        ++seen_pixels[f.instance_id[p]];
-    map.integrate(f);
+  std::size_t frames = std::min(tour.size(), opt.max_frames);
+  if (opt.map_cache.empty() || !readCache(opt.map_cache, map, frames, seen_pixels)) {
+    map = places::VoxelMap{};
+    seen_pixels.clear();
+    frames = std::min(tour.size(), opt.max_frames);
+    for (std::size_t i = 0; i < frames; ++i) {
+      const Eigen::Vector3d eye(tour[i].xy.x(), tour[i].xy.y(), floor_z + camera_height_m);
+      const render::Frame f = sensor.render(
+          render::sensorPose(eye, tour[i].yaw_rad, camera_pitch_rad - tour[i].tilt_up_rad), i);
+      for (std::size_t p = 0; p < f.pixelCount(); ++p)
+        if (f.instance_id[p] != 0 && f.depth_m[p] > 0 && f.depth_m[p] <= max_range)
+          ++seen_pixels[f.instance_id[p]];
+      map.integrate(f);
+    }
+    if (!opt.map_cache.empty()) writeCache(opt.map_cache, map, frames, seen_pixels);
   }
+  int rc = score(opt, gt, map, frames, seen_pixels, ocfg, opt.quiet);
+  for (const std::string& v : opt.variants) {
+    std::vector<std::string> sets = opt.sets;
+    for (std::size_t b = 0, e; b < v.size(); b = e + 1) {
+      e = v.find(',', b);
+      if (e == std::string::npos) e = v.size();
+      sets.push_back(v.substr(b, e - b));
+    }
+    fmt::print("== variant {}\n", v);
+    rc = std::max(rc, score(opt, gt, map, frames, seen_pixels, objectsConfig(sets), true));
+  }
+  return rc;
+}
 
+int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMap& map,
+          std::size_t frames, const std::map<std::uint32_t, std::size_t>& seen_pixels,
+          const ObjectsConfig& ocfg, bool quiet) {
   dsg::SceneGraph graph;
   ObjectExtractor extractor(ocfg);
   extractor.updateAll(map, graph);
@@ -144,7 +286,7 @@ int run(const Options& opt) {
              opt.scene, frames, found.size(), gt.objects.size(), matched,
              found.empty() ? 0.0 : double(matched) / found.size(),
              double(matched) / gt.objects.size(), matched ? total / matched : 0.0);
-  if (opt.quiet) return 0;
+  if (quiet) return 0;
 
   // Matched errors, worst first.
   std::vector<std::pair<double, std::size_t>> errs;
@@ -162,6 +304,25 @@ int run(const Options& opt) {
                f.cls, errs[k].first, d.x(), d.y(), d.z(), f.size.x(), f.size.y(), f.size.z(),
                2 * g.box.half_extents_m.x(), 2 * g.box.half_extents_m.y(),
                2 * g.box.half_extents_m.z(), g.name);
+  }
+
+  if (!opt.list_class.empty()) {
+    fmt::print("-- {} nodes and GT objects\n", opt.list_class);
+    for (std::size_t i = 0; i < found.size(); ++i)
+      if (found[i].cls == opt.list_class)
+        fmt::print("  node {:4d} pts box ({:.2f},{:.2f},{:.2f})-({:.2f},{:.2f},{:.2f}) {}\n", found[i].points,
+                   found[i].aabb.min().x(), found[i].aabb.min().y(), found[i].aabb.min().z(),
+                   found[i].aabb.max().x(), found[i].aabb.max().y(), found[i].aabb.max().z(),
+                   match_of_found[i] >= 0 ? "matched " + gt.objects[match_of_found[i]].name : "FP");
+    for (std::size_t j = 0; j < gt.objects.size(); ++j)
+      if (gt.objects[j].class_name == opt.list_class) {
+        const auto& g = gt.objects[j];
+        fmt::print("  GT '{}' at ({:.2f},{:.2f},{:.2f}) half ({:.2f},{:.2f},{:.2f}) yaw {:.0f} deg {}\n", g.name,
+                   g.centroid.x(), g.centroid.y(), g.centroid.z(), g.box.half_extents_m.x(),
+                   g.box.half_extents_m.y(), g.box.half_extents_m.z(),
+                   std::atan2(g.box.rotation(1, 0), g.box.rotation(0, 0)) * 180 / 3.14159265,
+                   match_of_gt[j] >= 0 ? "matched" : "missed");
+      }
   }
 
   fmt::print("-- false positives\n");
@@ -196,9 +357,10 @@ int run(const Options& opt) {
         other < 0 ? std::string("none")
                   : fmt::format("gap {:.2f} m to {} pts ({})", gap, found[other].points,
                                 match_of_found[other] >= 0 ? "matched" : "unmatched");
-    fmt::print("  {:14s} pts {:4d} size ({:.2f},{:.2f},{:.2f}) at ({:.2f},{:.2f},{:.2f}): {}; same class {}\n",
+    fmt::print("  {:14s} pts {:4d} size ({:.2f},{:.2f},{:.2f}) at ({:.2f},{:.2f},{:.2f}): {}; same class {}{}\n",
                f.cls, f.points, f.size.x(), f.size.y(), f.size.z(), f.centre.x(), f.centre.y(),
-               f.centre.z(), cause, neighbour);
+               f.centre.z(), cause, neighbour,
+               other >= 0 && gap > 0 ? gapContents(map, f.aabb, found[other].aabb) : std::string());
   }
 
   fmt::print("-- same-class node pairs within 0.4 m (box gap)\n");
@@ -265,11 +427,14 @@ int main(int argc, char** argv) {
     if (a == "--seed" && i + 1 < argc) opt.seed = std::stoull(argv[++i]);
     else if (a == "--max-frames" && i + 1 < argc) opt.max_frames = std::stoull(argv[++i]);
     else if (a == "--set" && i + 1 < argc) opt.sets.push_back(argv[++i]);
+    else if (a == "--variant" && i + 1 < argc) opt.variants.push_back(argv[++i]);
+    else if (a == "--map-cache" && i + 1 < argc) opt.map_cache = argv[++i];
+    else if (a == "--list" && i + 1 < argc) opt.list_class = argv[++i];
     else if (a == "--quiet") opt.quiet = true;
     else opt.scene = a;
   }
   if (opt.scene.empty()) {
-    std::fprintf(stderr, "usage: objects_diagnose SCENE [--seed N] [--max-frames N] [--set k=v]\n");
+    std::fprintf(stderr, "usage: objects_diagnose SCENE [--seed N] [--max-frames N] [--set k=v] [--variant k=v,k=v] [--map-cache FILE]\n");
     return 2;
   }
   try {

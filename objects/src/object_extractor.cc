@@ -118,8 +118,8 @@ bool ObjectExtractor::shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_vo
   const double touch_ratio = instanceWidthM(a_class) > 0 ? config_.fragment_touch_max_ratio_rows
                                                          : config_.fragment_touch_max_ratio;
   if (small <= touch_ratio * large && gap <= config_.fragment_touch_gap_m + 1e-6) return true;
-  if (config_.fragment_gap_m <= 0.0 || small > config_.fragment_max_ratio * large ||
-      gap > config_.fragment_gap_m)
+  const double fragment_gap_m = fragmentGapM(a_class);
+  if (fragment_gap_m <= 0.0 || small > config_.fragment_max_ratio * large || gap > fragment_gap_m)
     return false;
   const Eigen::AlignedBox3d& smaller = a_voxels <= b_voxels ? a : b;
   const Eigen::AlignedBox3d& larger = a_voxels <= b_voxels ? b : a;
@@ -140,6 +140,18 @@ double ObjectExtractor::instanceWidthM(std::uint16_t class_id) const {
   const auto it = config_.instance_width_per_class_m.find(
       std::string(mesh::className(mesh::ClassId{class_id})));
   return it == config_.instance_width_per_class_m.end() ? 0.0 : it->second;
+}
+
+std::size_t ObjectExtractor::minPoints(std::uint16_t class_id) const {
+  const auto it = config_.min_points_per_class.find(std::string(mesh::className(mesh::ClassId{class_id})));
+  if (it == config_.min_points_per_class.end()) return static_cast<std::size_t>(config_.min_points);
+  return static_cast<std::size_t>(std::lround(it->second));
+}
+
+double ObjectExtractor::fragmentGapM(std::uint16_t class_id) const {
+  const auto it =
+      config_.fragment_gap_per_class_m.find(std::string(mesh::className(mesh::ClassId{class_id})));
+  return it == config_.fragment_gap_per_class_m.end() ? config_.fragment_gap_m : it->second;
 }
 
 double ObjectExtractor::maxExtentM(std::uint16_t class_id) const {
@@ -264,11 +276,11 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
     std::size_t next_source = 0;
     for (const auto& [cls, voxels] : by_class) {
       const RowSplit split{instanceWidthM(cls), config_.split_min_instances,
-                           static_cast<std::size_t>(config_.min_points), config_.cluster_tolerance_m};
+                           minPoints(cls), config_.cluster_tolerance_m};
       std::vector<Voxels> clusters;
       std::vector<std::size_t> sources;
       for (Voxels& c : euclideanClusters(voxels, config_.cluster_tolerance_m, g.voxel_size_m)) {
-        if (c.size() < static_cast<std::size_t>(config_.min_points) ||
+        if (c.size() < minPoints(cls) ||
             voxelCubesAabb(c, g).sizes().maxCoeff() > maxExtentM(cls))
           continue;
         auto pieces = splitRow(c, g, split);
@@ -376,14 +388,18 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       const Eigen::AlignedBox3d box = voxelCubesAabb(voxels, g);
       const std::uint16_t cls = pending.classes.at(id);
       std::optional<dsg::NodeId> other;
-      for (const auto& [oid, ovoxels] : pending.voxels)
-        if (oid != id && (config_.merge_across_classes || pending.classes.at(oid) == cls) &&
-            !(pending.source.count(id) && same_source(oid, pending.source.at(id))) &&
-            shouldMerge(voxelCubesAabb(ovoxels, g), ovoxels.size(), pending.classes.at(oid), box,
-                        voxels.size(), cls)) {
+      for (const auto& [oid, ovoxels] : pending.voxels) {
+        if (oid == id || !(config_.merge_across_classes || pending.classes.at(oid) == cls)) continue;
+        // Pieces of one row merge only when one's box holds the other's (a cut that
+        // separated nothing: a slice's part inside its neighbour's box).
+        const Eigen::AlignedBox3d obox = voxelCubesAabb(ovoxels, g);
+        const bool siblings = pending.source.count(id) && same_source(oid, pending.source.at(id));
+        if (siblings ? containment(obox, box) >= config_.split_remerge_containment_ratio
+                     : shouldMerge(obox, ovoxels.size(), pending.classes.at(oid), box, voxels.size(), cls)) {
           other = oid;
           break;
         }
+      }
       if (!other)
         for (const auto& [oid, o] : objects_)
           if (oid != id && !pending.voxels.count(oid) && !pending.removed.count(oid) &&

@@ -21,6 +21,9 @@ void validateObjectsConfig(const ObjectsConfig& config, const std::string& prefi
     requireClass("wall_completion_classes", name);
   for (const auto& [name, width] : config.instance_width_per_class_m)
     requireClass("instance_width_per_class_m", name);
+  for (const auto& [name, n] : config.min_points_per_class) requireClass("min_points_per_class", name);
+  for (const auto& [name, gap] : config.fragment_gap_per_class_m)
+    requireClass("fragment_gap_per_class_m", name);
   if (config.max_extent_m <= config.cluster_tolerance_m)
     throw InputError("config key '" + key("max_extent_m") + "': " +
                      std::to_string(config.max_extent_m) +

@@ -486,8 +486,10 @@ TEST(ObjectExtractor, FragmentsJoinTheObjectAboveOrBelowThem) {
   // Box gap 0.2 m (z 2..4 below z 7), footprint inside the top's: one table.
   EXPECT_EQ(objectsWithPiece(cls("table"), 1, 2), 1u);
   EXPECT_EQ(objectsWithPiece(cls("table"), 1, 2, /*incremental=*/true), 1u);
-  // Beside the top (footprint outside it), 0.2 m away: two objects, as chairs at a table.
-  EXPECT_EQ(objectsWithPiece(cls("table"), 12, 5), 2u);
+  // Beside the top (footprint outside it): 0.2 m away a touching fragment (within
+  // fragment_touch_gap_m, 0.3 m) of the table; 0.4 m away two objects, as chairs at a table.
+  EXPECT_EQ(objectsWithPiece(cls("table"), 12, 5), 1u);
+  EXPECT_EQ(objectsWithPiece(cls("table"), 14, 5), 2u);
   // Too far below (0.5 m gap), or of another class: two objects.
   EXPECT_EQ(objectsWithPiece(cls("table"), 1, -1), 2u);
   EXPECT_EQ(objectsWithPiece(cls("chair"), 1, 2), 2u);
@@ -497,6 +499,7 @@ TEST(ObjectExtractor, FragmentsJoinTheObjectAboveOrBelowThem) {
     dsg::SceneGraph graph;
     ObjectsConfig cfg;
     cfg.fragment_gap_m = 0.0;
+    cfg.fragment_touch_gap_m = 0.0;
     ObjectExtractor extractor(cfg);
     for (int x = 0; x < 10; ++x)
       for (int y = 0; y < 6; ++y) paint(map, {x, y, 7}, cls("table"));
@@ -505,6 +508,84 @@ TEST(ObjectExtractor, FragmentsJoinTheObjectAboveOrBelowThem) {
     extractor.updateAll(map, graph);
     EXPECT_EQ(objectIds(graph).size(), 2u);
   }
+}
+
+// A floor lamp as the map sees it: a 3 x 3 x 2 base on the floor and a 3 x 3 x 3 shade 1.1 m
+// above it (the pole is thinner than a voxel), of class `c`; the objects found.
+std::size_t floorLampObjects(Cls c, const ObjectsConfig& cfg = {}) {
+  places::VoxelMap map;
+  dsg::SceneGraph graph;
+  ObjectExtractor extractor(cfg);
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y) {
+      for (int z = 0; z < 2; ++z) paint(map, {x, y, z}, c);
+      for (int z = 13; z < 16; ++z) paint(map, {x, y, z}, c);
+    }
+  extractor.updateAll(map, graph);
+  return objectIds(graph).size();
+}
+
+TEST(ObjectExtractor, AFloorLampsBaseAndShadeAreOneLamp) {
+  // Box gap 1.1 m: beyond fragment_gap_m (0.3 m) but within the lamp's 1.5 m.
+  EXPECT_EQ(floorLampObjects(cls("lamp")), 1u);
+  // Another class keeps the 0.3 m gap: two objects.
+  EXPECT_EQ(floorLampObjects(cls("table")), 2u);
+  ObjectsConfig cfg;
+  cfg.fragment_gap_per_class_m.clear();
+  EXPECT_EQ(floorLampObjects(cls("lamp"), cfg), 2u);
+  cfg.fragment_gap_per_class_m = {{"lamp", 1.0}};
+  EXPECT_EQ(floorLampObjects(cls("lamp"), cfg), 2u);
+}
+
+TEST(ObjectExtractor, SmallClassesHaveTheirOwnMinPoints) {
+  // A 6-voxel lamp (a wall uplight seen from the front) and a 6-voxel box far apart.
+  const auto found = [](const ObjectsConfig& cfg) {
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor(cfg);
+    for (int x = 0; x < 3; ++x)
+      for (int z = 0; z < 2; ++z) {
+        paint(map, {x, 0, 20 + z}, cls("lamp"));
+        paint(map, {x + 30, 0, z}, cls("box"));
+      }
+    extractor.updateAll(map, graph);
+    std::vector<std::string> names;
+    for (const dsg::NodeId id : objectIds(graph)) names.push_back(attrs(graph, id).name);
+    return names;
+  };
+  EXPECT_EQ(found({}), std::vector<std::string>{"lamp"});  // lamp: 5, others: min_points 8
+  ObjectsConfig cfg;
+  cfg.min_points_per_class.clear();
+  EXPECT_TRUE(found(cfg).empty());
+  cfg.min_points = 6;
+  EXPECT_EQ(found(cfg).size(), 2u);
+  cfg.min_points_per_class = {{"lamp", 7}};
+  EXPECT_EQ(found(cfg), std::vector<std::string>{"box"});
+}
+
+TEST(ObjectExtractor, RowPiecesInsideAnotherPiecesBoxMergeAgain) {
+  // A chair-class tube along x (2.0 m: four 0.5 m widths), hollow (its square wall y, z in
+  // 0..9), with a rod along its axis (y, z in 4..5) joined to it by a cap at x = 0. The
+  // three slices beyond the cap each fall apart into the wall and the rod (row_split.h); a
+  // rod piece's box lies inside its wall's, so they merge again: four objects, not seven.
+  const auto objects = [](double ratio) {
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectsConfig cfg;
+    cfg.split_remerge_containment_ratio = ratio;
+    ObjectExtractor extractor(cfg);
+    for (int x = 0; x < 20; ++x)
+      for (int y = 0; y < 10; ++y)
+        for (int z = 0; z < 10; ++z) {
+          const bool wall = y == 0 || y == 9 || z == 0 || z == 9;
+          const bool rod = y >= 4 && y <= 5 && z >= 4 && z <= 5;
+          if (wall || rod || x == 0) paint(map, {x, y, z}, cls("chair"));
+        }
+    extractor.updateAll(map, graph);
+    return objectIds(graph).size();
+  };
+  EXPECT_EQ(objects(0.95), 4u);
+  EXPECT_EQ(objects(2.0), 7u);  // never merge again
 }
 
 TEST(ObjectExtractor, MinPointsAndMaxExtentFilterClusters) {
@@ -564,6 +645,15 @@ TEST(ObjectExtractor, IgnoredClassesAndBadConfig) {
   bad = {};
   bad.instance_width_per_class_m = {{"unicorn", 0.5}};
   EXPECT_NE(message(bad).find("objects.instance_width_per_class_m"), std::string::npos);
+  bad = {};
+  bad.min_points_per_class = {{"unicorn", 5}};
+  EXPECT_NE(message(bad).find("objects.min_points_per_class"), std::string::npos);
+  bad = {};
+  bad.fragment_gap_per_class_m = {{"unicorn", 1.0}};
+  EXPECT_NE(message(bad).find("objects.fragment_gap_per_class_m"), std::string::npos);
+  bad = {};
+  bad.min_points_per_class = {{"lamp", 0.0}};
+  EXPECT_NE(message(bad).find("objects.min_points_per_class"), std::string::npos);
   bad = {};
   bad.max_extent_m = 0.1;
   EXPECT_NE(message(bad).find("objects.max_extent_m"), std::string::npos);

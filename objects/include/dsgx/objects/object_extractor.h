@@ -110,6 +110,8 @@ class ObjectExtractor {
   void markSeen(const places::VoxelMap& map, const std::vector<places::BlockIndex>& blocks);
   double maxExtentM(std::uint16_t class_id) const;
   double instanceWidthM(std::uint16_t class_id) const;  // 0: no width prior
+  std::size_t minPoints(std::uint16_t class_id) const;
+  double fragmentGapM(std::uint16_t class_id) const;
   // The box's completion against a wall (wall_completion.h; zero when none or when the class
   // is not in wall_completion_classes).
   Eigen::Vector3d wallExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,

@@ -26,6 +26,10 @@ struct ObjectsConfig {
   // 26-neighbourhood of 0.10 m voxels (diagonal 0.173 m) but not voxels two apart.
   double cluster_tolerance_m = 0.18;
   int min_points = 8;          // clusters with fewer voxels are no objects
+  // min_points per class name, for classes whose instances are smaller than a voxel count of
+  // 8 can show: a wall uplight (0.24 x 0.12 x 0.26 m) or a desk lamp leaves 4-7 surface
+  // voxels of 0.10 m seen from one side.
+  std::map<std::string, double> min_points_per_class = {{"lamp", 5}};  // voxels
   double max_extent_m = 6.0;   // clusters whose largest AABB edge exceeds this are no objects
   std::map<std::string, double> max_extent_per_class_m;  // overrides of max_extent_m per class
 
@@ -40,6 +44,10 @@ struct ObjectsConfig {
   std::map<std::string, double> instance_width_per_class_m = {
       {"cabinet", 0.6}, {"chair", 0.5}, {"stool", 0.4}};
   double split_min_instances = 3.0;
+  // Pieces of one row merge again when one's box holds at least this share of the other's
+  // (containment as merge_containment_ratio): a slice's part inside its neighbour's box (a
+  // cut that separated nothing). Above 1: never.
+  double split_remerge_containment_ratio = 0.95;
 
   // --- Incremental update ---------------------------------------------------------------
   // Only changed map blocks within this distance of the sensor (block box to sensor) are
@@ -69,15 +77,20 @@ struct ObjectsConfig {
   // above) lies in the larger's: objects side by side, as chairs at a table, stay apart.
   // fragment_gap_m = 0 disables.
   double fragment_gap_m = 0.3;
+  // fragment_gap_m per class name, for classes with parts thinner than a voxel between their
+  // pieces: a floor lamp's pole (its base and shade, 1.2 m apart, are all the map sees).
+  std::map<std::string, double> fragment_gap_per_class_m = {{"lamp", 1.5}};
   double fragment_max_ratio = 1.0;
   double fragment_min_footprint_overlap = 0.3;
-  // A small piece touching an object of its class (boxes at most fragment_touch_gap_m apart:
-  // one empty voxel between them) joins it whatever the footprints: the legs or edge of a
-  // table seen past chairs beside the top, the side of a wardrobe, the arm of an armchair.
+  // A small piece near an object of its class (boxes at most fragment_touch_gap_m apart: up
+  // to three empty voxels between them) joins it whatever the footprints: the legs or edge
+  // of a table seen past chairs beside the top, the side of a wardrobe, the arm of an
+  // armchair, a TV's edge. 0.3 m rather than one voxel (0.1): on the five bundled tours it
+  // removed 1-2 false positives each (apartments, office, house) and lowered the errors.
   // The piece may have at most fragment_touch_max_ratio of the object's voxels, or
   // fragment_touch_max_ratio_rows for the classes that stand in rows of touching instances
   // (instance_width_per_class_m: a chair seen partly behind its neighbour is a chair).
-  double fragment_touch_gap_m = 0.1;
+  double fragment_touch_gap_m = 0.3;
   double fragment_touch_max_ratio = 0.6;
   double fragment_touch_max_ratio_rows = 0.25;
 
@@ -114,6 +127,8 @@ struct ObjectsConfig {
     v.field("cluster_tolerance_m", cluster_tolerance_m, "Euclidean clustering distance",
             Range{1e-3, 10.0});
     v.field("min_points", min_points, "smallest cluster, voxels", Range{1, 1e9});
+    v.field("min_points_per_class", min_points_per_class, "min_points per class name",
+            Range{1, 1e9});
     v.field("max_extent_m", max_extent_m, "largest AABB edge of an object", Range{1e-3, 1e4});
     v.field("max_extent_per_class_m", max_extent_per_class_m, "max_extent_m per class name",
             Range{1e-3, 1e4});
@@ -122,6 +137,8 @@ struct ObjectsConfig {
             Range{0.0, 100.0});
     v.field("split_min_instances", split_min_instances,
             "cut a row only when it is this many instance widths long", Range{1.0, 1e3});
+    v.field("split_remerge_containment_ratio", split_remerge_containment_ratio,
+            "containment from which pieces of one row merge again (> 1: never)", Range{0.0, 2.0});
     v.field("active_radius_m", active_radius_m, "reclustered blocks lie this close to the sensor",
             Range{0.1, 1e4});
     v.field("match_centroid_tolerance_m", match_centroid_tolerance_m,
@@ -135,6 +152,8 @@ struct ObjectsConfig {
     v.field("merge_across_classes", merge_across_classes, "objects of different classes may merge");
     v.field("fragment_gap_m", fragment_gap_m, "largest box gap of a fragment and its object",
             Range{0.0, 10.0});
+    v.field("fragment_gap_per_class_m", fragment_gap_per_class_m, "fragment_gap_m per class name",
+            Range{0.0, 1e3});
     v.field("fragment_max_ratio", fragment_max_ratio,
             "largest voxel-count ratio of a fragment to its object", Range{0.0, 1.0});
     v.field("fragment_min_footprint_overlap", fragment_min_footprint_overlap,
