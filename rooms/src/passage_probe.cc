@@ -22,6 +22,12 @@ std::int64_t cell(double x, double resolution) {
   return static_cast<std::int64_t>(std::floor(x / resolution));
 }
 
+// The horizontal probe direction k of 2 kProbeDirections (angle pi k / kProbeDirections).
+Eigen::Vector3d direction(std::size_t k) {
+  const double theta = std::numbers::pi * static_cast<double>(k) / kProbeDirections;
+  return {std::cos(theta), std::sin(theta), 0.0};
+}
+
 }  // namespace
 
 MeshPassageProbe::MeshPassageProbe(const std::vector<Eigen::Vector3d>& vertices,
@@ -55,28 +61,25 @@ bool MeshPassageProbe::occupiedAt(const Eigen::Vector3d& p) const {
                                  cell(p.z(), resolution_m_))) > 0;
 }
 
-double MeshPassageProbe::castHorizontal(const Eigen::Vector3d& origin,
-                                        const Eigen::Vector2d& direction,
-                                        double max_range_m) const {
-  const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
+ProbeRay MeshPassageProbe::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                double max_range_m) const {
   const double step = 0.5 * resolution_m_;
   for (double s = 0.0; s < max_range_m; s += step)
-    if (occupiedAt(origin + s * d)) return s;
-  return max_range_m;
+    if (occupiedAt(origin + s * direction)) return {s, RayStop::kSurface};
+  return {max_range_m, RayStop::kRange};
 }
 
 VoxelMapPassageProbe::VoxelMapPassageProbe(const places::VoxelMap& map)
     : map_(map), step_m_(0.5 * map.geometry().voxel_size_m) {}
 
-double VoxelMapPassageProbe::castHorizontal(const Eigen::Vector3d& origin,
-                                            const Eigen::Vector2d& direction,
-                                            double max_range_m) const {
-  const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
+ProbeRay VoxelMapPassageProbe::cast(const Eigen::Vector3d& origin,
+                                    const Eigen::Vector3d& direction, double max_range_m) const {
   for (double s = 0.0; s < max_range_m; s += step_m_) {
-    const auto p = map_.occupancyProbabilityAt(origin + s * d);
-    if (!p || *p > 0.5) return s;
+    const auto p = map_.occupancyProbabilityAt(origin + s * direction);
+    if (!p) return {s, RayStop::kUnobserved};
+    if (*p > 0.5) return {s, RayStop::kSurface};
   }
-  return max_range_m;
+  return {max_range_m, RayStop::kRange};
 }
 
 namespace {
@@ -107,34 +110,92 @@ std::vector<Eigen::Vector2d> samplesNear(const Eigen::Vector2d& a, const Eigen::
   return points;
 }
 
-}  // namespace
+// Whether the segments p0-p1 and q0-q1 (in the plane) cross or touch.
+bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+                   const Eigen::Vector2d& q1) {
+  auto side = [](const Eigen::Vector2d& o, const Eigen::Vector2d& u, const Eigen::Vector2d& p) {
+    const double c = u.x() * (p.y() - o.y()) - u.y() * (p.x() - o.x());
+    return (c > 0.0) - (c < 0.0);
+  };
+  const Eigen::Vector2d u = p1 - p0, v = q1 - q0;
+  return side(p0, u, q0) * side(p0, u, q1) <= 0 && side(q0, v, p0) * side(q0, v, p1) <= 0;
+}
 
-bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                   double floor_z_m, const RoomsConfig& config) {
+// Calls visit(origin, rays) at every probed point of the passage a-b (nearest the segment
+// first, each height; rays[k] along angle pi k / kProbeDirections, the chord k is rays[k] +
+// rays[k + kProbeDirections]) that is at least door_probe_clearance_m from every surface, until
+// visit returns true; returns whether it did.
+using Rays = std::array<ProbeRay, 2 * kProbeDirections>;
+template <class Visit>
+bool anyProbePoint(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double floor_z_m, const RoomsConfig& config, Visit&& visit) {
   // Half a wall's thickness: a point inside every doorway's opening is sampled.
   constexpr double kSampleSpacingM = 0.05;
-  const double width = config.max_door_width_m;
   std::vector<double> heights;
   for (double h = config.door_probe_min_height_m; h <= config.door_probe_max_height_m + 1e-9;
        h += config.door_probe_step_m)
     heights.push_back(floor_z_m + h);
-  std::array<double, 2 * kProbeDirections> ray{};
+  Rays ray{};
   for (const Eigen::Vector2d& q :
        samplesNear(a.head<2>(), b.head<2>(), config.door_search_radius_m, kSampleSpacingM))
     for (double z : heights) {
       const Eigen::Vector3d origin(q.x(), q.y(), z);
-      for (int k = 0; k < 2 * kProbeDirections; ++k) {
-        const double theta = std::numbers::pi * k / kProbeDirections;
-        ray[static_cast<std::size_t>(k)] =
-            probe.castHorizontal(origin, {std::cos(theta), std::sin(theta)}, width);
+      double nearest = config.max_door_width_m;
+      for (std::size_t k = 0; k < ray.size(); ++k) {
+        ray[k] = probe.cast(origin, direction(k), config.max_door_width_m);
+        nearest = std::min(nearest, ray[k].distance_m);
       }
       // A point a robot could not pass (beside a wall, on furniture) is no doorway's middle:
       // its chords along the surface it touches are no evidence.
-      if (*std::min_element(ray.begin(), ray.end()) < config.door_probe_clearance_m) continue;
-      for (std::size_t k = 0; k < kProbeDirections; ++k)
-        if (ray[k] + ray[k + kProbeDirections] < width) return false;
+      if (nearest < config.door_probe_clearance_m) continue;
+      if (visit(origin, ray)) return true;
     }
-  return true;
+  return false;
+}
+
+}  // namespace
+
+bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double floor_z_m, const RoomsConfig& config) {
+  const double width = config.max_door_width_m;
+  const bool narrow = anyProbePoint(probe, a, b, floor_z_m, config,
+                                    [&](const Eigen::Vector3d&, const Rays& ray) {
+                                      for (std::size_t k = 0; k < kProbeDirections; ++k)
+                                        if (ray[k].distance_m +
+                                                ray[k + kProbeDirections].distance_m <
+                                            width)
+                                          return true;
+                                      return false;
+                                    });
+  return !narrow;
+}
+
+bool isConfirmedDoorway(const PassageProbe& probe, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, double floor_z_m, const RoomsConfig& config) {
+  const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
+  const Eigen::Vector2d ab = b2 - a2;
+  if (ab.norm() <= 0.0) return false;
+  const Eigen::Vector2d reach = config.door_search_radius_m * ab.normalized();
+  const Eigen::Vector2d edge0 = a2 - reach, edge1 = b2 + reach;
+  const double width = config.max_door_width_m;
+  return anyProbePoint(
+      probe, a, b, floor_z_m, config, [&](const Eigen::Vector3d& origin, const Rays& ray) {
+        bool jambs = false;
+        for (std::size_t k = 0; k < kProbeDirections && !jambs; ++k) {
+          const ProbeRay& fwd = ray[k];
+          const ProbeRay& back = ray[k + kProbeDirections];
+          if (fwd.stop != RayStop::kSurface || back.stop != RayStop::kSurface ||
+              fwd.distance_m + back.distance_m >= width)
+            continue;
+          const Eigen::Vector2d d = direction(k).head<2>();
+          jambs = segmentsCross(origin.head<2>() + fwd.distance_m * d,
+                                origin.head<2>() - back.distance_m * d, edge0, edge1);
+        }
+        if (!jambs) return false;
+        const double rise = floor_z_m + config.max_door_height_m - origin.z();
+        return rise > 0.0 &&
+               probe.cast(origin, Eigen::Vector3d::UnitZ(), rise).stop == RayStop::kSurface;
+      });
 }
 
 }  // namespace dsgx::rooms

@@ -338,10 +338,11 @@ struct FilterEdge {
 
 }  // namespace
 
-std::vector<std::vector<std::size_t>> persistentSeeds(
-    const PlaceGraph& places, const RoomsConfig& config, double* seed_level_m,
-    const PassageProbe* probe, std::vector<std::pair<std::size_t, std::size_t>>* open_passages,
-    std::vector<std::pair<std::size_t, std::size_t>>* doorways) {
+std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
+                                                      const RoomsConfig& config,
+                                                      double* seed_level_m,
+                                                      const PassageProbe* probe,
+                                                      PassageDecisions* passages) {
   const auto min_size = static_cast<std::size_t>(config.min_seed_places);
   const double floor_z = probe ? places.floorHeight() : 0.0;
   // Every place and edge enters (no floor): a component joined to the rest only through a
@@ -394,8 +395,23 @@ std::vector<std::vector<std::size_t>> persistentSeeds(
     if (!probe) return true;
     if (!isOpenPassage(*probe, places.positions[e.a], places.positions[e.b], floor_z, config))
       return true;
-    if (open_passages) open_passages->emplace_back(e.a, e.b);
+    if (passages) passages->open.emplace_back(e.a, e.b);
     return false;
+  };
+  // Below min_room_persistence_m only a doorway the probe has seen cuts a room.
+  auto atSeenDoorway = [&](const FilterEdge& e) {
+    if (!probe) return false;
+    if (isConfirmedDoorway(*probe, places.positions[e.a], places.positions[e.b], floor_z, config))
+      return true;
+    if (passages) passages->unconfirmed.emplace_back(e.a, e.b);
+    return false;
+  };
+  auto cutsRoom = [&](const FiltrationComponent& young, const FilterEdge& e) {
+    const double persistence = places.distances_m[young.peak] - e.clearance_m;
+    if (persistence < config.min_doorway_persistence_m || young.own.size() < min_size ||
+        e.clearance_m > config.max_door_clearance_m)
+      return false;
+    return persistence >= config.min_room_persistence_m ? atDoorway(e) : atSeenDoorway(e);
   };
   std::size_t next = 0;
   for (const FilterEdge& e : edges) {
@@ -407,14 +423,15 @@ std::vector<std::vector<std::size_t>> persistentSeeds(
     FiltrationComponent old = std::move(comps[ra]), young = std::move(comps[rb]);
     comps.erase(ra);
     comps.erase(rb);
-    const double persistence = places.distances_m[young.peak] - e.clearance_m;
-    if (young.seed ||
-        (persistence >= config.min_room_persistence_m && young.own.size() >= min_size &&
-         e.clearance_m <= config.max_door_clearance_m && atDoorway(e))) {
+    if (young.seed || cutsRoom(young, e)) {
       const std::size_t num_seeds = seeds.size();
       takeSeed(young, e.clearance_m);
       takeSeed(old, e.clearance_m);
-      if (doorways && seeds.size() > num_seeds) doorways->emplace_back(e.a, e.b);
+      if (passages && seeds.size() > num_seeds) {
+        passages->doorways.emplace_back(e.a, e.b);
+        if (places.distances_m[young.peak] - e.clearance_m < config.min_room_persistence_m)
+          passages->confirmed.emplace_back(e.a, e.b);
+      }
     } else {
       old.own.insert(old.own.end(), young.own.begin(), young.own.end());
     }
@@ -464,10 +481,16 @@ Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config,
   out.sweep = distanceFiltration(places, dilationThresholds(config), min_size);
   if (config.plateau_rule == "persistence") {
     double level = 0.0;
-    std::vector<std::pair<std::size_t, std::size_t>> open, doors;
-    const auto seeds = persistentSeeds(places, config, &level, probe, &open, &doors);
-    for (const auto& [a, b] : open) out.open_passages.emplace_back(places.ids[a], places.ids[b]);
-    for (const auto& [a, b] : doors) out.doorways.emplace_back(places.ids[a], places.ids[b]);
+    PassageDecisions passages;
+    const auto seeds = persistentSeeds(places, config, &level, probe, &passages);
+    auto toIds = [&](const std::vector<PassageDecisions::Edge>& edges,
+                     std::vector<std::pair<dsg::NodeId, dsg::NodeId>>& ids) {
+      for (const auto& [a, b] : edges) ids.emplace_back(places.ids[a], places.ids[b]);
+    };
+    toIds(passages.doorways, out.doorways);
+    toIds(passages.open, out.open_passages);
+    toIds(passages.confirmed, out.confirmed_doorways);
+    toIds(passages.unconfirmed, out.unconfirmed_passages);
     if (seeds.empty()) {
       out.unassigned = places.ids;
       return out;

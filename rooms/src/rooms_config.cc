@@ -24,6 +24,11 @@ void validateRoomsConfig(const RoomsConfig& config, const std::string& prefix) {
                      "': " + std::to_string(config.door_probe_min_height_m) +
                      " is above door_probe_max_height_m " +
                      std::to_string(config.door_probe_max_height_m));
+  if (config.min_doorway_persistence_m > config.min_room_persistence_m)
+    throw InputError("config key '" + config::detail::join(prefix, "min_doorway_persistence_m") +
+                     "': " + std::to_string(config.min_doorway_persistence_m) +
+                     " is above min_room_persistence_m " +
+                     std::to_string(config.min_room_persistence_m));
   const ObjectRoomModel model = makeObjectRoomModel(config, prefix);
   for (const auto& [room, weight] : config.label_prior)
     if (!model.findRoomIndex(room))

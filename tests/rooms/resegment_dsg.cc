@@ -3,7 +3,8 @@
 // room rules on the places graphs that real runs produced without re-running them.
 //
 //   rooms_resegment GT.json DSG.json [MESH.ply] [--set key=value ...] [--verbose] [--no-probe]
-//   rooms_resegment --office SEED [--set ...]   (the oracle's generated 300 m² office)
+//   rooms_resegment --office SEED [--set ...]   (the oracle's generated 300 m² office; its
+//                   generated mesh is the passage probe unless --no-probe)
 //   rooms_resegment --footprint GT.json [--set ...]   (places on GT.json's footprint)
 //
 // Keys are those of RoomsConfig (e.g. plateau_rule=persistence). The rooms and building
@@ -11,11 +12,14 @@
 // mesh (for the explored-region recall) is MESH.ply, else the DSG's own mesh, else none; it is
 // also the geometry behind the passages (rooms::MeshPassageProbe, 5 cm cells) unless
 // --no-probe (clearance only, as RoomFinder without a probe).
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,7 +61,32 @@ void printRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth& gt) {
 
 int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
           const std::optional<eval::ObservedMesh>& observed_mesh, const nlohmann::json& overrides,
-          bool verbose, bool use_probe);
+          bool verbose, bool use_probe, const eval::ObservedMesh* probe_mesh = nullptr);
+
+// Every triangle of the scene (the generated office's walls, doors' lintels, furniture).
+eval::ObservedMesh sceneMesh(const mesh::Scene& scene) {
+  eval::ObservedMesh out;
+  for (const mesh::Instance& instance : scene.instances()) {
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (const Eigen::Vector3f& v : instance.vertices) out.vertices.push_back(v.cast<double>());
+    for (const Eigen::Vector3i& t : instance.triangles)
+      out.faces.push_back({base + static_cast<std::uint32_t>(t.x()),
+                           base + static_cast<std::uint32_t>(t.y()),
+                           base + static_cast<std::uint32_t>(t.z())});
+  }
+  return out;
+}
+
+// The footprint's places all sit at one height; a GVD place is at least its clearance above the
+// floor, so lift them to it: the floor estimate under them (PlaceGraph::floorHeight, what the
+// probe's jamb heights are measured from) is then the floor, z = 0.
+void liftPlacesToTheirClearance(dsg::SceneGraph& graph) {
+  for (dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer)) {
+    dsg::NodeAttributes& attrs = graph.getNode(id).attributes();
+    if (const auto* place = dynamic_cast<const dsg::PlaceNodeAttributes*>(&attrs))
+      attrs.position.z() = std::max(attrs.position.z(), place->distance);
+  }
+}
 
 int run(int argc, char** argv) {
   std::vector<std::string> positional;
@@ -85,11 +114,14 @@ int run(int argc, char** argv) {
   }
   if (office_seed || footprint) {
     mesh::GroundTruth gt;
+    std::optional<eval::ObservedMesh> office_mesh;
     if (office_seed) {
       mesh::OfficeConfig office;
       office.area_m2 = 300.0;
       office.seed = *office_seed;
-      gt = mesh::generateOffice(office).ground_truth;
+      const mesh::Scene scene = mesh::generateOffice(office);
+      gt = scene.ground_truth;
+      office_mesh = sceneMesh(scene);
     } else {
       gt = mesh::readGroundTruth(positional[0]);
     }
@@ -98,7 +130,9 @@ int run(int argc, char** argv) {
       dsg::writeDsg(fixture.graph, out);
       mesh::writeGroundTruth(gt, std::string(out) + ".gt.json");
     }
-    return score(fixture.graph, gt, std::nullopt, overrides, verbose, use_probe);
+    if (office_mesh && use_probe) liftPlacesToTheirClearance(fixture.graph);
+    return score(fixture.graph, gt, std::nullopt, overrides, verbose, use_probe,
+                 office_mesh ? &*office_mesh : nullptr);
   }
   if (positional.size() < 2 || positional.size() > 3) {
     std::fprintf(stderr, "usage: %s GT.json DSG.json [MESH.ply] [--set key=value ...] [--verbose]\n",
@@ -117,7 +151,7 @@ int run(int argc, char** argv) {
 
 int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
           const std::optional<eval::ObservedMesh>& observed_mesh, const nlohmann::json& overrides,
-          bool verbose, bool use_probe) {
+          bool verbose, bool use_probe, const eval::ObservedMesh* probe_mesh) {
   for (dsg::NodeId id : graph.nodeIds(dsg::layout::kBuildingLayer)) graph.removeNode(id);
   for (dsg::NodeId id : graph.nodeIds(dsg::layout::kRoomLayer)) graph.removeNode(id);
 
@@ -125,10 +159,12 @@ int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
   config::loadConfig(cfg, overrides, "rooms");
   rooms::RoomFinder finder(cfg);
   std::optional<rooms::MeshPassageProbe> probe;
-  if (use_probe && observed_mesh && !observed_mesh->empty()) {
+  if (!probe_mesh && observed_mesh) probe_mesh = &*observed_mesh;
+  if (use_probe && probe_mesh && !probe_mesh->empty()) {
     const double floor = rooms::PlaceGraph::fromSceneGraph(graph).floorHeight();
-    probe.emplace(observed_mesh->vertices, observed_mesh->faces, 0.05,
-                  floor + cfg.door_probe_min_height_m, floor + cfg.door_probe_max_height_m);
+    probe.emplace(probe_mesh->vertices, probe_mesh->faces, 0.05,
+                  floor + std::min(cfg.door_probe_min_height_m, cfg.max_door_height_m),
+                  floor + std::max(cfg.door_probe_max_height_m, cfg.max_door_height_m));
   }
   const rooms::RoomUpdateStats stats = finder.update(graph, probe ? &*probe : nullptr);
 
@@ -157,6 +193,9 @@ int score(dsg::SceneGraph& graph, const mesh::GroundTruth& gt,
     if (const auto& seg = finder.lastSegmentation()) {
       for (const auto& [a, b] : seg->doorways) printEdge("doorway", a, b);
       for (const auto& [a, b] : seg->open_passages) printEdge("open passage (no doorway)", a, b);
+      for (const auto& [a, b] : seg->confirmed_doorways) printEdge("  (seen doorway, low)", a, b);
+      for (const auto& [a, b] : seg->unconfirmed_passages)
+        printEdge("unconfirmed (low, no cut)", a, b);
     }
   }
   return 0;

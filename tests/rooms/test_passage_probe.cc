@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "../places/synthetic_frames.h"
+#include "dsgx/core/error.h"
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/render/camera.h"
@@ -52,11 +53,13 @@ BoxMesh roomShell() {
 }
 
 // A wall at x in [4.0, 4.2] across the room with a 0.8 m doorway (y in [1.6, 2.4]) 2.0 m high.
-BoxMesh doorScene() {
+// Without the lintel the opening reaches the ceiling: walls at jamb height but no doorway's top
+// (as where a narrow corridor meets another).
+BoxMesh doorScene(bool lintel = true) {
   BoxMesh m = roomShell();
   m.add({4.0, 0.0, 0.0}, {4.2, 1.6, 2.5});
   m.add({4.0, 2.4, 0.0}, {4.2, 4.0, 2.5});
-  m.add({4.0, 1.6, 2.0}, {4.2, 2.4, 2.5});  // lintel
+  if (lintel) m.add({4.0, 1.6, 2.0}, {4.2, 2.4, 2.5});
   return m;
 }
 
@@ -78,14 +81,15 @@ struct GapPlaces {
   dsg::NodeId gap = 0;
 };
 
-std::vector<dsg::NodeId> lattice(dsg::SceneGraph& g, const test::Box& box, std::uint64_t first) {
+std::vector<dsg::NodeId> lattice(dsg::SceneGraph& g, const test::Box& box, std::uint64_t first,
+                                 double max_clearance_m = 1.0) {
   std::vector<dsg::NodeId> ids;
   const int n = 8;  // 0.5 m spacing, 0.25 m margin over 4 m
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
       const Eigen::Vector2d p(box.x0 + 0.25 + 0.5 * ix, box.y0 + 0.25 + 0.5 * iy);
       ids.push_back(test::addPlace(g, first + ids.size(), {p.x(), p.y(), 1.0},
-                                   std::min(box.clearance(p), 1.0)));
+                                   std::min(box.clearance(p), max_clearance_m)));
     }
   auto at = [&](int ix, int iy) { return ids[static_cast<std::size_t>(iy * n + ix)]; };
   for (int iy = 0; iy < n; ++iy)
@@ -96,9 +100,12 @@ std::vector<dsg::NodeId> lattice(dsg::SceneGraph& g, const test::Box& box, std::
   return ids;
 }
 
-GapPlaces gapPlaces() {
+// `west_peak_m`: the west lattice's clearance is capped there (furniture all over it): 0.42 m
+// makes it rise 0.17 m above its border places (0.25 m, the passage it dies at), below
+// min_room_persistence_m (0.2) but above min_doorway_persistence_m (0.15).
+GapPlaces gapPlaces(double west_peak_m = 1.0) {
   GapPlaces t;
-  t.west = lattice(t.graph, test::Box{0.0, 0.0, 4.0, 4.0}, 0);
+  t.west = lattice(t.graph, test::Box{0.0, 0.0, 4.0, 4.0}, 0, west_peak_m);
   t.east = lattice(t.graph, test::Box{4.2, 0.0, 8.2, 4.0}, 100);
   t.gap = test::addPlace(t.graph, 200, {4.1, 2.0, 1.0}, 0.4);
   // Row y = 1.75 and 2.25 (rows 3 and 4): the west lattice's last column, the east's first.
@@ -122,6 +129,36 @@ TEST(MeshPassageProbe, RaysStopAtTheMeshWithinACell) {
   EXPECT_NEAR(probe.castHorizontal({1.0, 2.0, 1.7}, {1.0, 0.0}, 10.0), 7.2, 0.05);
   // At 2.2 m the lintel closes it.
   EXPECT_NEAR(probe.castHorizontal({1.0, 2.0, 2.2}, {1.0, 0.0}, 10.0), 3.0, 0.05);
+}
+
+TEST(MeshPassageProbe, RaysSayWhatStoppedThem) {
+  const MeshPassageProbe probe = doorScene().probe();
+  const Eigen::Vector3d o(1.0, 1.0, 1.7);
+  EXPECT_EQ(probe.cast(o, -Eigen::Vector3d::UnitX(), 5.0).stop, RayStop::kSurface);
+  EXPECT_EQ(probe.cast(o, Eigen::Vector3d::UnitX(), 2.0).stop, RayStop::kRange);
+  // Straight up: the ceiling at 2.5 m, the lintel at 2.0 m.
+  EXPECT_NEAR(probe.cast(o, Eigen::Vector3d::UnitZ(), 5.0).distance_m, 0.8, 0.05);
+  EXPECT_NEAR(probe.cast({4.1, 2.0, 1.7}, Eigen::Vector3d::UnitZ(), 5.0).distance_m, 0.3, 0.05);
+}
+
+TEST(PassageProbe, ASeenDoorwayHasJambsAcrossThePassageAndALintel) {
+  const RoomsConfig config;
+  const Eigen::Vector3d a(3.75, 1.75, 1.0), b(4.1, 2.0, 1.0);
+  EXPECT_TRUE(isConfirmedDoorway(doorScene().probe(), a, b, 0.0, config));
+  // Walls at jamb height but open to the ceiling: narrow (no open passage), no doorway seen.
+  EXPECT_FALSE(isOpenPassage(doorScene(false).probe(), a, b, 0.0, config));
+  EXPECT_FALSE(isConfirmedDoorway(doorScene(false).probe(), a, b, 0.0, config));
+  EXPECT_FALSE(isConfirmedDoorway(tablesScene().probe(), a, b, 0.0, config));
+  // With a door height above the ceiling, the ceiling over the opening reads as its lintel.
+  RoomsConfig tall = config;
+  tall.max_door_height_m = 2.6;
+  EXPECT_TRUE(isConfirmedDoorway(doorScene(false).probe(), a, b, 0.0, tall));
+  // An edge along the wall, 0.5 m west of it: the doorway is within the search radius but its
+  // chord runs along the edge (the door of a neighbouring room), not across it.
+  EXPECT_FALSE(isConfirmedDoorway(doorScene().probe(), {3.6, 1.0, 1.0}, {3.6, 3.0, 1.0}, 0.0,
+                                  config));
+  // No edge (both ends at one point): no passage to cross.
+  EXPECT_FALSE(isConfirmedDoorway(doorScene().probe(), b, b, 0.0, config));
 }
 
 TEST(PassageProbe, ADoorwayHasWallsOnBothSidesAndAFurnitureGapDoesNot) {
@@ -174,6 +211,48 @@ TEST(RoomFinder, TwoRoomsJoinedByADoorStayTwoWithTheProbe) {
   EXPECT_DOUBLE_EQ(PlaceGraph::fromSceneGraph(t.graph).floorHeight(), 0.0);
 }
 
+// A west room rising only 0.17 m above its passage: a room at a doorway the probe has
+// seen (jambs and lintel), no room behind a furniture gap or an opening up to the ceiling, and
+// none on clearance alone (min_room_persistence_m 0.2 m).
+TEST(RoomFinder, ALowRoomIsCutOnlyAtASeenDoorway) {
+  auto rooms = [](const PassageProbe* probe) {
+    GapPlaces t = gapPlaces(0.42);
+    RoomFinder finder;
+    finder.update(t.graph, probe);
+    return std::make_pair(numRooms(t.graph), *finder.lastSegmentation());
+  };
+  const MeshPassageProbe door = doorScene().probe();
+  const auto [with_door, door_seg] = rooms(&door);
+  EXPECT_EQ(with_door, 2u);
+  EXPECT_EQ(door_seg.confirmed_doorways.size(), 1u);
+  EXPECT_EQ(door_seg.doorways.size(), 1u);
+
+  const MeshPassageProbe tables = tablesScene().probe();
+  const auto [with_tables, tables_seg] = rooms(&tables);
+  EXPECT_EQ(with_tables, 1u);
+  EXPECT_TRUE(tables_seg.confirmed_doorways.empty());
+  EXPECT_EQ(tables_seg.unconfirmed_passages.size(), 1u);
+
+  const MeshPassageProbe opening = doorScene(false).probe();
+  EXPECT_EQ(rooms(&opening).first, 1u);
+  EXPECT_EQ(rooms(nullptr).first, 1u);
+
+  // The same opening under a room rising 0.6 m: walls at jamb height suffice there.
+  GapPlaces high = gapPlaces();
+  RoomFinder finder;
+  finder.update(high.graph, &opening);
+  EXPECT_EQ(numRooms(high.graph), 2u);
+  EXPECT_TRUE(finder.lastSegmentation()->confirmed_doorways.empty());
+}
+
+TEST(RoomsConfig, DoorwayPersistenceAboveRoomPersistenceIsRejected) {
+  RoomsConfig config;
+  config.min_doorway_persistence_m = 0.25;
+  EXPECT_THROW(validateRoomsConfig(config), InputError);
+  config.min_doorway_persistence_m = 0.2;
+  EXPECT_NO_THROW(validateRoomsConfig(config));
+}
+
 TEST(VoxelMapPassageProbe, RaysStopAtObservedWallsAndAtUnobservedSpace) {
   places::testing::SyntheticScene scene;
   scene.addRoom({0.0, 0.0, 0.0}, {4.0, 3.0, 2.5});
@@ -191,8 +270,11 @@ TEST(VoxelMapPassageProbe, RaysStopAtObservedWallsAndAtUnobservedSpace) {
   EXPECT_NEAR(probe.castHorizontal(o, {-1.0, 0.0}, 5.0), 2.5, 0.15);
   EXPECT_NEAR(probe.castHorizontal(o, {0.0, 1.0}, 5.0), 2.0, 0.15);
   EXPECT_DOUBLE_EQ(probe.castHorizontal(o, {1.0, 0.0}, 1.0), 1.0);
-  // Outside the room nothing was observed: the ray stops at once.
+  // Outside the room nothing was observed: the ray stops at once, at no surface.
   EXPECT_DOUBLE_EQ(probe.castHorizontal({6.0, 1.5, 1.7}, {1.0, 0.0}, 5.0), 0.0);
+  EXPECT_EQ(probe.cast({6.0, 1.5, 1.7}, Eigen::Vector3d::UnitX(), 5.0).stop, RayStop::kUnobserved);
+  EXPECT_EQ(probe.cast(o, Eigen::Vector3d::UnitX(), 5.0).stop, RayStop::kSurface);
+  EXPECT_EQ(probe.cast(o, Eigen::Vector3d::UnitX(), 1.0).stop, RayStop::kRange);
 }
 
 }  // namespace

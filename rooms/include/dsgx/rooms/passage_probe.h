@@ -10,7 +10,9 @@
 // Probes: `MeshPassageProbe` (a triangle mesh rasterised into voxels: a run's mesh.ply, the
 // DSG's mesh, analytic test scenes) and `VoxelMapPassageProbe` (the live occupancy map).
 // Unobserved space stops a ray like a wall does: a passage is open only where the map has seen
-// open space, so without observations the clearance-only rule stands.
+// open space, so without observations the clearance-only rule stands. `isConfirmedDoorway` asks
+// more (jambs and a lintel, all observed surfaces) of the doorways the persistence rule cuts at a
+// lower persistence (RoomsConfig::min_doorway_persistence_m).
 #include <array>
 #include <cstdint>
 #include <unordered_set>
@@ -26,13 +28,30 @@ class VoxelMap;
 
 namespace dsgx::rooms {
 
+// What stopped a probe's ray.
+enum class RayStop {
+  kRange,       // nothing within the range: observed free space all along
+  kSurface,     // an observed surface (a mesh cell, an occupied voxel)
+  kUnobserved,  // space the map never observed (treated as a wall, but no evidence of one)
+};
+struct ProbeRay {
+  double distance_m = 0.0;  // to the stop, or the range
+  RayStop stop = RayStop::kRange;
+};
+
 class PassageProbe {
  public:
   virtual ~PassageProbe() = default;
-  // Distance [m] from `origin` along the horizontal unit `direction` (x, y) to the first surface
-  // or unobserved point, or `max_range_m` when the ray stays in observed free space that far.
-  virtual double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
-                                double max_range_m) const = 0;
+  // The ray from `origin` along the unit `direction` (any, e.g. straight up for a lintel) to the
+  // first surface or unobserved point, or `max_range_m` when it stays in observed free space.
+  virtual ProbeRay cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                        double max_range_m) const = 0;
+  // Distance [m] along the horizontal unit `direction` (x, y) to the first surface or
+  // unobserved point, or `max_range_m`.
+  double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
+                        double max_range_m) const {
+    return cast(origin, {direction.x(), direction.y(), 0.0}, max_range_m).distance_m;
+  }
 };
 
 // Triangles rasterised into cubes of `resolution_m` (only those reaching into [z_min_m, z_max_m]).
@@ -42,8 +61,8 @@ class MeshPassageProbe : public PassageProbe {
   MeshPassageProbe(const std::vector<Eigen::Vector3d>& vertices,
                    const std::vector<std::array<std::uint32_t, 3>>& faces, double resolution_m,
                    double z_min_m, double z_max_m);
-  double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
-                        double max_range_m) const override;
+  ProbeRay cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                double max_range_m) const override;
   std::size_t numOccupied() const { return occupied_.size(); }
 
  private:
@@ -57,8 +76,8 @@ class MeshPassageProbe : public PassageProbe {
 class VoxelMapPassageProbe : public PassageProbe {
  public:
   explicit VoxelMapPassageProbe(const places::VoxelMap& map);
-  double castHorizontal(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction,
-                        double max_range_m) const override;
+  ProbeRay cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                double max_range_m) const override;
 
  private:
   const places::VoxelMap& map_;
@@ -77,5 +96,17 @@ class VoxelMapPassageProbe : public PassageProbe {
 inline constexpr int kProbeDirections = 8;
 bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double floor_z_m, const RoomsConfig& config);
+
+// Whether the passage along the saddle edge a-b is a doorway the probe has seen, not only a
+// narrow spot: at some point and height sampled as in isOpenPassage, a horizontal chord
+// shorter than max_door_width_m ends at observed surfaces on both sides (the jambs; unobserved
+// space is no jamb), crosses the saddle edge (extended by door_search_radius_m at both ends:
+// the edge's ends are places either side of the door, or both just inside it), and an observed
+// surface lies above the point below floor_z_m + max_door_height_m (the lintel). A corridor
+// narrower than a door has the chord everywhere but no lintel (its ceiling is higher); a
+// neighbouring door within the search radius has both but its chord runs along the edge, not
+// across it. Costs like isOpenPassage on a passage that is no doorway (every point tested).
+bool isConfirmedDoorway(const PassageProbe& probe, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, double floor_z_m, const RoomsConfig& config);
 
 }  // namespace dsgx::rooms

@@ -54,9 +54,13 @@ struct Segmentation {
   std::vector<std::vector<dsg::NodeId>> rooms;
   std::vector<dsg::NodeId> unassigned;  // places no seed reaches (sorted)
   // Rule persistence: the saddle edges (place id pairs) where a room was cut (doorways), and,
-  // with a probe, those judged open (no doorway) that the clearance alone would have cut at.
+  // with a probe, those judged open (no doorway) that the clearance alone would have cut at;
+  // `confirmed_doorways`: those of `doorways` cut below min_room_persistence_m (seen doorways),
+  // `unconfirmed_passages`: deaths that low whose doorway the probe did not confirm (no cut).
   std::vector<std::pair<dsg::NodeId, dsg::NodeId>> doorways;
   std::vector<std::pair<dsg::NodeId, dsg::NodeId>> open_passages;
+  std::vector<std::pair<dsg::NodeId, dsg::NodeId>> confirmed_doorways;
+  std::vector<std::pair<dsg::NodeId, dsg::NodeId>> unconfirmed_passages;
 };
 
 // The thresholds of the sweep: min, min + step, ..., <= max (+1e-9).
@@ -124,13 +128,22 @@ std::vector<std::vector<std::size_t>> mergeWeakSeeds(
 // With a `probe` (passage_probe.h), a death that would make a room is also required to be at a
 // doorway: a saddle edge that isOpenPassage at jamb height (a gap between furniture, open plan)
 // cuts no room, and the component joins the elder one as if its persistence were too low.
-// `open_passages` (when not null) receives the saddle edges so rejected and `doorways` those
-// where a seed was taken (place indices).
-std::vector<std::vector<std::size_t>> persistentSeeds(
-    const PlaceGraph& places, const RoomsConfig& config, double* seed_level_m = nullptr,
-    const PassageProbe* probe = nullptr,
-    std::vector<std::pair<std::size_t, std::size_t>>* open_passages = nullptr,
-    std::vector<std::pair<std::size_t, std::size_t>>* doorways = nullptr);
+// A death below min_room_persistence_m but at least min_doorway_persistence_m below the peak
+// (other conditions as above) is a room only at a doorway the probe has seen
+// (isConfirmedDoorway: jambs and lintel observed); never without a probe.
+// `passages` (when not null) receives the saddle edges (place indices) by what was decided.
+struct PassageDecisions {
+  using Edge = std::pair<std::size_t, std::size_t>;
+  std::vector<Edge> doorways;     // a seed was taken there
+  std::vector<Edge> open;         // open at jamb height: no room cut
+  std::vector<Edge> confirmed;    // of `doorways`, cut below min_room_persistence_m
+  std::vector<Edge> unconfirmed;  // that low, doorway not confirmed: no room cut
+};
+std::vector<std::vector<std::size_t>> persistentSeeds(const PlaceGraph& places,
+                                                      const RoomsConfig& config,
+                                                      double* seed_level_m = nullptr,
+                                                      const PassageProbe* probe = nullptr,
+                                                      PassageDecisions* passages = nullptr);
 
 // The whole segmentation (`probe`: see persistentSeeds; the sweep rules ignore it).
 Segmentation segmentPlaces(const PlaceGraph& places, const RoomsConfig& config,

@@ -41,6 +41,15 @@ struct RoomsConfig {
   double max_door_clearance_m = 0.45;
   // ... with a seed (its own places when it dies) of at least this many places.
   int min_seed_places = 8;
+  // Rule "persistence" with a PassageProbe: a component that dies less than
+  // min_room_persistence_m but at least this far below its peak is a room too when its passage
+  // is a doorway the probe has seen (isConfirmedDoorway: jambs and a lintel, observed surfaces)
+  // [m]. A corridor rises little above a bathroom door; furniture gaps, open plan and passages
+  // the map has not seen keep min_room_persistence_m.
+  double min_doorway_persistence_m = 0.15;
+  // ... the lintel: an observed surface above the probed point at most this high above the
+  // floor (doors are ~2.0-2.1 m high, ceilings >= 2.4 m; the places' floor is up to 0.1 m low) [m].
+  double max_door_height_m = 2.35;
   // Rule "persistence": a connected component of the places graph (it never dies) that holds
   // no room yet is a room of its own only with at least this many places; smaller ones are
   // fragments the places layer left apart (a few places seen through a window, a patch of a
@@ -95,6 +104,12 @@ struct RoomsConfig {
             "persistence rule: passages with more clearance never cut rooms, m", Range{0.0, 10.0});
     v.field("min_seed_places", min_seed_places,
             "persistence rule: least places of a room's seed", Range{1, 100000});
+    v.field("min_doorway_persistence_m", min_doorway_persistence_m,
+            "persistence rule with a probe: least rise above a seen doorway (jambs, lintel), m",
+            Range{0.0, 10.0});
+    v.field("max_door_height_m", max_door_height_m,
+            "persistence rule with a probe: a doorway's lintel is at most this high, m",
+            Range{0.0, 10.0});
     v.field("min_isolated_room_places", min_isolated_room_places,
             "persistence rule: least places of a places-graph component that is a room alone",
             Range{1, 100000});
