@@ -110,7 +110,8 @@ std::vector<Eigen::Vector2d> samplesNear(const Eigen::Vector2d& a, const Eigen::
   return points;
 }
 
-// Whether the segments p0-p1 and q0-q1 (in the plane) cross or touch.
+// Whether the segments p0-p1 and q0-q1 (in the plane) cross or touch; collinear ones do not
+// (a chord along the edge does not cross it; on the 5 cm grid that happens exactly).
 bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
                    const Eigen::Vector2d& q1) {
   auto side = [](const Eigen::Vector2d& o, const Eigen::Vector2d& u, const Eigen::Vector2d& p) {
@@ -118,7 +119,9 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
     return (c > 0.0) - (c < 0.0);
   };
   const Eigen::Vector2d u = p1 - p0, v = q1 - q0;
-  return side(p0, u, q0) * side(p0, u, q1) <= 0 && side(q0, v, p0) * side(q0, v, p1) <= 0;
+  const int s0 = side(p0, u, q0), s1 = side(p0, u, q1);
+  if (s0 == 0 && s1 == 0) return false;
+  return s0 * s1 <= 0 && side(q0, v, p0) * side(q0, v, p1) <= 0;
 }
 
 // Calls visit(origin, rays) at every probed point of the passage a-b (nearest the segment
