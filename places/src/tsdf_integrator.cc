@@ -23,6 +23,7 @@ struct Context {
   GridGeometry geometry;
   float trunc = 0, eps = 0, inv_dropoff = 0, max_weight = 0, hit_band = 0;
   float hit = 0, miss = 0, lo_min = 0, lo_max = 0;
+  float free_log_odds = 0;  // MapConfig::free_space_max_log_odds
   bool use_semantics = false;
 };
 
@@ -51,6 +52,36 @@ void fuseTsdf(const Context& c, TsdfVoxel& t, float sdf, float w, const std::uin
 void fuseOccupancy(const Context& c, OccupancyVoxel& o, float delta) {
   o.log_odds = std::clamp(o.log_odds + delta, c.lo_min, c.lo_max);
   o.observed = true;
+}
+
+// One measurement of one voxel: TSDF and occupancy, kept consistent. Behind the surface
+// (sdf < -hit band) the TSDF only infers that the surface is thick; a voxel the occupancy map
+// holds as observed free (log-odds below free_log_odds: rays went through it more often than
+// they ended in it) takes no such inference, and the moment a miss makes it free its TSDF
+// restarts from that free-space measurement, dropping what was inferred before. Without this,
+// a thin wall seen from the far side writes negative distances into the free space up to the
+// truncation behind it, and the ESDF puts sites there (apartment_2bed: the corridor beside a
+// 6 cm wall). Returns whether the voxel changed.
+bool fuseGeometry(const Context& c, TsdfVoxel& t, OccupancyVoxel& o, float sdf,
+                  const std::uint8_t* rgb) {
+  const bool behind = sdf < -c.hit_band;
+  if (behind && o.observed && o.log_odds < c.free_log_odds) return false;
+  bool changed = false;
+  if (sdf > c.hit_band) {
+    const bool was_free = o.observed && o.log_odds < c.free_log_odds;
+    fuseOccupancy(c, o, c.miss);
+    if (!was_free && o.log_odds < c.free_log_odds && t.distance_m < 0.0f) t = TsdfVoxel{};
+    changed = true;
+  } else if (!behind) {
+    fuseOccupancy(c, o, c.hit);
+    changed = true;
+  }
+  const float w = sdf < -c.eps ? (c.trunc + sdf) * c.inv_dropoff : 1.0f;
+  if (w > 0.0f) {
+    fuseTsdf(c, t, sdf, w, rgb);
+    changed = true;
+  }
+  return changed;
 }
 
 // Integrates the frame into one block. `geometry` = update TSDF and occupancy; semantics are
@@ -91,22 +122,9 @@ BlockResult integrateBlock(const Context& c, Block<TsdfVoxel>& tsdf, Block<Occup
         if (q.z() > d + c.trunc) continue;
         const float sdf = (d - q.z()) * std::sqrt(q.squaredNorm()) * inv_z;
         if (sdf < -c.trunc || (!surface && sdf <= c.trunc)) continue;
-        if (geometry) {
-          const float w = sdf < -c.eps ? (c.trunc + sdf) * c.inv_dropoff : 1.0f;
-          bool changed = false;
-          if (w > 0.0f) {
-            fuseTsdf(c, tsdf.voxel(i), sdf, w, has_rgb && surface ? &f.rgb[3 * pix] : nullptr);
-            changed = true;
-          }
-          if (sdf > c.hit_band) {
-            fuseOccupancy(c, occ.voxel(i), c.miss);
-            changed = true;
-          } else if (sdf >= -c.hit_band) {
-            fuseOccupancy(c, occ.voxel(i), c.hit);
-            changed = true;
-          }
-          r.updated_voxels += changed ? 1 : 0;
-        }
+        if (geometry) r.updated_voxels += fuseGeometry(c, tsdf.voxel(i), occ.voxel(i), sdf,
+                                                       has_rgb && surface ? &f.rgb[3 * pix] : nullptr)
+                                              ? 1 : 0;
         if (has_class && surface && sdf <= c.trunc) {
           const std::uint16_t cls = f.class_id[pix];
           if (cls == render::Frame::kNoClass) continue;
@@ -135,6 +153,7 @@ Context makeContext(const VoxelMap& map, const Projection& proj, const render::F
   c.miss = static_cast<float>(cfg.occupancy_miss_log_odds);
   c.lo_min = static_cast<float>(cfg.occupancy_min_log_odds);
   c.lo_max = static_cast<float>(cfg.occupancy_max_log_odds);
+  c.free_log_odds = static_cast<float>(cfg.free_space_max_log_odds);
   c.use_semantics = cfg.integrate_semantics;
   return c;
 }

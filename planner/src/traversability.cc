@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace dsgx::planner {
 
@@ -14,10 +15,19 @@ EsdfClearance::EsdfClearance(const places::Layer<places::EsdfVoxel>& esdf, Clear
                      std::to_string(config_.min_height_m) + " is above clearance.max_height_m");
 }
 
+std::pair<int, int> EsdfClearance::columnRange(double voxel_m, double floor_z_m) const {
+  // Voxel k spans [k, k + 1) * voxel_m; its centre must lie within the checked heights. (Not
+  // floor(height / voxel): 0.3 / 0.1 is 2.999..., which put the voxel 0.2-0.3 m above the floor
+  // in the column, and with it the floor itself, seen at grazing angles as closer than it is.)
+  const double lo = (floor_z_m + config_.min_height_m) / voxel_m - 0.5;
+  const double hi = (floor_z_m + config_.max_height_m) / voxel_m - 0.5;
+  constexpr double kEps = 1e-6;
+  return {static_cast<int>(std::ceil(lo - kEps)), static_cast<int>(std::floor(hi + kEps))};
+}
+
 double EsdfClearance::clearance(const Eigen::Vector2d& xy, double floor_z_m) const {
   const places::GridGeometry& g = esdf_.geometry();
-  const int k0 = static_cast<int>(std::floor((floor_z_m + config_.min_height_m) / g.voxel_size_m));
-  const int k1 = static_cast<int>(std::floor((floor_z_m + config_.max_height_m) / g.voxel_size_m));
+  const auto [k0, k1] = columnRange(g.voxel_size_m, floor_z_m);
   const places::GlobalIndex base = g.globalIndexOf({xy.x(), xy.y(), 0.0});
   double out = std::numeric_limits<double>::infinity();
   for (int k = k0; k <= k1; ++k) {
@@ -38,8 +48,7 @@ bool EsdfClearance::isFreeOrUnknown(const Eigen::Vector2d& xy, double floor_z_m)
 
 double EsdfClearance::observedClearance(const Eigen::Vector2d& xy, double floor_z_m) const {
   const places::GridGeometry& g = esdf_.geometry();
-  const int k0 = static_cast<int>(std::floor((floor_z_m + config_.min_height_m) / g.voxel_size_m));
-  const int k1 = static_cast<int>(std::floor((floor_z_m + config_.max_height_m) / g.voxel_size_m));
+  const auto [k0, k1] = columnRange(g.voxel_size_m, floor_z_m);
   const places::GlobalIndex base = g.globalIndexOf({xy.x(), xy.y(), 0.0});
   double out = std::numeric_limits<double>::infinity();
   for (int k = k0; k <= k1; ++k) {

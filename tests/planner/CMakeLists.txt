@@ -8,3 +8,4 @@ dsgx_add_test(test_planner_exploration SOURCES test_exploration.cc
               LIBS dsgx::planner dsgx::builder dsgx::eval dsgx::mesh LABELS long)
 dsgx_add_test(test_planner_utility_internals SOURCES test_utility_internals.cc LIBS dsgx::planner)
 target_include_directories(test_planner_utility_internals PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+dsgx_add_test(test_planner_navigation_clearance SOURCES test_navigation_clearance.cc LIBS dsgx::planner)

@@ -32,6 +32,14 @@ struct MapConfig {
   double occupancy_min_log_odds = -2.0;   // clamping keeps the map able to change
   double occupancy_max_log_odds = 3.5;
   double occupancy_hit_band_voxels = 0.5;
+  // TSDF / occupancy agreement: a voxel whose occupancy log-odds is below this (observed free:
+  // rays went through it more often than they ended in it) takes no TSDF update from behind a
+  // surface (sdf < -hit band), and its TSDF restarts from the free-space measurement when a
+  // miss first makes it free while its TSDF is negative. Behind-surface updates only infer
+  // that the surface is thick; a thin wall seen from its far side otherwise writes negative
+  // distances into the free space behind it, up to the truncation, and the ESDF puts sites
+  // there. At or below occupancy_min_log_odds the rule is off.
+  double free_space_max_log_odds = 0.0;
 
   // Semantics: a measured class c has probability (1 - p) of being right and p / (C - 1) of
   // being any given wrong class (p = semantic_confusion_prob).
@@ -65,6 +73,9 @@ struct MapConfig {
     v.field("occupancy_max_log_odds", occupancy_max_log_odds, "upper clamp", Range{1e-3, 50.0});
     v.field("occupancy_hit_band_voxels", occupancy_hit_band_voxels,
             "half-width of the hit band around the surface, voxels", Range{0.1, 10.0});
+    v.field("free_space_max_log_odds", free_space_max_log_odds,
+            "below it a voxel is observed free: no behind-surface TSDF updates",
+            Range{-50.0, 0.0});
     v.field("semantic_confusion_prob", semantic_confusion_prob,
             "probability that a measured label is wrong", Range{1e-4, 0.9});
     v.field("semantic_min_log_prob", semantic_min_log_prob, "floor on class log-probability",

@@ -9,6 +9,9 @@
 //              behind the surface; colour averaged within the band |sdf| < truncation.
 //   occupancy  |sdf| <= hit band: hit; sdf > hit band: miss (free space); behind: untouched.
 //   semantics  |sdf| <= truncation and a labelled pixel: Bayes update with the pixel's class.
+//   agreement  a voxel the occupancy holds as free (log-odds < free_space_max_log_odds) takes
+//              no TSDF update from behind a surface, and its TSDF restarts from the miss that
+//              made it free if it was negative (MapConfig::free_space_max_log_odds).
 // Pixels with no return update nothing unless MapConfig::clear_no_return, in which case they
 // count as free space up to max range (TSDF +truncation, occupancy miss).
 //

@@ -7,7 +7,10 @@
 // the floor itself; starting the column at min_height_m (> radius + margin) keeps the floor
 // out while still seeing every obstacle taller than min_height_m. Lower obstacles (< 0.3 m by
 // default) are not seen by this check; the places layer and the GT footprint cover them.
-// Nearest-voxel lookup, no interpolation.
+// The column holds the voxels whose centres lie between the two heights. Nearest-voxel
+// lookup, no interpolation.
+#include <utility>
+
 #include <Eigen/Core>
 
 #include "dsgx/core/config.h"
@@ -62,6 +65,9 @@ class EsdfClearance {
   double voxelSizeM() const { return esdf_.geometry().voxel_size_m; }
 
  private:
+  // First and last voxel z index of the column over a floor at floor_z_m.
+  std::pair<int, int> columnRange(double voxel_m, double floor_z_m) const;
+
   const places::Layer<places::EsdfVoxel>& esdf_;
   ClearanceConfig config_;
 };
