@@ -1,8 +1,29 @@
 #include "dsgx/planner/utility_config.h"
 
+#include <cmath>
+
 #include "dsgx/core/error.h"
 
 namespace dsgx::planner {
+namespace {
+
+// The probability a voxel holds after one observation of this log-odds from the prior 0.
+double oneObservationProbability(double log_odds) {
+  const float stored = 0.0f + static_cast<float>(log_odds);
+  return 1.0 / (1.0 + std::exp(-static_cast<double>(stored)));
+}
+
+constexpr double kBoundaryMargin = 1e-9;
+
+}  // namespace
+
+double settledFreeProbabilityMax(const places::MapConfig& map) {
+  return oneObservationProbability(map.occupancy_miss_log_odds) + kBoundaryMargin;
+}
+
+double settledOccupiedProbabilityMin(const places::MapConfig& map) {
+  return oneObservationProbability(map.occupancy_hit_log_odds) - kBoundaryMargin;
+}
 
 void validateUtilityConfig(const UtilityConfig& config, const std::string& prefix) {
   config::validateConfig(config, prefix);

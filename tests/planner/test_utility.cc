@@ -316,7 +316,8 @@ TEST(Utility, BuildingAggregatesRoomsAndMetadata) {
 // Brute force: every voxel of a box against every region, written without the evaluator's
 // block machinery.
 struct Reference {
-  double free_max = 0.35, occ_min = 0.65;
+  double free_max = UtilityConfig{}.free_probability_max;
+  double occ_min = UtilityConfig{}.occupied_probability_min;
   bool frontier_only = false;  // unobserved voxels count only beside observed free ones
   bool observedFree(const places::VoxelMap& map, const GlobalIndex& gi) const {
     const places::OccupancyVoxel* v = map.occupancy().findVoxel(gi);
@@ -375,7 +376,7 @@ class UtilityRandom : public ::testing::Test {
     for (int i = 0; i <= 2000; ++i) {
       const Eigen::Vector3d s = p + (q - p) * (i / 2000.0);
       const auto* v = map_.occupancy().findVoxel(map_.geometry().globalIndexOf(s));
-      if (v && v->observed && sigmoid(v->log_odds) >= 0.65) return true;
+      if (v && v->observed && sigmoid(v->log_odds) >= config_.occupied_probability_min) return true;
     }
     return false;
   }
@@ -388,6 +389,8 @@ class UtilityRandom : public ::testing::Test {
   // The reference geometric entropy of one node.
   double reference(dsg::NodeId id) const {
     Reference ref;
+    ref.free_max = config_.free_probability_max;
+    ref.occ_min = config_.occupied_probability_min;
     ref.frontier_only = config_.unobserved_at_frontier_only;
     const dsg::Node& node = graph_.getNode(id);
     const auto* p = node.as<dsg::PlaceNodeAttributes>();
@@ -801,6 +804,49 @@ TEST(Utility, UnobservedVoxelsCountOnlyAtTheFrontier) {
   UtilityEvaluator all(noEdges());
   all.update(g, map);
   EXPECT_EQ(all.getEntity(p).num_voxels, 17u);
+}
+
+// What "uncertain" means (utility_config.h): the band is the front end's own single
+// observations, so a voxel observed once (free or occupied) is settled and conflicting
+// observations still count. Log-odds are accumulated as the map's integrator does (float,
+// from the prior 0, with places::MapConfig's increments).
+TEST(Utility, OneObservationSettlesAVoxelConflictingOnesCount) {
+  const places::MapConfig front_end;
+  const float hit = static_cast<float>(front_end.occupancy_hit_log_odds);
+  const float miss = static_cast<float>(front_end.occupancy_miss_log_odds);
+  places::VoxelMap map(mapConfig());
+  dsg::SceneGraph g;
+  const dsg::NodeId p = addPlace(g, 1, centre(5, 5, 5), 0.15);  // 19 voxels
+  setVoxel(map, {5, 5, 5}, 0.0f + miss);                 // observed once free: settled
+  setVoxel(map, {6, 5, 5}, 0.0f + hit);                  // observed once occupied: settled
+  setVoxel(map, {4, 5, 5}, 0.0f + miss + miss);          // twice free: settled
+  setVoxel(map, {5, 6, 5}, 0.0f + hit + miss);           // a hit and a miss: uncertain
+  setVoxel(map, {5, 4, 5}, 0.0f + hit + miss + miss);    // a hit and two misses: uncertain
+  setVoxel(map, {5, 5, 6}, 0.0f + hit + miss + miss + miss);  // and three: uncertain
+  const UtilityConfig c = noEdges();
+  UtilityEvaluator eval(c);
+  eval.update(g, map);
+  const EntityUtility& e = eval.getEntity(p);
+  const double conflicting = h2(sigmoid(0.0f + hit + miss)) + h2(sigmoid(0.0f + hit + miss + miss)) +
+                             h2(sigmoid(0.0f + hit + miss + miss + miss));
+  EXPECT_EQ(e.num_voxels, 19u - 3u);  // 13 unobserved + 3 conflicting
+  EXPECT_NEAR(e.geometric_entropy, 13 * kLog2 + conflicting, 1e-12);
+  // The old fixed band (0.35, 0.65) counted the once-free voxel (p = 0.40) as uncertain and
+  // the hit-and-a-miss one (0.61) too; two misses (0.31) were settled.
+  UtilityConfig old = noEdges();
+  old.free_probability_max = 0.35;
+  old.occupied_probability_min = 0.65;
+  UtilityEvaluator before(old);
+  before.update(g, map);
+  EXPECT_EQ(before.getEntity(p).num_voxels, 19u - 2u);
+  EXPECT_NEAR(before.getEntity(p).geometric_entropy,
+              13 * kLog2 + h2(sigmoid(0.0f + miss)) + conflicting, 1e-12);
+  // The defaults follow the map's increments: stronger misses move the free bound.
+  places::MapConfig strong;
+  strong.occupancy_miss_log_odds = -1.0;
+  EXPECT_LT(settledFreeProbabilityMax(strong), c.free_probability_max);
+  EXPECT_GE(settledFreeProbabilityMax(strong), sigmoid(-1.0f));
+  EXPECT_LE(settledOccupiedProbabilityMin(front_end), sigmoid(hit));
 }
 
 }  // namespace

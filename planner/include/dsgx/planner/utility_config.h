@@ -6,8 +6,17 @@
 #include <string>
 
 #include "dsgx/core/config.h"
+#include "dsgx/places/map_config.h"
 
 namespace dsgx::planner {
+
+// The occupancy probability of a voxel observed once free (one `occupancy_miss_log_odds` from
+// the prior, stored as float like the map does), plus 1e-9 so that this voxel compares as
+// settled (p <= bound) whatever the rounding of exp; the next state a sequence of hits and
+// misses reaches (a hit and three misses with the defaults, p = 0.413) is far above it.
+double settledFreeProbabilityMax(const places::MapConfig& map);
+// The same for one hit (`occupancy_hit_log_odds`), minus 1e-9.
+double settledOccupiedProbabilityMin(const places::MapConfig& map);
 
 struct UtilityConfig {
   // Weights of the weighted sum of eq. 7.8 / 7.12: geometric entropy of the places' and the
@@ -34,10 +43,18 @@ struct UtilityConfig {
   double epsilon = 50.0;
 
   // Voxels of interest: unobserved voxels (p = 0.5, entropy log 2) and observed voxels whose
-  // occupancy probability lies strictly between these two bounds (uncertain). Voxels below
-  // `free_probability_max` or above `occupied_probability_min` are settled: weight 0.
-  double free_probability_max = 0.35;
-  double occupied_probability_min = 0.65;
+  // occupancy probability lies strictly between these two bounds (uncertain: conflicting
+  // observations); voxels at or beyond them are settled, weight 0. The defaults are the front
+  // end's own single observations (places::MapConfig: one miss -0.4 -> p = 0.401, one hit
+  // +0.85 -> 0.701; settledFreeProbabilityMax / settledOccupiedProbabilityMin): one clean
+  // observation settles a voxel, as in the thesis's reduction of the geometric entropy to a
+  // count of unobserved voxels (Ch. 7, after eq. 7.16), while a hit and a miss (+0.45 ->
+  // 0.61) or a hit and two misses (0.51) still count. The old 0.35 / 0.65 left a voxel seen
+  // once free uncertain (0.67 nats, near an unobserved voxel's 0.69): 59 % of the utility
+  // left on a generated office, so places kept their utility after being seen. Set both when
+  // the map's `occupancy_hit_log_odds` / `occupancy_miss_log_odds` change.
+  double free_probability_max = settledFreeProbabilityMax(places::MapConfig{});
+  double occupied_probability_min = settledOccupiedProbabilityMin(places::MapConfig{});
   // Observability (dsgx's addition; the thesis counts every unobserved voxel): an unobserved
   // voxel is of interest only when a face neighbour is observed free space, i.e. on the
   // boundary a sensor can see across. Without it the never-observable voxels inside walls and
@@ -78,10 +95,10 @@ struct UtilityConfig {
             Range{1.0, 1e12});
     v.field("epsilon", epsilon, "least own utility of a candidate, nats", Range{0.0, 1e9});
     v.field("free_probability_max", free_probability_max,
-            "occupancy probability below which an observed voxel is settled free",
+            "occupancy probability at or below which an observed voxel is settled free",
             Range{0.0, 0.5});
     v.field("occupied_probability_min", occupied_probability_min,
-            "occupancy probability above which an observed voxel is settled occupied",
+            "occupancy probability at or above which an observed voxel is settled occupied",
             Range{0.5, 1.0});
     v.field("unobserved_at_frontier_only", unobserved_at_frontier_only,
             "unobserved voxels count only next to observed free space");
