@@ -1,9 +1,13 @@
-// The utility's private building blocks (planner/src/utility_segments.h,
+// The utility's private building blocks (planner/src/utility_segments.h, utility_regions.h,
 // utility_region_voxels.h) against brute force: a segment's tube template against a scan of
-// its whole bounding box, and a region's incrementally counted voxels against the plain union
-// of its lists, through random sequences of lists coming and going.
+// its whole bounding box, the cache's translated tubes against a scan in global coordinates
+// (across block boundaries, wherever the segment lies), a sphere's range of squared radii with
+// the same voxels against a scan of its box, and a region's incrementally counted voxels
+// against the plain union of its lists, through random sequences of lists coming and going.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -12,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dsgx/places/layer.h"
+#include "utility_blocks.h"
 #include "utility_region_voxels.h"
 #include "utility_segments.h"
 
@@ -51,6 +57,107 @@ TEST(SegmentTemplate, TubeEqualsAScanOfTheBoundingBox) {
   }
 }
 
+// A segment's voxels from the cache (its tube translated to (block, linear), sorted) against
+// the tube's voxels found by a scan around the segment in global coordinates and sorted; two
+// a segment translated elsewhere has its voxels translated. Blocks of 8 voxels: a tube crosses
+// several; of 2: many.
+class SegmentCacheTubes : public ::testing::TestWithParam<int> {};
+
+TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
+  const places::GridGeometry geometry{0.1, GetParam()};
+  places::Layer<places::OccupancyVoxel> layer(geometry);  // empty: nothing blocks
+  BlockInterestCache blocks(VoxelInterest{});
+  SegmentCache cache;
+  std::mt19937 rng(11);
+  const auto coordinate = [&](int range) { return static_cast<int>(rng() % (2 * range + 1)) - range; };
+  const double radius_m = 0.1 + 0.01 * static_cast<double>(rng() % 5);
+  const double radius_v = radius_m / geometry.voxel_size_m;
+  for (int it = 0; it < 150; ++it) {
+    blocks.beginUpdate(layer);
+    cache.beginUpdate(true);
+    const places::GlobalIndex p(coordinate(20), coordinate(20), coordinate(6));
+    const Eigen::Vector3i d(coordinate(25), coordinate(25), coordinate(4));
+    const places::GlobalIndex q(p.x + d.x(), p.y + d.y(), p.z + d.z());
+    const SegmentKey key = segmentKey(p, q);
+    const Eigen::Vector3i offset = (key.hi - key.lo).vec();
+    std::vector<VoxelRef> expected;
+    const int r = static_cast<int>(std::ceil(radius_v));
+    const Eigen::Vector3i lo = offset.cwiseMin(Eigen::Vector3i::Zero()).array() - r;
+    const Eigen::Vector3i hi = offset.cwiseMax(Eigen::Vector3i::Zero()).array() + r;
+    Eigen::Vector3i o;
+    for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
+      for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y())
+        for (o.x() = lo.x(); o.x() <= hi.x(); ++o.x())
+          if (squaredDistance(o, offset) <= radius_v * radius_v) {
+            const places::GlobalIndex v(key.lo.x + o.x(), key.lo.y + o.y(), key.lo.z + o.z());
+            expected.emplace_back(geometry.blockOf(v),
+                                  static_cast<std::uint32_t>(geometry.linear(geometry.voxelOf(v))));
+          }
+    std::sort(expected.begin(), expected.end());
+    const auto s = cache.get(key, radius_m, geometry, blocks);
+    ASSERT_FALSE(s->blocked);
+    ASSERT_TRUE(s->voxels);
+    ASSERT_EQ(*s->voxels, expected) << "lo " << key.lo.vec().transpose() << ", d "
+                                    << offset.transpose();
+    // The same offset elsewhere: the same voxels, translated.
+    const places::GlobalIndex shift(coordinate(30), coordinate(30), coordinate(5));
+    const auto t = cache.get({key.lo + shift, key.hi + shift}, radius_m, geometry, blocks);
+    ASSERT_TRUE(t->voxels);
+    std::vector<VoxelRef> shifted;
+    for (const auto& [eb, ei] : expected) {
+      const places::GlobalIndex e = geometry.globalOf(eb, geometry.fromLinear(ei)) + shift;
+      shifted.emplace_back(geometry.blockOf(e),
+                           static_cast<std::uint32_t>(geometry.linear(geometry.voxelOf(e))));
+    }
+    std::sort(shifted.begin(), shifted.end());
+    ASSERT_EQ(*t->voxels, shifted);
+    cache.endUpdate();
+    blocks.endUpdate();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BlockSides, SegmentCacheTubes, ::testing::Values(8, 2));
+
+// A sphere's voxels with their range of squared radii against the plain overload, and that
+// range against the scanned box's largest inside and smallest outside squared distance;
+// centres on voxel centres and faces, radii on a voxel centre's distance (ties) and off them.
+TEST(SphereVoxels, RadiusRangeEqualsAScanOfTheBox) {
+  const places::GridGeometry g{0.1, 8};
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int it = 0; it < 600; ++it) {
+    Eigen::Vector3d centre(unit(rng), unit(rng), unit(rng));
+    if (it % 3 == 0) centre = g.centerOf(g.globalIndexOf(centre));           // a voxel centre
+    if (it % 3 == 1) centre.x() = std::round(centre.x() / 0.1) * 0.1;        // a voxel face
+    double radius = 0.02 + 0.6 * (0.5 + 0.5 * unit(rng));
+    if (it % 4 == 0) {  // exactly a voxel centre's distance
+      const places::GlobalIndex v = g.globalIndexOf(centre + Eigen::Vector3d(radius, 0.05, 0.0));
+      radius = std::sqrt((g.centerOf(v) - centre).squaredNorm());
+    }
+    const Sphere sphere{centre, radius};
+    double lo2 = 0.0, hi2 = 0.0;
+    const std::vector<VoxelRef> voxels = primitiveVoxels(sphere, g, &lo2, &hi2);
+    ASSERT_EQ(voxels, primitiveVoxels(sphere, g)) << "centre " << centre.transpose() << " r " << radius;
+    // The box addVoxelsSorted scans, every voxel's squared distance.
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+    const Eigen::Vector3i lo = ((centre - r) / 0.1).array().floor().cast<int>() - 1;
+    const Eigen::Vector3i hi = ((centre + r) / 0.1).array().floor().cast<int>() + 1;
+    const double outside = radius + 0.49 * g.voxel_size_m;
+    double in_max = -std::numeric_limits<double>::infinity(), out_min = outside * outside;
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const double d2 = (g.centerOf(places::GlobalIndex(x, y, z)) - centre).squaredNorm();
+          if (d2 <= radius * radius)
+            in_max = std::max(in_max, d2);
+          else
+            out_min = std::min(out_min, d2);
+        }
+    ASSERT_EQ(lo2, in_max);
+    ASSERT_EQ(hi2, out_min);
+  }
+}
+
 // A random voxel list over a few blocks, sorted by block then index, each voxel once.
 VoxelList randomList(std::mt19937& rng, std::size_t voxels_per_block) {
   std::set<VoxelRef> voxels;
@@ -61,8 +168,11 @@ VoxelList randomList(std::mt19937& rng, std::size_t voxels_per_block) {
   return std::make_shared<const std::vector<VoxelRef>>(voxels.begin(), voxels.end());
 }
 
-TEST(RegionVoxels, CountedUnionEqualsThePlainUnion) {
-  constexpr std::size_t kPerBlock = 64;
+// Two block sizes: parts of few and of many voxels.
+class RegionVoxelsUnion : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
+  const std::size_t kPerBlock = GetParam();
   std::mt19937 rng(5);
   std::vector<VoxelList> pool;
   for (int k = 0; k < 12; ++k) pool.push_back(randomList(rng, kPerBlock));
@@ -95,6 +205,8 @@ TEST(RegionVoxels, CountedUnionEqualsThePlainUnion) {
     previous = std::move(expected);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BlockSizes, RegionVoxelsUnion, ::testing::Values(64, 512));
 
 }  // namespace
 }  // namespace dsgx::planner::detail
