@@ -73,7 +73,8 @@ double ViewpointSampler::inViewRadius(double h, double dz, const Trig& t) const 
 }
 
 bool ViewpointSampler::choosesPitch(const ViewTarget& target) const {
-  return config_.pitch_mode == "all" || (config_.pitch_mode == "objects" && target.object);
+  return config_.pitch_mode == "all" ||
+         ((config_.pitch_mode == "objects" || config_.pitch_mode == "needed") && target.object);
 }
 
 double ViewpointSampler::pitchAt(double h, double dz, bool choose_pitch) const {
@@ -163,8 +164,16 @@ std::optional<ViewpointSample> ViewpointSampler::sample(const ViewTarget& target
   SectorState& state = sectors_[target.id];
   const Eigen::Vector2d c = target.centre.head<2>();
   const double dz = target.centre.z() - (floor_z_m + config_.camera_height_m);
-  const bool choose_pitch = choosesPitch(target);
-  const ViewGeometry geometry = viewGeometry(target.radius_m, dz, max_distance_m, choose_pitch);
+  bool choose_pitch = choosesPitch(target);
+  ViewGeometry geometry = viewGeometry(target.radius_m, dz, max_distance_m, choose_pitch);
+  if (!choose_pitch && config_.pitch_mode == "needed" && !geometry.fully_in_view) {
+    // The driving pitch cannot frame this place within the cap: tilt when that shows more.
+    const ViewGeometry tilted = viewGeometry(target.radius_m, dz, max_distance_m, true);
+    if (tilted.fully_in_view || tilted.in_view_radius_m > geometry.in_view_radius_m) {
+      geometry = tilted;
+      choose_pitch = true;
+    }
+  }
   const double width = 2.0 * M_PI / config_.num_sectors;
   for (int s : sectorsByProximity(c, robot_xy)) {
     if (state.blacklisted.count(s) || state.visited.count(s)) continue;

@@ -130,7 +130,7 @@ TEST_F(ViewpointFixture, PitchModeSelectsTheTargetsThatChooseAPitch) {
   const ViewTarget place = ViewTarget::sphere(testing::placeId(510), {3.0, 2.0, 1.0}, 0.3);
   const ViewTarget lamp = ViewTarget::box(testing::placeId(511), {3.0, 2.0, 1.3}, {0.1, 0.2, 0.25});
   const Eigen::Vector2d robot(1.0, 2.0);
-  for (const char* mode : {"fixed", "objects", "all"}) {
+  for (const char* mode : {"fixed", "objects", "needed", "all"}) {
     ViewpointConfig cfg;
     cfg.pitch_mode = mode;
     ViewpointSampler sampler(cfg, &places);
@@ -142,6 +142,22 @@ TEST_F(ViewpointFixture, PitchModeSelectsTheTargetsThatChooseAPitch) {
     if (l->camera_pitch_rad) {
       EXPECT_LT(*l->camera_pitch_rad, 0.0) << mode;  // the lamp is above the camera
       EXPECT_DOUBLE_EQ(*l->camera_pitch_rad, l->geometry.pitch_rad);
+    }
+  }
+  // "needed": a place high in a small room (cap 2.5 m), which the driving pitch cannot frame
+  // there (its top, 2.7 m, needs ~8 m), tilts; the low place above is framed and does not.
+  const ViewTarget high = ViewTarget::sphere(testing::placeId(512), {3.0, 2.0, 1.9}, 0.8);
+  for (const char* mode : {"objects", "needed"}) {
+    ViewpointConfig cfg;
+    cfg.pitch_mode = mode;
+    ViewpointSampler sampler(cfg, &places);
+    ASSERT_FALSE(sampler.viewGeometry(0.8, 0.9, 2.5).fully_in_view);
+    const auto h = sampler.sample(high, robot, 0.0, 2.5);
+    ASSERT_TRUE(h) << mode;
+    EXPECT_EQ(h->camera_pitch_rad.has_value(), std::string(mode) == "needed") << mode;
+    EXPECT_EQ(h->geometry.fully_in_view, std::string(mode) == "needed") << mode;
+    if (h->camera_pitch_rad) {
+      EXPECT_LT(*h->camera_pitch_rad, 0.0) << mode;  // up
     }
   }
 }

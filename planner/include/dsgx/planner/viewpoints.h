@@ -24,6 +24,9 @@
 // [min_pitch_rad, max_pitch_rad]; then h is the smallest distance at which the sphere is in
 // the frustum of that pitch (r / sin(vfov / 2) along the line of sight while unclamped), and
 // the viewpoint carries the pitch. Other targets are seen at the fixed camera_pitch_rad.
+// `needed` tilts for objects and for the places that the fixed pitch cannot frame within the
+// cap (high in a room smaller than the ~8 m a level-ish camera needs to see 2.7 m): office_600,
+// quick, 600 s: 14 rooms matched and 643 m³ observed, against 7 and 261 m³ with `objects`.
 //
 // Acceptance (traversability, Fig. 7.9A): the viewpoint must lie in observed free space, i.e.
 // horizontally inside the sphere of some place other than the target, and (when an ESDF check
@@ -61,7 +64,8 @@ struct ViewpointConfig {
   double camera_height_m = 1.0;        // above the floor (agent config default)
   double camera_pitch_rad = 0.2;       // positive looks down (agent config default)
   std::string pitch_mode = "objects";  // targets that choose their pitch: fixed (none),
-                                       // objects, all (places too)
+                                       // objects, needed (objects, and places the fixed
+                                       // pitch cannot frame within the cap), all
   double min_pitch_rad = -0.6;         // chosen pitch range, positive down [rad]
   double max_pitch_rad = 0.6;
   double min_range_m = 0.1;            // sensor min range [m]
@@ -82,7 +86,7 @@ struct ViewpointConfig {
     v.field("camera_pitch_rad", camera_pitch_rad, "camera pitch, positive down [rad]",
             Range{-1.5, 1.5});
     v.field("pitch_mode", pitch_mode, "targets whose viewpoint chooses the camera pitch",
-            config::OneOf{{"fixed", "objects", "all"}});
+            config::OneOf{{"fixed", "objects", "needed", "all"}});
     v.field("min_pitch_rad", min_pitch_rad, "lowest chosen pitch (looking up), positive down [rad]",
             Range{-1.5, 1.5});
     v.field("max_pitch_rad", max_pitch_rad, "highest chosen pitch, positive down [rad]",
