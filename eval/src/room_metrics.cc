@@ -35,13 +35,16 @@ std::string dsgRoomLabel(const dsg::Node& node) {
   return it != md.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
-// Centres of a DSG room's child places (real places only).
-std::vector<Eigen::Vector3d> placeCentres(const dsg::SceneGraph& graph, dsg::NodeId room,
-                                          const std::set<dsg::NodeId>& place_set) {
-  std::vector<Eigen::Vector3d> centres;
-  for (const dsg::NodeId c : graph.children(room))
-    if (place_set.count(c)) centres.push_back(graph.getNode(c).attributes().position);
-  return centres;
+// Centres of each DSG room's child places (real places only), in the order of `rooms`.
+std::vector<std::vector<Eigen::Vector3d>> placeCentres(const dsg::SceneGraph& graph,
+                                                       const std::vector<dsg::NodeId>& rooms) {
+  const auto places = detail::realPlaces(graph);
+  const std::set<dsg::NodeId> place_set(places.begin(), places.end());
+  std::vector<std::vector<Eigen::Vector3d>> out(rooms.size());
+  for (std::size_t i = 0; i < rooms.size(); ++i)
+    for (const dsg::NodeId c : graph.children(rooms[i]))
+      if (place_set.count(c)) out[i].push_back(graph.getNode(c).attributes().position);
+  return out;
 }
 
 // Fraction of `centres` inside GT room `r` (0 for no centres).
@@ -53,15 +56,13 @@ double fractionInside(const mesh::GtRoom& r, const std::vector<Eigen::Vector3d>&
 }
 
 // GT room id matched to each matched DSG room.
-std::map<dsg::NodeId, int> matchRooms(const dsg::SceneGraph& graph,
-                                      const std::vector<dsg::NodeId>& rooms,
+std::map<dsg::NodeId, int> matchRooms(const std::vector<dsg::NodeId>& rooms,
+                                      const std::vector<std::vector<Eigen::Vector3d>>& centres_of,
                                       const std::vector<const mesh::GtRoom*>& counted,
                                       const EvalConfig& cfg) {
-  const auto places = detail::realPlaces(graph);
-  const std::set<dsg::NodeId> place_set(places.begin(), places.end());
   CostMatrix cost(rooms.size(), std::vector<std::optional<double>>(counted.size()));
   for (std::size_t i = 0; i < rooms.size(); ++i) {
-    const auto centres = placeCentres(graph, rooms[i], place_set);
+    const auto& centres = centres_of[i];
     if (centres.empty()) continue;
     for (std::size_t j = 0; j < counted.size(); ++j) {
       const double fraction = fractionInside(*counted[j], centres, cfg);
@@ -77,15 +78,14 @@ std::map<dsg::NodeId, int> matchRooms(const dsg::SceneGraph& graph,
 // door, a hall): at least `room_match_min_fraction` of their places inside one uncounted GT
 // room. Such a room is neither right nor wrong, so it leaves precision's denominator, as the
 // uncounted GT room leaves coverage's.
-std::size_t countInUncounted(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& rooms,
+std::size_t countInUncounted(const std::vector<dsg::NodeId>& rooms,
+                             const std::vector<std::vector<Eigen::Vector3d>>& centres_of,
                              const std::map<dsg::NodeId, int>& match, const mesh::GroundTruth& gt,
                              const EvalConfig& cfg) {
-  const auto places = detail::realPlaces(graph);
-  const std::set<dsg::NodeId> place_set(places.begin(), places.end());
   std::size_t n = 0;
-  for (const dsg::NodeId room : rooms) {
-    if (match.count(room)) continue;
-    const auto centres = placeCentres(graph, room, place_set);
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    if (match.count(rooms[i])) continue;
+    const auto& centres = centres_of[i];
     if (centres.empty()) continue;
     n += std::any_of(gt.rooms.begin(), gt.rooms.end(), [&](const mesh::GtRoom& r) {
       return !r.counted && fractionInside(r, centres, cfg) >= cfg.room_match_min_fraction;
@@ -137,13 +137,14 @@ RoomMetrics evaluateRooms(const dsg::SceneGraph& graph, const mesh::GroundTruth&
   for (const auto& r : gt.rooms)
     if (r.counted) counted.push_back(&r);
   const std::set<int> explored = detail::exploredRooms(gt, observed, cfg);
-  const auto match = matchRooms(graph, rooms, counted, cfg);
+  const auto centres_of = placeCentres(graph, rooms);
+  const auto match = matchRooms(rooms, centres_of, counted, cfg);
 
   m.count = rooms.size();
   m.gt_count = counted.size();
   m.explored_gt_count = explored.size();
   m.matched = match.size();
-  m.in_uncounted = countInUncounted(graph, rooms, match, gt, cfg);
+  m.in_uncounted = countInUncounted(rooms, centres_of, match, gt, cfg);
   std::size_t explored_matched = 0, labels_right = 0;
   for (const auto& [node, gt_id] : match) {
     explored_matched += explored.count(gt_id);
