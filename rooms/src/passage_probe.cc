@@ -126,12 +126,15 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
 
 // Calls visit(origin, rays) at every probed point of the passage a-b (nearest the segment
 // first, each height; rays[k] along angle pi k / kProbeDirections, the chord k is rays[k] +
-// rays[k + kProbeDirections]) that is at least door_probe_clearance_m from every surface, until
-// visit returns true; returns whether it did.
+// rays[k + kProbeDirections]) that is at least door_probe_clearance_m from every observed
+// surface, until visit returns true; returns whether it did. `visited` counts the points
+// visited. Unobserved space within the clearance does not skip a point: it is no evidence of a
+// surface the point grazes, and its short rays are what make an unobserved passage narrow.
 using Rays = std::array<ProbeRay, 2 * kProbeDirections>;
 template <class Visit>
 bool anyProbePoint(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                   double floor_z_m, const RoomsConfig& config, Visit&& visit) {
+                   double floor_z_m, const RoomsConfig& config, std::size_t& visited,
+                   Visit&& visit) {
   // Half a wall's thickness: a point inside every doorway's opening is sampled.
   constexpr double kSampleSpacingM = 0.05;
   std::vector<double> heights;
@@ -143,14 +146,16 @@ bool anyProbePoint(const PassageProbe& probe, const Eigen::Vector3d& a, const Ei
        samplesNear(a.head<2>(), b.head<2>(), config.door_search_radius_m, kSampleSpacingM))
     for (double z : heights) {
       const Eigen::Vector3d origin(q.x(), q.y(), z);
-      double nearest = config.max_door_width_m;
+      double nearest_surface = config.max_door_width_m;
       for (std::size_t k = 0; k < ray.size(); ++k) {
         ray[k] = probe.cast(origin, direction(k), config.max_door_width_m);
-        nearest = std::min(nearest, ray[k].distance_m);
+        if (ray[k].stop == RayStop::kSurface)
+          nearest_surface = std::min(nearest_surface, ray[k].distance_m);
       }
       // A point a robot could not pass (beside a wall, on furniture) is no doorway's middle:
       // its chords along the surface it touches are no evidence.
-      if (nearest < config.door_probe_clearance_m) continue;
+      if (nearest_surface < config.door_probe_clearance_m) continue;
+      ++visited;
       if (visit(origin, ray)) return true;
     }
   return false;
@@ -161,7 +166,8 @@ bool anyProbePoint(const PassageProbe& probe, const Eigen::Vector3d& a, const Ei
 bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double floor_z_m, const RoomsConfig& config) {
   const double width = config.max_door_width_m;
-  const bool narrow = anyProbePoint(probe, a, b, floor_z_m, config,
+  std::size_t visited = 0;
+  const bool narrow = anyProbePoint(probe, a, b, floor_z_m, config, visited,
                                     [&](const Eigen::Vector3d&, const Rays& ray) {
                                       for (std::size_t k = 0; k < kProbeDirections; ++k)
                                         if (ray[k].distance_m +
@@ -170,7 +176,9 @@ bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Ei
                                           return true;
                                       return false;
                                     });
-  return !narrow;
+  // Open only on evidence: a passage with no point clear of its surfaces (one the robot
+  // squeezes through) keeps the clearance-only rule, as an unobserved one does.
+  return !narrow && visited > 0;
 }
 
 bool isConfirmedDoorway(const PassageProbe& probe, const Eigen::Vector3d& a,
@@ -181,8 +189,10 @@ bool isConfirmedDoorway(const PassageProbe& probe, const Eigen::Vector3d& a,
   const Eigen::Vector2d reach = config.door_search_radius_m * ab.normalized();
   const Eigen::Vector2d edge0 = a2 - reach, edge1 = b2 + reach;
   const double width = config.max_door_width_m;
+  std::size_t visited = 0;
   return anyProbePoint(
-      probe, a, b, floor_z_m, config, [&](const Eigen::Vector3d& origin, const Rays& ray) {
+      probe, a, b, floor_z_m, config, visited,
+      [&](const Eigen::Vector3d& origin, const Rays& ray) {
         bool jambs = false;
         for (std::size_t k = 0; k < kProbeDirections && !jambs; ++k) {
           const ProbeRay& fwd = ray[k];

@@ -175,6 +175,21 @@ TEST(PassageProbe, ADoorwayHasWallsOnBothSidesAndAFurnitureGapDoesNot) {
   EXPECT_FALSE(isOpenPassage(tablesScene().probe(), a, b, -1.0, config));
 }
 
+TEST(PassageProbe, APassageNoPointOfWhichIsClearOfItsWallsIsNotOpen) {
+  // A 0.45 m doorway under a ceiling-high opening, probed only on the segment through it (no
+  // search radius): every point lies within door_probe_clearance_m (0.25) of a jamb, so no
+  // chord is tested. No evidence of an open passage: not open (the clearance-only rule
+  // stands). A point 0.1 m before the wall is clear of it and sees chords along it, as long as
+  // the room: a passage tested there is open.
+  BoxMesh m = roomShell();
+  m.add({4.0, 0.0, 0.0}, {4.2, 1.775, 2.5});
+  m.add({4.0, 2.225, 0.0}, {4.2, 4.0, 2.5});
+  RoomsConfig config;
+  config.door_search_radius_m = 0.0;
+  EXPECT_FALSE(isOpenPassage(m.probe(), {4.05, 2.0, 1.0}, {4.15, 2.0, 1.0}, 0.0, config));
+  EXPECT_TRUE(isOpenPassage(m.probe(), {3.9, 2.0, 1.0}, {3.9, 2.0, 1.0}, 0.0, config));
+}
+
 std::size_t numRooms(const dsg::SceneGraph& g) { return g.numNodes(dsg::layout::kRoomLayer); }
 
 TEST(RoomFinder, TwoTablesFormingANarrowGapStayOneRoom) {
@@ -275,6 +290,29 @@ TEST(VoxelMapPassageProbe, RaysStopAtObservedWallsAndAtUnobservedSpace) {
   EXPECT_EQ(probe.cast({6.0, 1.5, 1.7}, Eigen::Vector3d::UnitX(), 5.0).stop, RayStop::kUnobserved);
   EXPECT_EQ(probe.cast(o, Eigen::Vector3d::UnitX(), 5.0).stop, RayStop::kSurface);
   EXPECT_EQ(probe.cast(o, Eigen::Vector3d::UnitX(), 1.0).stop, RayStop::kRange);
+}
+
+TEST(VoxelMapPassageProbe, APassageUnobservedAtJambHeightIsNotOpen) {
+  // Two tables with a 0.8 m gap: open above them (isOpenPassage is true on their mesh), but a
+  // camera 0.5 m up looking 0.7 rad down observed nothing at jamb height (1.7-1.9 m). Every
+  // probe point there has unobserved space all round: no evidence of openness, so the passage
+  // is not open and the clearance-only rule cuts it (unobserved = wall). Until session 8 such
+  // points were skipped as if they grazed a wall, and a passage with no tested point was open.
+  places::testing::SyntheticScene scene;
+  scene.addRoom({0.0, 0.0, 0.0}, {8.2, 4.0, 2.5});
+  scene.addBox({3.6, 0.0, 0.0}, {4.6, 1.6, 0.75}, 10, 2);
+  scene.addBox({3.6, 2.4, 0.0}, {4.6, 4.0, 0.75}, 10, 3);
+  places::VoxelMap map;
+  const auto k = places::testing::intrinsics(160, 120, 90.0);
+  for (const Eigen::Vector3d& eye : {Eigen::Vector3d(2.0, 2.0, 0.5), Eigen::Vector3d(6.2, 2.0, 0.5)})
+    for (int i = 0; i < 8; ++i)
+      map.integrate(scene.render(k, render::sensorPose(eye, 2 * M_PI * i / 8, 0.7)));
+  const VoxelMapPassageProbe probe(map);
+  const Eigen::Vector3d a(3.75, 1.75, 1.0), b(4.1, 2.0, 1.0);
+  EXPECT_EQ(probe.cast({4.1, 2.0, 1.7}, Eigen::Vector3d::UnitX(), 1.2).stop, RayStop::kUnobserved);
+  EXPECT_TRUE(isOpenPassage(tablesScene().probe(), a, b, 0.0, RoomsConfig{}));
+  EXPECT_FALSE(isOpenPassage(probe, a, b, 0.0, RoomsConfig{}));
+  EXPECT_FALSE(isConfirmedDoorway(probe, a, b, 0.0, RoomsConfig{}));
 }
 
 }  // namespace

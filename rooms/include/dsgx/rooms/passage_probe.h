@@ -88,10 +88,12 @@ class VoxelMapPassageProbe : public PassageProbe {
 // door-jamb height: at every height floor_z_m + door_probe_min_height_m ..
 // door_probe_max_height_m (step door_probe_step_m) and every point within door_search_radius_m
 // of the segment (a 5 cm grid, nearest first: the narrowest spot of a passage can lie just
-// inside a room, beside its door) at least door_probe_clearance_m from every surface (a point
-// grazing a wall sees chords along its bumps), every horizontal chord through the point
+// inside a room, beside its door) at least door_probe_clearance_m from every observed surface (a
+// point grazing a wall sees chords along its bumps; unobserved space near a point does not skip
+// it, its short rays make the passage narrow), every horizontal chord through the point
 // (kProbeDirections directions over 180 deg) is at least max_door_width_m long. False as soon
-// as one chord is shorter (walls a door's width apart). Cost: a doorway is usually found at the
+// as one chord is shorter (walls a door's width apart), and false when no point is clear of the
+// surfaces (no evidence of openness). Cost: a doorway is usually found at the
 // first points; an open passage tests them all (~1e6 cell lookups).
 inline constexpr int kProbeDirections = 8;
 bool isOpenPassage(const PassageProbe& probe, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
