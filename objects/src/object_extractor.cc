@@ -200,9 +200,10 @@ ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::S
   core::ScopedTimer timer(timings, "objects/update");
   checkGrid(map);
   ObjectUpdateStats stats = recluster(map, graph, dirtyBlocks(map, nullptr), timings);
-  // A batch extraction searches every box.
+  // A batch extraction searches every box not searched on its current voxels: one refitted
+  // along the axes of an earlier, partial view keeps that view's orientation.
   for (auto& [id, object] : objects_)
-    if (object.voxels_at_obb_search == 0) {
+    if (object.voxels_at_obb_search != object.voxels.size()) {
       object.summary.obb = orientedVoxelBox(object.voxels, grid_);
       object.summary.wall_extension = wallExtensionOf(map, object.summary.class_id, object.summary.obb);
       object.voxels_at_obb_search = object.voxels.size();

@@ -381,6 +381,32 @@ TEST(ObjectExtractor, DeterministicAndEqualToBatch) {
   EXPECT_EQ(inc, bat);
 }
 
+TEST(ObjectExtractor, BatchPassSearchesTheBoxesRefittedAlongEarlierAxes) {
+  // Every growth refitted along the axes of the first, partial view (refit fraction 10): a
+  // batch pass after the incremental updates (the session's finish) searches every box not
+  // searched on its final voxels, so the boxes are a batch extraction's.
+  const SyntheticScene scene = furnishedRoom();
+  ObjectsConfig config;
+  config.obb_refit_fraction = 10.0;
+  Mapped a;
+  ObjectExtractor incremental(config);
+  integrate(scene, aroundRoom({3.0, 2.4, 1.3}), a, &incremental);
+  incremental.updateAll(a.map, a.graph);
+  dsg::SceneGraph batch_graph;
+  ObjectExtractor batch(config);
+  batch.updateAll(a.map, batch_graph);
+  std::map<std::vector<places::GlobalIndex>, mesh::OrientedBox> batch_boxes;
+  for (const auto& [id, o] : batch.objects()) batch_boxes[o.voxels] = o.summary.obb;
+  ASSERT_FALSE(batch_boxes.empty());
+  for (const auto& [id, o] : incremental.objects()) {
+    ASSERT_TRUE(batch_boxes.count(o.voxels));
+    const mesh::OrientedBox& want = batch_boxes.at(o.voxels);
+    EXPECT_TRUE(o.summary.obb.center.isApprox(want.center, 1e-9)) << dsg::symbolName(id);
+    EXPECT_TRUE(o.summary.obb.half_extents_m.isApprox(want.half_extents_m, 1e-9))
+        << dsg::symbolName(id);
+  }
+}
+
 TEST(ObjectExtractor, RemovesObjectsWhoseSupportVanished) {
   const SyntheticScene scene = furnishedRoom();
   Mapped run;
