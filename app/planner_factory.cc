@@ -30,6 +30,8 @@ planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene&
   p.clearance.robot_radius_m = scene.ground_truth.robot.radius_m;
   p.clearance.max_height_m = scene.ground_truth.robot.height_m;
   p.place_graph.robot_radius_m = scene.ground_truth.robot.radius_m;
+  // The utility's uncertain band: this run's map's single observations (band_from_map).
+  planner::useMapBand(p.utility, cfg.front_end.map, "planner.utility");
   return p;
 }
 

@@ -42,4 +42,18 @@ void validateUtilityConfig(const UtilityConfig& config, const std::string& prefi
                      std::to_string(config.occupied_probability_min) + ")");
 }
 
+void useMapBand(UtilityConfig& config, const places::MapConfig& map, const std::string& prefix) {
+  if (!config.band_from_map) return;
+  const UtilityConfig defaults;
+  const auto key = [&](const char* name) { return prefix.empty() ? std::string(name) : prefix + "." + name; };
+  if (config.free_probability_max != defaults.free_probability_max ||
+      config.occupied_probability_min != defaults.occupied_probability_min)
+    throw InputError("config keys '" + key("free_probability_max") + "' / '" +
+                     key("occupied_probability_min") + "' are set, but '" + key("band_from_map") +
+                     "' is true and takes the band from the map's log-odds: set it to false to "
+                     "use them");
+  config.free_probability_max = settledFreeProbabilityMax(map);
+  config.occupied_probability_min = settledOccupiedProbabilityMin(map);
+}
+
 }  // namespace dsgx::planner

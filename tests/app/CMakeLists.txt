@@ -29,3 +29,11 @@ add_dependencies(test_compare_e2e dsgx)
 dsgx_add_test(test_cli_errors SOURCES cli_errors_test.cc LIBS)
 target_compile_definitions(test_cli_errors PRIVATE DSGX_BIN="$<TARGET_FILE:dsgx>")
 add_dependencies(test_cli_errors dsgx)
+
+# The planner factory's configuration (planner_factory.cc and the config document built in).
+dsgx_add_test(test_planner_factory
+  SOURCES planner_factory_test.cc ${PROJECT_SOURCE_DIR}/app/config_document.cc
+          ${PROJECT_SOURCE_DIR}/app/planner_factory.cc
+  LIBS dsgx::core dsgx::mesh dsgx::render dsgx::builder dsgx::eval dsgx::planner
+       dsgx::baselines dsgx::ssmi dsgx::render_gl CLI11::CLI11 fmt::fmt)
+target_include_directories(test_planner_factory PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -51,10 +51,15 @@ struct UtilityConfig {
   // count of unobserved voxels (Ch. 7, after eq. 7.16), while a hit and a miss (+0.45 ->
   // 0.61) or a hit and two misses (0.51) still count. The old 0.35 / 0.65 left a voxel seen
   // once free uncertain (0.67 nats, near an unobserved voxel's 0.69): 59 % of the utility
-  // left on a generated office, so places kept their utility after being seen. Set both when
-  // the map's `occupancy_hit_log_odds` / `occupancy_miss_log_odds` change.
+  // left on a generated office, so places kept their utility after being seen. These two
+  // values are used as set only with `band_from_map` false; with it (the default) a run takes
+  // both from its own map's hit / miss log-odds (useMapBand).
   double free_probability_max = settledFreeProbabilityMax(places::MapConfig{});
   double occupied_probability_min = settledOccupiedProbabilityMin(places::MapConfig{});
+  // Whether the band follows the run's map (`front_end.map.occupancy_hit_log_odds` /
+  // `occupancy_miss_log_odds`): the application replaces the two bounds above with that map's
+  // single observations (useMapBand). False uses free_probability_max / occupied_probability_min.
+  bool band_from_map = true;
   // Observability (dsgx's addition; the thesis counts every unobserved voxel): an unobserved
   // voxel is of interest only when a face neighbour is observed free space, i.e. on the
   // boundary a sensor can see across. Without it the never-observable voxels inside walls and
@@ -100,6 +105,8 @@ struct UtilityConfig {
     v.field("occupied_probability_min", occupied_probability_min,
             "occupancy probability at or above which an observed voxel is settled occupied",
             Range{0.5, 1.0});
+    v.field("band_from_map", band_from_map,
+            "the uncertain band is the run's map's single observations (false: the two bounds)");
     v.field("unobserved_at_frontier_only", unobserved_at_frontier_only,
             "unobserved voxels count only next to observed free space");
     v.field("sphere_margin_m", sphere_margin_m, "added to a place's radius", Range{-10.0, 10.0});
@@ -118,5 +125,12 @@ struct UtilityConfig {
 // semantic_class_weights / object_size_prior_m are checked by the evaluator, which knows the
 // room classes). Throws InputError naming the key(s).
 void validateUtilityConfig(const UtilityConfig& config, const std::string& prefix = "utility");
+
+// With `band_from_map`, sets free_probability_max / occupied_probability_min to `map`'s single
+// observations (settledFreeProbabilityMax / settledOccupiedProbabilityMin); without it, leaves
+// them. Throws InputError naming the keys when band_from_map is on and either bound differs from
+// its default, since the bound set would be silently replaced.
+void useMapBand(UtilityConfig& config, const places::MapConfig& map,
+                const std::string& prefix = "utility");
 
 }  // namespace dsgx::planner
