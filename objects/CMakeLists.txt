@@ -3,6 +3,7 @@
 # merging, attachment to the nearest place. Keep the source list alphabetical.
 add_library(dsgx_objects
   src/euclidean_clustering.cc
+  src/floor_completion.cc
   src/object_attributes.cc
   src/object_extractor.cc
   src/objects_config.cc

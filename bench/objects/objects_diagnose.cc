@@ -32,6 +32,7 @@
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/labels.h"
 #include "dsgx/mesh/scene_io.h"
+#include "dsgx/objects/floor_completion.h"
 #include "dsgx/objects/object_extractor.h"
 #include "dsgx/objects/surface_voxels.h"
 #include "dsgx/places/voxel_map.h"
@@ -282,7 +283,7 @@ int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMa
     }
   }
   fmt::print("{}: {} frames, {} objects, {} GT, {} matched: precision {:.3f} coverage {:.3f} "
-             "mean error {:.3f} m\n",
+             "mean error {:.4f} m\n",
              opt.scene, frames, found.size(), gt.objects.size(), matched,
              found.empty() ? 0.0 : double(matched) / found.size(),
              double(matched) / gt.objects.size(), matched ? total / matched : 0.0);
@@ -304,6 +305,50 @@ int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMa
                f.cls, errs[k].first, d.x(), d.y(), d.z(), f.size.x(), f.size.y(), f.size.z(),
                2 * g.box.half_extents_m.x(), 2 * g.box.half_extents_m.y(),
                2 * g.box.half_extents_m.z(), g.name);
+  }
+
+  // Which faces of the node's box are off: per axis, the node box's min and max minus the GT
+  // box's (world axis-aligned bounds of its oriented box); + beyond the GT box on the max side.
+  fmt::print("-- matched with error > 0.15 m: face offsets (node - GT) min/max per axis\n");
+  for (const auto& [err, i] : errs) {
+    if (err <= 0.15) break;
+    const Found& f = found[i];
+    const auto& g = gt.objects[match_of_found[i]];
+    const Eigen::Vector3d gh = g.box.rotation.cwiseAbs() * g.box.half_extents_m;
+    const Eigen::Vector3d lo = f.aabb.min() - (g.centroid - gh), hi = f.aabb.max() - (g.centroid + gh);
+    fmt::print("  {:14s} {:5.3f} m  x {:+.2f}/{:+.2f}  y {:+.2f}/{:+.2f}  z {:+.2f}/{:+.2f}  pts {} {}\n",
+               f.cls, err, lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z(), f.points, g.name);
+  }
+
+  fmt::print("-- matched, bottom > 0.2 m above the GT's: what lies under the box\n");
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (match_of_found[i] < 0) continue;
+    const auto& g = gt.objects[match_of_found[i]];
+    const double gt_bottom = g.centroid.z() - (g.box.rotation.cwiseAbs() * g.box.half_extents_m).z();
+    if (found[i].aabb.min().z() - gt_bottom <= 0.2) continue;
+    const auto& o = extractor.objects().at(found[i].id);
+    FloorCompletion fc;
+    fc.max_extension_m = 1.5;
+    const FloorProbe p = probeFloor(o.summary.obb, map, fc);
+    fmt::print("  {:14s} bottom +{:.2f} m: floor {} drop {:.2f} columns {} free {} surface {} {}\n",
+               found[i].cls, found[i].aabb.min().z() - gt_bottom,
+               p.floor_z_m ? fmt::format("{:.2f}", *p.floor_z_m) : std::string("none"), p.drop_m,
+               p.columns, p.open_free, p.open_surface, g.name);
+  }
+
+  fmt::print("-- boxes completed to the floor: class, drop, error (GT name) or FP\n");
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const auto& o = extractor.objects().at(found[i].id);
+    if (o.summary.floor_extension_m <= 0.0) continue;
+    const Eigen::Vector3d seen = o.summary.obb.center;
+    fmt::print("  {:14s} drop {:.2f} m at ({:.2f},{:.2f},{:.2f}) pts {}: {}\n", found[i].cls,
+               o.summary.floor_extension_m, seen.x(), seen.y(), seen.z(), found[i].points,
+               match_of_found[i] >= 0
+                   ? fmt::format("error {:.3f} m (as seen {:.3f} m) {}",
+                                 (found[i].centre - gt.objects[match_of_found[i]].centroid).norm(),
+                                 (seen + o.summary.wall_extension / 2 - gt.objects[match_of_found[i]].centroid).norm(),
+                                 gt.objects[match_of_found[i]].name)
+                   : std::string("FP"));
   }
 
   if (!opt.list_class.empty()) {

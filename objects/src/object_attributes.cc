@@ -125,8 +125,9 @@ dsg::ObjectNodeAttributes makeObjectAttributes(const ObjectSummary& s) {
   const mesh::ClassId cls{s.class_id};
   a.name = std::string(mesh::className(cls));
   a.semantic_label = s.class_id;
-  a.position = s.centroid() + s.wall_extension / 2;
-  const mesh::OrientedBox box = extendBox(s.obb, s.wall_extension);
+  const Eigen::Vector3d down(0.0, 0.0, -s.floor_extension_m);
+  a.position = s.centroid() + (s.wall_extension + down) / 2;
+  const mesh::OrientedBox box = extendBox(extendBox(s.obb, s.wall_extension), down);
   a.bounding_box.type = dsg::BoundingBox::Type::kObb;
   a.bounding_box.dimensions = 2.0 * box.half_extents_m;
   a.bounding_box.center = box.center;

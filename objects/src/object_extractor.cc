@@ -14,6 +14,7 @@
 #include "dsgx/objects/place_attachment.h"
 #include "dsgx/objects/row_split.h"
 #include "dsgx/objects/surface_voxels.h"
+#include "dsgx/objects/floor_completion.h"
 #include "dsgx/objects/wall_completion.h"
 
 namespace dsgx::objects {
@@ -136,6 +137,22 @@ Eigen::Vector3d ObjectExtractor::wallExtensionOf(const places::VoxelMap& map, st
   return wallExtension(box, map, c).value_or(Eigen::Vector3d::Zero());
 }
 
+double ObjectExtractor::floorExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,
+                                         const mesh::OrientedBox& box) const {
+  const auto& classes = config_.floor_completion_classes;
+  if (!classes.empty() &&
+      std::find(classes.begin(), classes.end(), mesh::className(mesh::ClassId{class_id})) == classes.end())
+    return 0.0;
+  const auto& legs = config_.floor_completion_on_legs_classes;
+  FloorCompletion c;
+  c.max_extension_m = config_.floor_completion_max_m;
+  c.floor_search_margin_m = config_.floor_completion_margin_m;
+  c.max_open_fraction = config_.floor_completion_max_open_fraction;
+  c.on_legs = std::find(legs.begin(), legs.end(), mesh::className(mesh::ClassId{class_id})) != legs.end();
+  c.max_support_fraction = config_.floor_completion_max_support_fraction;
+  return floorExtension(box, map, c).value_or(0.0);
+}
+
 double ObjectExtractor::instanceWidthM(std::uint16_t class_id) const {
   const auto it = config_.instance_width_per_class_m.find(
       std::string(mesh::className(mesh::ClassId{class_id})));
@@ -206,6 +223,7 @@ ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::S
     if (object.voxels_at_obb_search != object.voxels.size()) {
       object.summary.obb = orientedVoxelBox(object.voxels, grid_);
       object.summary.wall_extension = wallExtensionOf(map, object.summary.class_id, object.summary.obb);
+      object.summary.floor_extension_m = floorExtensionOf(map, object.summary.class_id, object.summary.obb);
       object.voxels_at_obb_search = object.voxels.size();
       ++stats.obb_searches;
       writeNode(graph, object);
@@ -489,6 +507,7 @@ void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph
       object.voxels_at_obb_search = 0;  // search owed
     }
     s.wall_extension = wallExtensionOf(map, s.class_id, s.obb);
+    s.floor_extension_m = floorExtensionOf(map, s.class_id, s.obb);
     object.voxels = std::move(voxels);
     if (existed) forget(id);
     ++(pending.created.count(id) ? stats.added : stats.updated);

@@ -19,6 +19,10 @@ void validateObjectsConfig(const ObjectsConfig& config, const std::string& prefi
     requireClass("max_extent_per_class_m", name);
   for (const std::string& name : config.wall_completion_classes)
     requireClass("wall_completion_classes", name);
+  for (const std::string& name : config.floor_completion_classes)
+    requireClass("floor_completion_classes", name);
+  for (const std::string& name : config.floor_completion_on_legs_classes)
+    requireClass("floor_completion_on_legs_classes", name);
   for (const auto& [name, width] : config.instance_width_per_class_m)
     requireClass("instance_width_per_class_m", name);
   for (const auto& [name, n] : config.min_points_per_class) requireClass("min_points_per_class", name);

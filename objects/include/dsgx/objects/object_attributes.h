@@ -51,12 +51,16 @@ struct ObjectSummary {
   // Outward move of one box face to the wall the object stands against (wall_completion.h),
   // zero when the box is as observed [m].
   Eigen::Vector3d wall_extension = Eigen::Vector3d::Zero();
+  // Downward move of the bottom face to the floor under a hidden lower part
+  // (floor_completion.h), zero when the box is as observed [m].
+  double floor_extension_m = 0.0;
   Eigen::Vector3d centroid() const { return aabb.center(); }
 };
 
 // ObjectNodeAttributes: name = class name, semantic_label = class id, position = centroid
 // (centre of the axis-aligned bounds, as the ground truth defines it) moved by half the wall
-// extension, bounding_box = the OBB (type kObb) extended to the wall (extendBox),
+// and floor extensions, bounding_box = the OBB (type kObb) extended to the wall and the floor
+// (extendBox),
 // orientation = its rotation, color = mesh::classColor, metadata
 // class_probabilities, aabb {"min", "max"}, num_points.
 dsg::ObjectNodeAttributes makeObjectAttributes(const ObjectSummary& summary);

@@ -116,6 +116,10 @@ class ObjectExtractor {
   // is not in wall_completion_classes).
   Eigen::Vector3d wallExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,
                                   const mesh::OrientedBox& box) const;
+  // The box's completion down to the floor (floor_completion.h; zero when none or when the
+  // class is not in floor_completion_classes, if that is set).
+  double floorExtensionOf(const places::VoxelMap& map, std::uint16_t class_id,
+                          const mesh::OrientedBox& box) const;
   // Whether two objects (boxes, voxel counts, classes) merge: their boxes contain each other
   // (merge_containment_ratio), or one is a fragment of the other (fragment_gap_m,
   // fragment_max_ratio; same class only), or a small piece touching it (fragment_touch_*).

@@ -106,6 +106,29 @@ struct ObjectsConfig {
                                                        "dresser", "shelf", "sofa", "wardrobe"};
   double wall_completion_lateral_m = 0.4;
   int wall_completion_min_voxels = 4;
+  // Box completion down to the floor (floor_completion.h): an object whose lower part was
+  // never seen (a chair behind a table, a cabinet behind a counter), with no observed free
+  // space and no other surface under its footprint down to the observed floor, gets its
+  // bottom face moved to the floor, by at most floor_completion_max_m; 0 disables.
+  // floor_completion_classes empty: every class.
+  // The classes: furniture that stands on the floor, lamps and boxes (a floor lamp's pole is
+  // thinner than a voxel; a lamp or box on furniture is stopped by the support ring). Not
+  // plants, TVs, monitors (on furniture whose top they may hide entirely: apartment_3bed's
+  // flowers on a sill moved 0.33 m down) nor pipes (their top is as often unseen as their
+  // bottom). Measured on the five bundled tours (objects/README.md): the mean centroid error
+  // fell on every one.
+  double floor_completion_max_m = 1.0;
+  std::vector<std::string> floor_completion_classes = {
+      "bathtub",  "bed",          "bench", "bookshelf", "box",   "cabinet", "chair",
+      "counter",  "desk",         "dishwasher", "dresser", "fireplace", "lamp", "nightstand",
+      "oven",     "piano",        "radiator", "refrigerator", "sink", "sofa", "stool",
+      "stove",    "table",        "toilet", "trash_can", "wardrobe", "washing_machine"};
+  double floor_completion_margin_m = 1.0;
+  double floor_completion_max_open_fraction = 0.1;
+  double floor_completion_max_support_fraction = 0.5;  // FloorCompletion::max_support_fraction
+  // Classes standing on legs thinner than a voxel: free space seen under them does not stop
+  // the completion (only a surface they stand on does).
+  std::vector<std::string> floor_completion_on_legs_classes = {"chair", "stool", "table"};
   // Classes whose mean probability is below this are folded into "other" in the
   // class_probabilities metadata.
   double min_listed_probability = 0.01;
@@ -172,6 +195,21 @@ struct ObjectsConfig {
             "the wall is sought this far beside the box face", Range{0.0, 10.0});
     v.field("wall_completion_min_voxels", wall_completion_min_voxels,
             "wall surface voxels in a slice that make a wall", Range{1, 1e6});
+    v.field("floor_completion_max_m", floor_completion_max_m,
+            "farthest floor a box with a hidden lower part is extended down to (0: off)",
+            Range{0.0, 10.0});
+    v.field("floor_completion_classes", floor_completion_classes,
+            "classes whose boxes are completed down to the floor (empty: all)");
+    v.field("floor_completion_margin_m", floor_completion_margin_m,
+            "the floor is sought this far around the box's footprint", Range{0.0, 10.0});
+    v.field("floor_completion_max_open_fraction", floor_completion_max_open_fraction,
+            "share of footprint columns with free space or a surface below that still completes",
+            Range{0.0, 1.0});
+    v.field("floor_completion_max_support_fraction", floor_completion_max_support_fraction,
+            "share of the ring round a box's bottom that is another surface: it stands on it",
+            Range{0.0, 1.0});
+    v.field("floor_completion_on_legs_classes", floor_completion_on_legs_classes,
+            "classes on thin legs: free space under them does not stop the completion");
     v.field("min_listed_probability", min_listed_probability,
             "classes below this mean probability are folded into 'other'", Range{0.0, 1.0});
     v.field("attach_to_places", attach_to_places, "give each object its nearest place as parent");
