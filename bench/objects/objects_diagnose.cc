@@ -184,6 +184,41 @@ int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMa
           std::size_t frames, const std::map<std::uint32_t, std::size_t>& seen_pixels,
           const ObjectsConfig& ocfg, bool quiet);
 
+// For the GT objects the tour never saw: the tour, its sensor and camera (set by run()).
+struct TourView {
+  const std::vector<mesh::TourPose>* tour = nullptr;
+  const render::Sensor* sensor = nullptr;
+  double eye_z_m = 0.0, pitch_rad = 0.0;
+};
+TourView g_view;
+
+// Where a never-seen GT object is: its room, the nearest tour viewpoint, the elevation of its
+// centre from there, and what a camera there pointed straight at it sees (pixels of the
+// object, the class at the image centre and its depth against the object's distance).
+std::string whereUnseen(const mesh::GroundTruth& gt, const mesh::GtObject& g) {
+  if (!g_view.tour || g_view.tour->empty()) return {};
+  std::string room = "no room";
+  for (const auto& r : gt.rooms)
+    if (r.id == g.room)
+      room = fmt::format("room {} '{}' {}", r.id, r.label, r.counted ? "counted" : "uncounted (" + r.not_counted_reason + ")");
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  for (const auto& p : *g_view.tour)
+    if ((p.xy - g.centroid.head<2>()).norm() < best) best = (p.xy - g.centroid.head<2>()).norm(), xy = p.xy;
+  const Eigen::Vector3d eye(xy.x(), xy.y(), g_view.eye_z_m);
+  const Eigen::Vector3d d = g.centroid - eye;
+  const double yaw = std::atan2(d.y(), d.x()), elevation = std::atan2(d.z(), d.head<2>().norm());
+  const render::Frame f = g_view.sensor->render(render::sensorPose(eye, yaw, -elevation), 0);
+  std::size_t px = 0;
+  for (std::size_t i = 0; i < f.pixelCount(); ++i) px += f.instance_id[i] == g.instance;
+  const std::size_t c = (f.intrinsics.height / 2) * f.intrinsics.width + f.intrinsics.width / 2;
+  return fmt::format(" | {}; nearest viewpoint {:.2f} m, elevation {:+.0f} deg (camera {:+.0f}..{:+.0f}); "
+                     "aimed at it: {} px, centre hits {} at {:.2f} m (object {:.2f} m)",
+                     room, best, elevation * 180 / M_PI, -g_view.pitch_rad * 180 / M_PI - 23.4,
+                     -g_view.pitch_rad * 180 / M_PI + 23.4 + 0.5 * 180 / M_PI, px,
+                     mesh::className(mesh::ClassId{f.class_id[c]}), f.depth_m[c], d.norm());
+}
+
 int run(const Options& opt) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
   const mesh::Scene scene = mesh::loadScene(opt.scene, mesh::ImportConfig{});
@@ -229,6 +264,7 @@ int run(const Options& opt) {
     }
     if (!opt.map_cache.empty()) writeCache(opt.map_cache, map, frames, seen_pixels);
   }
+  g_view = {&tour, &sensor, floor_z + camera_height_m, camera_pitch_rad};
   int rc = score(opt, gt, map, frames, seen_pixels, ocfg, opt.quiet);
   for (const std::string& v : opt.variants) {
     std::vector<std::string> sets = opt.sets;
@@ -458,6 +494,7 @@ int score(const Options& opt, const mesh::GroundTruth& gt, const places::VoxelMa
                near >= 0 ? fmt::format("{:.2f} m ({} pts, {})", best, found[near].points,
                                        match_of_found[near] >= 0 ? "matched" : "unmatched")
                          : std::string("none"));
+    if (px == 0) fmt::print("    {}\n", whereUnseen(gt, g));
   }
   return 0;
 }
