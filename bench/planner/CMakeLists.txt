@@ -11,3 +11,7 @@ add_executable(bench_decision bench_decision.cc)
 target_link_libraries(bench_decision PRIVATE dsgx::planner dsgx::builder dsgx::mesh dsgx::render
                       dsgx::rooms benchmark::benchmark)
 dsgx_target_warnings(bench_decision)
+# Development tool: replay a trajectory and count places that keep their id but move (churn).
+add_executable(place_churn place_churn.cc)
+target_link_libraries(place_churn PRIVATE dsgx::builder dsgx::mesh nlohmann_json::nlohmann_json)
+dsgx_target_warnings(place_churn)

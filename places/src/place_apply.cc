@@ -23,8 +23,8 @@ std::map<std::size_t, NodeId> matchClusters(const PlaceIndex& index, const Regio
   const int r = static_cast<int>(std::ceil(radius_m / geo.blockSizeM()));
   std::vector<std::tuple<double, std::size_t, NodeId>> pairs;
   for (const std::size_t c : kept) {
-    const Candidate& seed = candidates[clusters[c].seed];
-    const BlockIndex cell = geo.blockOf(seed.index);
+    const Candidate& node = candidates[clusters[c].node];
+    const BlockIndex cell = geo.blockOf(node.index);
     for (int dz = -r; dz <= r; ++dz)
       for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
@@ -32,7 +32,7 @@ std::map<std::size_t, NodeId> matchClusters(const PlaceIndex& index, const Regio
           if (it == index.place_cells.end()) continue;
           for (const NodeId p : it->second) {
             if (!plan.old_set.count(p)) continue;
-            const double d = (index.places.at(p).position_m - seed.position_m).norm();
+            const double d = (index.places.at(p).position_m - node.position_m).norm();
             if (d <= radius_m) pairs.emplace_back(d, c, p);
           }
         }
@@ -77,7 +77,7 @@ void removePlaceEdges(dsg::SceneGraph& graph, NodeId id) {
 }
 
 // Creates or updates the place node; other attribute fields (metadata, ...) are kept.
-void writeNode(dsg::SceneGraph& graph, NodeId id, const Candidate& seed, std::uint64_t stamp_ns) {
+void writeNode(dsg::SceneGraph& graph, NodeId id, const Candidate& at, std::uint64_t stamp_ns) {
   dsg::Node* node = graph.findNode(id);
   dsg::PlaceNodeAttributes* attrs = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
   if (!attrs) {
@@ -85,9 +85,9 @@ void writeNode(dsg::SceneGraph& graph, NodeId id, const Candidate& seed, std::ui
     attrs = graph.addNode(dsg::layout::kPlaceLayer, id, dsg::PlaceNodeAttributes{})
                 .as<dsg::PlaceNodeAttributes>();
   }
-  attrs->position = seed.position_m;
-  attrs->distance = seed.distance_m;
-  attrs->num_basis_points = static_cast<std::uint32_t>(seed.num_basis_points);
+  attrs->position = at.position_m;
+  attrs->distance = at.distance_m;
+  attrs->num_basis_points = static_cast<std::uint32_t>(at.num_basis_points);
   attrs->last_update_time_ns = stamp_ns;
   attrs->is_active = true;
 }
@@ -151,18 +151,18 @@ void applyRegion(PlaceIndex& index, const RegionPlan& plan, const std::vector<Ca
   std::set<NodeId> now_active;
   for (const std::size_t c : kept) {
     const NodeId id = id_of[c];
-    const Candidate& seed = candidates[clusters[c].seed];
+    const Candidate& node = candidates[clusters[c].node];
     if (matched.count(id)) {
       ++stats.kept;
-      if ((index.places.at(id).position_m - seed.position_m).norm() > 1e-9) ++stats.moved;
+      if ((index.places.at(id).position_m - node.position_m).norm() > 1e-9) ++stats.moved;
       eraseRecord(index, id);
     } else {
       ++stats.added;
     }
-    writeNode(graph, id, seed, stamp_ns);
+    writeNode(graph, id, node, stamp_ns);
     PlaceRecord rec;
-    rec.position_m = seed.position_m;
-    rec.cell = geo.blockOf(seed.index);
+    rec.position_m = node.position_m;
+    rec.cell = geo.blockOf(node.index);
     for (const std::size_t i : clusters[c].members) rec.voxels.push_back(candidates[i].index);
     std::sort(rec.voxels.begin(), rec.voxels.end());
     for (const GlobalIndex& g : rec.voxels) index.labels.at(g) = id;

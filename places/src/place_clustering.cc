@@ -47,6 +47,7 @@ Clustering clusterCandidates(std::vector<Candidate>& candidates, double compress
     const std::size_t id = out.clusters.size();
     Cluster c;
     c.seed = s;
+    c.node = s;
     owner[s] = id;
     frontier.assign(1, s);
     const Eigen::Vector3d& seed_p = candidates[s].position_m;

@@ -22,9 +22,12 @@ struct Candidate {
   int num_basis_points = 0;
 };
 
-// One cluster: indices into the (sorted) candidate vector; `seed` is members.front().
+// One cluster: indices into the (sorted) candidate vector; `seed` is members.front(). `node` is
+// the member the place node stands at: the seed, unless the position hysteresis keeps the
+// place at its previous voxel (place_extractor.cc).
 struct Cluster {
   std::size_t seed = 0;
+  std::size_t node = 0;
   std::vector<std::size_t> members;
 };
 

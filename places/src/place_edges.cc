@@ -30,7 +30,7 @@ class EdgeBuilder {
       : index_(index), plan_(plan), candidates_(candidates), clusters_(clusters), esdf_(esdf),
         config_(config) {}
 
-  Eigen::Vector3d position(std::size_t c) const { return candidates_[clusters_[c].seed].position_m; }
+  Eigen::Vector3d position(std::size_t c) const { return candidates_[clusters_[c].node].position_m; }
 
   void addGvdEdges(const Adjacency& adj, std::vector<PendingEdge>& out) const {
     for (const auto& [a, b] : adj.clusters)
@@ -47,7 +47,7 @@ class EdgeBuilder {
     const GridGeometry& geo = esdf_.geometry();
     std::unordered_map<BlockIndex, std::vector<std::size_t>, BlockIndexHash> by_cell;
     for (std::size_t c = 0; c < clusters_.size(); ++c)
-      by_cell[geo.blockOf(candidates_[clusters_[c].seed].index)].push_back(c);
+      by_cell[geo.blockOf(candidates_[clusters_[c].node].index)].push_back(c);
     const int r = static_cast<int>(std::ceil(config_.max_edge_length_m / geo.blockSizeM()));
     const double max2 = config_.max_edge_length_m * config_.max_edge_length_m;
     const auto limit = static_cast<std::size_t>(config_.max_line_edges_per_place);
@@ -56,7 +56,7 @@ class EdgeBuilder {
       const Eigen::Vector3d pc = position(c);
       // (length, other cluster or place) in increasing length: the shortest free ones win.
       std::vector<std::tuple<double, bool, std::uint64_t>> near;
-      const BlockIndex cell = geo.blockOf(candidates_[clusters_[c].seed].index);
+      const BlockIndex cell = geo.blockOf(candidates_[clusters_[c].node].index);
       for (int dz = -r; dz <= r; ++dz)
         for (int dy = -r; dy <= r; ++dy)
           for (int dx = -r; dx <= r; ++dx) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -66,6 +67,29 @@ std::vector<Candidate> gatherCandidates(const place_detail::PlaceIndex& index, c
   return out;
 }
 
+// Position hysteresis: a cluster holding the voxel an old region place stood at keeps that place
+// there while the voxel's basis count is within `margin` of the seed's. Among several such
+// voxels (places merging) the first in seed order wins.
+void keepPreviousPositions(const place_detail::PlaceIndex& index, const RegionPlan& plan,
+                           const std::vector<Candidate>& candidates,
+                           std::vector<Cluster>& clusters, int margin) {
+  if (margin < 0 || plan.old_places.empty()) return;
+  const GridGeometry& geo = *index.geometry;
+  std::unordered_set<GlobalIndex, GlobalIndexHash> previous;
+  for (const NodeId id : plan.old_places)
+    previous.insert(geo.globalIndexOf(index.places.at(id).position_m));
+  for (Cluster& c : clusters) {
+    if (previous.count(candidates[c.seed].index)) continue;  // the best voxel is a place's already
+    const int least = candidates[c.seed].num_basis_points - margin;
+    std::optional<std::size_t> keep;
+    for (const std::size_t i : c.members)
+      if (candidates[i].num_basis_points >= least && previous.count(candidates[i].index) &&
+          (!keep || i < *keep))
+        keep = i;
+    if (keep) c.node = *keep;
+  }
+}
+
 }  // namespace
 
 PlaceExtractor::PlaceExtractor(PlacesConfig config, core::Timings* timings)
@@ -124,8 +148,10 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
   std::vector<Candidate> candidates =
       gatherCandidates(s, plan, esdf.layer(), config_.min_distance_m);
   stats.candidate_voxels = candidates.size();
-  const place_detail::Clustering clustering = place_detail::clusterCandidates(
+  place_detail::Clustering clustering = place_detail::clusterCandidates(
       candidates, config_.compression_distance_m, geo.voxels_per_side, s.labels, plan.old_set);
+  keepPreviousPositions(s, plan, candidates, clustering.clusters,
+                        config_.position_hysteresis_basis_points);
   const std::vector<Cluster>& clusters = clustering.clusters;
   stats.clusters = clusters.size();
 

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "dsgx/core/error.h"
@@ -172,6 +174,105 @@ double worstCover(const dsg::SceneGraph& a, const dsg::SceneGraph& b) {
   return worst;
 }
 
+// Position hysteresis (places.position_hysteresis_basis_points). Oracle: the rule itself, checked
+// against the ESDF after every update — a place that stayed has at most `margin` basis points
+// fewer than its cluster's best voxel; a place that moved stands at its cluster's best voxel, and
+// its old voxel left the cluster or fell more than `margin` below the best — beside an extractor
+// without hysteresis fed the same ESDF states. A pillar in an analytic room jitters by a few
+// centimetres (a sensor's noise: the best voxels flip) and then moves by 1 m (a real change).
+struct HysteresisCount {
+  std::size_t moves = 0;      // kept ids whose voxel changed
+  std::size_t violations = 0;  // places breaking the rule
+};
+
+HysteresisCount checkHysteresis(const PlaceExtractor& ex, const EsdfIntegrator& esdf,
+                                const dsg::SceneGraph& g, const std::map<NodeId, GlobalIndex>& before,
+                                int margin) {
+  const GridGeometry& geo = esdf.geometry();
+  auto basis = [&](const GlobalIndex& v) -> int { return esdf.layer().findVoxel(v)->num_basis_points; };
+  HysteresisCount out;
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
+    const auto old = before.find(id);
+    if (old == before.end()) continue;
+    const std::vector<GlobalIndex> cluster = ex.placeVoxels(id);
+    int best = 0;
+    for (const GlobalIndex& v : cluster) best = std::max(best, basis(v));
+    const GlobalIndex now = geo.globalIndexOf(place(g, id).position);
+    if (now == old->second) {
+      if (margin >= 0 && basis(now) < best - margin) ++out.violations;
+      continue;
+    }
+    ++out.moves;
+    const bool old_in_cluster = std::binary_search(cluster.begin(), cluster.end(), old->second);
+    const bool keepable = margin >= 0 && old_in_cluster && basis(old->second) >= best - margin;
+    if (basis(now) != best || keepable) ++out.violations;
+  }
+  return out;
+}
+
+std::map<NodeId, GlobalIndex> placeVoxelsById(const dsg::SceneGraph& g, const GridGeometry& geo) {
+  std::map<NodeId, GlobalIndex> out;
+  for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer))
+    out.emplace(id, geo.globalIndexOf(place(g, id).position));
+  return out;
+}
+
+TEST(PlaceExtractorTest, PositionHysteresisKeepsPlacesThroughNoiseNotThroughMoves) {
+  const GridGeometry geo{0.10, 8};
+  const double trunc = 0.3;
+  const oracle::BoxScene room = oracle::roomScene({5.0, 4.0, 2.4}, 0.2, true);
+  const auto blocks = oracle::blocksOverlapping(geo, room.region);
+  Layer<TsdfVoxel> tsdf(geo);
+  EsdfIntegrator esdf(geo, EsdfConfig{});
+  PlacesConfig off_cfg;
+  off_cfg.position_hysteresis_basis_points = -1;
+  const PlacesConfig on_cfg;
+  ASSERT_GE(on_cfg.position_hysteresis_basis_points, 0);
+  PlaceExtractor off(off_cfg), on(on_cfg);
+  dsg::SceneGraph g_off, g_on;
+  const Vector3d sensor(2.5, 2.0, 1.2);
+  auto step = [&](double pillar_x, std::uint64_t stamp) {
+    oracle::BoxScene scene = room;
+    scene.solids.push_back({{pillar_x, 1.2, 0.0}, {pillar_x + 0.5, 1.7, 2.4}});
+    oracle::writeTsdf(scene, trunc, blocks, tsdf);
+    esdf.update(tsdf, blocks);
+    const auto before_off = placeVoxelsById(g_off, geo), before_on = placeVoxelsById(g_on, geo);
+    off.update(esdf, g_off, sensor, stamp);
+    on.update(esdf, g_on, sensor, stamp);
+    return std::pair{checkHysteresis(off, esdf, g_off, before_off, -1),
+                     checkHysteresis(on, esdf, g_on, before_on, on_cfg.position_hysteresis_basis_points)};
+  };
+  step(1.5, 0);
+  ASSERT_GT(g_on.numNodes(dsg::layout::kPlaceLayer), 10u);
+  HysteresisCount noise_off, noise_on;
+  const double jitter_m[] = {0.03, -0.02, 0.04, 0.0, -0.03, 0.02, 0.05, -0.01, 0.03, 0.0};
+  for (std::size_t i = 0; i < std::size(jitter_m); ++i) {
+    const auto [a, b] = step(1.5 + jitter_m[i], i + 1);
+    noise_off.moves += a.moves, noise_off.violations += a.violations;
+    noise_on.moves += b.moves, noise_on.violations += b.violations;
+  }
+  std::printf("pillar jitter: %zu one-voxel-or-more moves without hysteresis, %zu with "
+              "(violations %zu / %zu); %zu places\n", noise_off.moves, noise_on.moves,
+              noise_off.violations, noise_on.violations, g_on.numNodes(dsg::layout::kPlaceLayer));
+  ASSERT_GT(noise_off.moves, 0u) << "the jitter must flip some best voxels";
+  EXPECT_EQ(noise_off.violations, 0u);
+  EXPECT_EQ(noise_on.violations, 0u);
+  EXPECT_LT(noise_on.moves * 2, noise_off.moves);
+
+  const auto [moved_off, moved_on] = step(2.5, 100);  // the pillar really moves by 1 m
+  std::printf("pillar moved 1 m: %zu moves without hysteresis, %zu with (violations %zu)\n",
+              moved_off.moves, moved_on.moves, moved_on.violations);
+  EXPECT_GT(moved_on.moves, 0u);
+  EXPECT_EQ(moved_on.violations, 0u);
+  for (const NodeId id : g_on.nodeIds(dsg::layout::kPlaceLayer))
+    EXPECT_TRUE(esdf.gvd().contains(geo.globalIndexOf(place(g_on, id).position)));
+  dsg::SceneGraph batch;
+  PlaceExtractor bx(on_cfg);
+  bx.extractAll(esdf, batch);
+  EXPECT_LE(worstCover(g_on, batch), on_cfg.compression_distance_m + 0.1);
+  EXPECT_LE(worstCover(batch, g_on), on_cfg.compression_distance_m + 0.1);
+}
+
 TEST(PlacesConfigTest, RejectsBadValuesNamingTheKey) {
   PlacesConfig c;
   c.compression_distance_m = -1;
@@ -185,6 +286,16 @@ TEST(PlacesConfigTest, RejectsBadValuesNamingTheKey) {
   PlacesConfig m;
   m.min_component_size = 0;
   EXPECT_THROW(PlaceExtractor{m}, InputError);
+  PlacesConfig h;
+  h.position_hysteresis_basis_points = -2;
+  try {
+    PlaceExtractor e(h);
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("places.position_hysteresis_basis_points"),
+              std::string::npos)
+        << err.what();
+  }
 }
 
 TEST(PlaceQueriesTest, NearestAndContainingPlace) {

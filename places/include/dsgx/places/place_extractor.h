@@ -8,8 +8,11 @@
 //  2. clustering: candidates sorted by (basis points desc, distance desc, index asc); the first
 //     unassigned one seeds a cluster that grows along the GVD (26-connected candidates) to
 //     every unassigned candidate within compression_distance_m of the seed. One place per
-//     cluster, at its seed — the voxel with the most basis points — with the seed's distance
-//     (the radius of its free-space sphere) and basis-point count;
+//     cluster, at its seed — the voxel with the most basis points — with that voxel's distance
+//     (the radius of its free-space sphere) and basis-point count; except that a re-extracted
+//     place stays at its previous voxel while that voxel is in the cluster and has at most
+//     position_hysteresis_basis_points fewer basis points than the seed (hysteresis: the best
+//     voxel flips with every ESDF wave's noise, which moved places by one voxel and back);
 //  3. edges: two places whose clusters touch along the GVD, when the straight segment between
 //     them is observed free space (no site, inside or unknown voxel on it); and two places at
 //     most max_edge_length_m apart whose segment keeps at least edge_clearance_m from every
@@ -77,6 +80,14 @@ struct PlacesConfig {
   // (apartment_2bed tour outside 0.092 -> 0.011). Exploration needs the footprint: without it
   // the unseen floor around the robot dropped its own places (apartment_2bed stopped at 11 s).
   double max_support_drop_m = 4.0;
+  // A re-extracted place keeps its previous voxel while that voxel is still in its cluster and
+  // has at most this many basis points fewer than the cluster's best voxel; 0 keeps it on ties
+  // of the basis count (a clearance change alone), -1 = off (always the best voxel). The best
+  // voxel flips with the ESDF's noise from frame to frame; every one-voxel move is a new place
+  // to the planner's caches and jitter to the DSG's users. Replaying 300 s of an office
+  // exploration (bench/planner/place_churn): kept ids moving by one voxel 6847 -> 1653 (-76 %),
+  // by more 6243 -> 3106, A -> B -> A 1463 -> 62; margin 2 gains 7 % more, off-centre.
+  int position_hysteresis_basis_points = 1;
 
   template <class V>
   void declare(V& v) {
@@ -97,6 +108,10 @@ struct PlacesConfig {
     v.field("max_support_drop_m", max_support_drop_m,
             "a place needs an observed surface this far below one of its GVD voxels (0 = off) [m]",
             Range{0.0, 100.0});
+    v.field("position_hysteresis_basis_points", position_hysteresis_basis_points,
+            "a place keeps its voxel while it has at most this many basis points fewer than its "
+            "cluster's best (-1 = off)",
+            Range{-1, 1000});
   }
 };
 
