@@ -29,7 +29,8 @@ struct ObjectsConfig {
   // min_points per class name, for classes whose instances are smaller than a voxel count of
   // 8 can show: a wall uplight (0.24 x 0.12 x 0.26 m) or a desk lamp leaves 4-7 surface
   // voxels of 0.10 m seen from one side.
-  std::map<std::string, double> min_points_per_class = {{"lamp", 5}};  // voxels
+  // 4 since session 8 (5 before): house_4bed +2 matched lamps, no other bundled scene changed.
+  std::map<std::string, double> min_points_per_class = {{"lamp", 4}};  // voxels
   double max_extent_m = 6.0;   // clusters whose largest AABB edge exceeds this are no objects
   std::map<std::string, double> max_extent_per_class_m;  // overrides of max_extent_m per class
 
