@@ -14,7 +14,7 @@
 // sphere that is in view.
 //
 // Pitch: the camera tilts (builder::SimulatedAgent), so a viewpoint may also choose its pitch.
-// For the targets that pitch_mode selects (with `objects` an object's box, or with `all`
+// For the targets that pitch_mode selects (objects by default: an object's box, or with `all`
 // also a place high in a room, framed as a whole shows what sits above the driving pitch's
 // view — wall lamps, upper cabinets, the tops of pipes; studio, seed 0: object coverage 0.55
 // with the fixed pitch, 0.625 with objects only, 0.70 with all; but with `all`
@@ -24,10 +24,9 @@
 // [min_pitch_rad, max_pitch_rad]; then h is the smallest distance at which the sphere is in
 // the frustum of that pitch (r / sin(vfov / 2) along the line of sight while unclamped), and
 // the viewpoint carries the pitch. Other targets are seen at the fixed camera_pitch_rad.
-// `needed`, the default, tilts for objects and for the places that the fixed pitch cannot
-// frame within the cap (high in a room smaller than the ~8 m a level-ish camera needs to see
-// 2.7 m): office_600, quick, 600 s: 14 rooms matched and 643 m³ observed, against 7 and
-// 261 m³ with `objects`; the apartments (quick, seed 0) match the same rooms and end sooner.
+// `needed` tilts for objects and for the places that the fixed pitch cannot frame within the
+// cap (high in a room smaller than the ~8 m a level-ish camera needs to see 2.7 m): office_600,
+// quick, 600 s: 14 rooms matched and 643 m³ observed, against 7 and 261 m³ with `objects`.
 //
 // Acceptance (traversability, Fig. 7.9A): the viewpoint must lie in observed free space, i.e.
 // horizontally inside the sphere of some place other than the target, and (when an ESDF check
@@ -64,7 +63,7 @@ struct ViewpointConfig {
   double vertical_fov_deg = 46.8;      // 640 x 480 at 60 deg horizontal
   double camera_height_m = 1.0;        // above the floor (agent config default)
   double camera_pitch_rad = 0.2;       // positive looks down (agent config default)
-  std::string pitch_mode = "needed";   // targets that choose their pitch: fixed (none),
+  std::string pitch_mode = "objects";  // targets that choose their pitch: fixed (none),
                                        // objects, needed (objects, and places the fixed
                                        // pitch cannot frame within the cap), all
   double min_pitch_rad = -0.6;         // chosen pitch range, positive down [rad]
