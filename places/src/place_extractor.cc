@@ -115,16 +115,19 @@ std::vector<GlobalIndex> PlaceExtractor::placeVoxels(NodeId place) const {
 
 PlaceUpdateStats PlaceExtractor::update(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
                                         const Eigen::Vector3d& sensor_m, std::uint64_t stamp_ns) {
-  return run(esdf, graph, &sensor_m, stamp_ns);
+  return run(esdf, graph, &sensor_m, stamp_ns, config_.position_hysteresis_basis_points);
 }
 
 PlaceUpdateStats PlaceExtractor::extractAll(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
                                             std::uint64_t stamp_ns) {
-  return run(esdf, graph, nullptr, stamp_ns);
+  // No hysteresis: the final graph's places stand at their clusters' best voxels, as a batch
+  // extraction of the map puts them (clearance decides rooms at 5 cm margins).
+  return run(esdf, graph, nullptr, stamp_ns, -1);
 }
 
 PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
-                                     const Eigen::Vector3d* sensor_m, std::uint64_t stamp_ns) {
+                                     const Eigen::Vector3d* sensor_m, std::uint64_t stamp_ns,
+                                     int hysteresis_basis_points) {
   core::ScopedTimer timer(timings_, "places/place_update");
   const auto t0 = std::chrono::steady_clock::now();
   State& s = *state_;
@@ -150,8 +153,7 @@ PlaceUpdateStats PlaceExtractor::run(const EsdfIntegrator& esdf, dsg::SceneGraph
   stats.candidate_voxels = candidates.size();
   place_detail::Clustering clustering = place_detail::clusterCandidates(
       candidates, config_.compression_distance_m, geo.voxels_per_side, s.labels, plan.old_set);
-  keepPreviousPositions(s, plan, candidates, clustering.clusters,
-                        config_.position_hysteresis_basis_points);
+  keepPreviousPositions(s, plan, candidates, clustering.clusters, hysteresis_basis_points);
   const std::vector<Cluster>& clusters = clustering.clusters;
   stats.clusters = clusters.size();
 

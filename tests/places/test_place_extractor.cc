@@ -271,6 +271,24 @@ TEST(PlaceExtractorTest, PositionHysteresisKeepsPlacesThroughNoiseNotThroughMove
   bx.extractAll(esdf, batch);
   EXPECT_LE(worstCover(g_on, batch), on_cfg.compression_distance_m + 0.1);
   EXPECT_LE(worstCover(batch, g_on), on_cfg.compression_distance_m + 0.1);
+
+  // The final re-extraction (extractAll, the session's finish) has no hysteresis: after more
+  // jitter has left places kept off their clusters' best voxels, every place stands at its best.
+  auto offBest = [&]() {
+    std::size_t n = 0;
+    for (const NodeId id : g_on.nodeIds(dsg::layout::kPlaceLayer)) {
+      int best = 0;
+      for (const GlobalIndex& v : on.placeVoxels(id))
+        best = std::max<int>(best, esdf.layer().findVoxel(v)->num_basis_points);
+      const GlobalIndex at = geo.globalIndexOf(place(g_on, id).position);
+      n += esdf.layer().findVoxel(at)->num_basis_points < best ? 1 : 0;
+    }
+    return n;
+  };
+  for (std::size_t i = 0; i < std::size(jitter_m); ++i) step(2.5 + jitter_m[i], 101 + i);
+  EXPECT_GT(offBest(), 0u) << "the jitter must leave some places kept off their best voxels";
+  on.extractAll(esdf, g_on, 200);
+  EXPECT_EQ(offBest(), 0u);
 }
 
 TEST(PlacesConfigTest, RejectsBadValuesNamingTheKey) {

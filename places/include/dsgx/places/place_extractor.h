@@ -12,7 +12,8 @@
 //     (the radius of its free-space sphere) and basis-point count; except that a re-extracted
 //     place stays at its previous voxel while that voxel is in the cluster and has at most
 //     position_hysteresis_basis_points fewer basis points than the seed (hysteresis: the best
-//     voxel flips with every ESDF wave's noise, which moved places by one voxel and back);
+//     voxel flips with every ESDF wave's noise, which moved places by one voxel and back;
+//     not in extractAll);
 //  3. edges: two places whose clusters touch along the GVD, when the straight segment between
 //     them is observed free space (no site, inside or unknown voxel on it); and two places at
 //     most max_edge_length_m apart whose segment keeps at least edge_clearance_m from every
@@ -153,7 +154,9 @@ class PlaceExtractor {
   PlaceUpdateStats update(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
                           const Eigen::Vector3d& sensor_m, std::uint64_t stamp_ns = 0);
 
-  // Every place re-extracted from the whole GVD (the active region = everything).
+  // Every place re-extracted from the whole GVD (the active region = everything), each at its
+  // cluster's seed: no position hysteresis (it steadies what the planner sees while mapping; the
+  // final graph's places stand where a batch extraction puts them).
   PlaceUpdateStats extractAll(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
                               std::uint64_t stamp_ns = 0);
 
@@ -173,7 +176,8 @@ class PlaceExtractor {
  private:
   struct State;
   PlaceUpdateStats run(const EsdfIntegrator& esdf, dsg::SceneGraph& graph,
-                       const Eigen::Vector3d* sensor_m, std::uint64_t stamp_ns);
+                       const Eigen::Vector3d* sensor_m, std::uint64_t stamp_ns,
+                       int hysteresis_basis_points);
 
   PlacesConfig config_;
   core::Timings* timings_;
