@@ -132,6 +132,16 @@ bool BlockInterestCache::anySettledOccupied(std::span<const VoxelRef> voxels) {
   return false;
 }
 
+bool BlockInterestCache::anySettledOccupied(const BlockIndex& b, std::span<const VoxelRef> voxels,
+                                            std::uint64_t& generation) {
+  const Local& l = local(b);
+  generation = l.generation;
+  if (l.flags.empty()) return false;
+  for (const VoxelRef& v : voxels)
+    if (l.flags[v.second] & kOccupied) return true;
+  return false;
+}
+
 void BlockInterestCache::endUpdate() {
   for (auto it = entries_.begin(); it != entries_.end();)
     it = it->second.checked == stamp_ ? std::next(it) : entries_.erase(it);

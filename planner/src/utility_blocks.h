@@ -49,6 +49,9 @@ class BlockInterestCache {
   const Entry& entry(const places::BlockIndex& b, const Entry* hint = nullptr);
   // Whether any of the voxels (all in one block) is observed with p >= occupied_min.
   bool anySettledOccupied(std::span<const VoxelRef> voxels);
+  // The same for voxels of block `b`, also giving b's generationOf() (one look-up for both).
+  bool anySettledOccupied(const places::BlockIndex& b, std::span<const VoxelRef> voxels,
+                          std::uint64_t& generation);
   // The block's Block::generation in the layer of this update (a constant when absent).
   std::uint64_t generationOf(const places::BlockIndex& b) const;
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).

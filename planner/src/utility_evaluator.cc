@@ -31,6 +31,7 @@ struct UtilityEvaluator::RegionCache {
   std::vector<Primitive> primitives;  // spheres and shells of the last build
   // The segments of `key`, in the input's order: kept while the key holds (no look-ups).
   std::vector<std::shared_ptr<detail::SharedSegment>> segments;
+  std::vector<dsg::NodeId> partners;  // the other place of each segment (increasing)
   // The voxel list each segment was counted with (null: blocked), in the same order.
   std::vector<const std::vector<detail::VoxelRef>*> counted;
   detail::RegionVoxels voxels;
@@ -49,7 +50,9 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
                   detail::SegmentCache& segments) {
   const bool same = cache.built && cache.key == in.key;
   if (same) {
-    // The same primitives: only a segment's blocking can have changed.
+    // The same primitives: only a segment's blocking can have changed (a partner may have
+    // a new id at the same voxel: the ids follow).
+    if (cache.partners != in.partners) cache.partners = in.partners;
     bool changed = false;
     for (std::size_t k = 0; k < cache.segments.size(); ++k) {
       detail::SharedSegment& s = *cache.segments[k];
@@ -58,25 +61,26 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
     }
     if (!changed) return false;
   } else {
-    // Segments kept from the last build (the same order: the other places' ids) without a
-    // look-up: the next one or the one after (a neighbour left).
+    // Segments kept from the last build, matched by the other place's id (both lists are
+    // in increasing id order: one merge, no look-up) and taken when its key is unchanged.
     std::vector<std::shared_ptr<detail::SharedSegment>> kept = std::move(cache.segments);
+    const std::vector<dsg::NodeId> kept_partners = std::move(cache.partners);
     cache.segments.clear();
     cache.segments.reserve(in.segments.size());
     std::size_t next = 0;
-    for (const detail::SegmentKey& k : in.segments) {
+    for (std::size_t i = 0; i < in.segments.size(); ++i) {
+      const detail::SegmentKey& k = in.segments[i];
+      while (next < kept.size() && kept_partners[next] < in.partners[i]) ++next;
       std::shared_ptr<detail::SharedSegment> found;
-      for (std::size_t t = next; t < std::min(next + 2, kept.size()) && !found; ++t)
-        if (kept[t]->key == k) {
-          found = std::move(kept[t]);
-          next = t + 1;
-        }
+      if (next < kept.size() && kept_partners[next] == in.partners[i] && kept[next]->key == k)
+        found = std::move(kept[next++]);
       if (found)
         segments.refresh(*found, tube_radius_m, geometry, blocks);
       else
         found = segments.get(k, tube_radius_m, geometry, blocks);
       cache.segments.push_back(std::move(found));
     }
+    cache.partners = in.partners;
     // Spheres and shells that did not change keep their voxel lists (and so their counts):
     std::vector<Cache::Primitive> old = std::move(cache.primitives);
     cache.primitives.clear();

@@ -48,8 +48,10 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> objectBox(const dsg::Node& node) {
 }
 
 // The segment from the voxel `own` to `other`, and the other end's voxel in the key.
-void addSegment(RegionInput& in, const places::GlobalIndex& own, const places::GlobalIndex& other) {
+void addSegment(RegionInput& in, const places::GlobalIndex& own, const places::GlobalIndex& other,
+                dsg::NodeId other_id) {
   in.segments.push_back(segmentKey(own, other));
+  in.partners.push_back(other_id);
   in.key.insert(in.key.end(), {static_cast<double>(other.x), static_cast<double>(other.y),
                                static_cast<double>(other.z)});
 }
@@ -125,7 +127,7 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
         }
     std::sort(near.begin(), near.end());  // by id, as the places are
     const places::GlobalIndex own = geometry.globalIndexOf(centre[k]);
-    for (std::size_t l : near) addSegment(in, own, geometry.globalIndexOf(centre[l]));
+    for (std::size_t l : near) addSegment(in, own, geometry.globalIndexOf(centre[l]), places[l]);
   }
   return out;
 }
@@ -156,7 +158,7 @@ std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,
     if (other == id) continue;
     const Eigen::Vector3d c = centreOf(other);
     if ((c - centre).squaredNorm() > max2) continue;
-    addSegment(in, own, geometry.globalIndexOf(c));
+    addSegment(in, own, geometry.globalIndexOf(c), other);
   }
   return in;
 }

@@ -21,6 +21,7 @@ struct RegionInput {
   dsg::NodeId id = 0;
   Region region;
   std::vector<SegmentKey> segments;  // canonical keys, in the other places' id order
+  std::vector<dsg::NodeId> partners;  // the other place of each segment (increasing)
   std::vector<double> key;
 };
 

@@ -94,7 +94,10 @@ std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geome
   const double outside = s.radius_m + 0.49 * geometry.voxel_size_m;
   *lo2 = -std::numeric_limits<double>::infinity();
   *hi2 = outside * outside;
-  std::vector<VoxelRef> out;
+  // Gathered in a buffer kept by the thread, then copied once at its size (a sphere holds
+  // thousands of voxels: growing the result would re-allocate it a dozen times).
+  thread_local std::vector<VoxelRef> scratch;
+  scratch.clear();
   addVoxelsSorted(boundsOf(s), geometry, [&](const Eigen::Vector3d& c) {
     const double d2 = (c - s.centre).squaredNorm();
     if (d2 <= r2) {
@@ -103,8 +106,8 @@ std::vector<VoxelRef> primitiveVoxels(const Sphere& s, const GridGeometry& geome
     }
     *hi2 = std::min(*hi2, d2);
     return false;
-  }, out);
-  return out;
+  }, scratch);
+  return std::vector<VoxelRef>(scratch.begin(), scratch.end());
 }
 
 std::vector<VoxelRef> primitiveVoxels(const Shell& s, const GridGeometry& geometry) {

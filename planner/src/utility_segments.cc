@@ -46,8 +46,8 @@ bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
 
 }  // namespace
 
-std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
-  std::vector<Eigen::Vector3i> samples;
+void segmentSamples(const Eigen::Vector3i& d, std::vector<Eigen::Vector3i>& samples) {
+  samples.clear();
   // The voxel holding 0.5 + d * i / steps (the first voxel's centre is 0.5), in integers:
   // floor((steps + 2 d i) / (2 steps)).
   const int steps = std::max(1, static_cast<int>(std::ceil(d.cast<double>().norm() / 0.25)));
@@ -59,11 +59,17 @@ std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
     for (int a = 0; a < 3; ++a) v[a] = static_cast<int>(floorDiv(steps + 2 * d[a] * i));
     if (samples.empty() || samples.back() != v) samples.push_back(v);
   }
+}
+
+std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
+  std::vector<Eigen::Vector3i> samples;
+  segmentSamples(d, samples);
   return samples;
 }
 
-std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
-                                         const std::vector<Eigen::Vector3i>& samples) {
+void segmentTube(const Eigen::Vector3i& d, double radius_v,
+                 const std::vector<Eigen::Vector3i>& samples,
+                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube) {
   // A point of the segment is within 1/8 voxel of a sample, and a sample within 1/2 voxel
   // (per axis) of its sample voxel, so a voxel of the tube is within w = radius_v + 5/8 voxels
   // (per axis) of a sample voxel. Per row (y, z) of the bounding box, those candidates form
@@ -73,9 +79,8 @@ std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius
   const Eigen::Vector3i lo = d.cwiseMin(Eigen::Vector3i::Zero()) - Eigen::Vector3i::Constant(w);
   const Eigen::Vector3i hi = d.cwiseMax(Eigen::Vector3i::Zero()) + Eigen::Vector3i::Constant(w);
   const int ny = hi.y() - lo.y() + 1, nz = hi.z() - lo.z() + 1;
-  std::vector<std::pair<int, int>> rows(static_cast<std::size_t>(ny) * nz,
-                                        {std::numeric_limits<int>::max(),
-                                         std::numeric_limits<int>::min()});
+  rows.assign(static_cast<std::size_t>(ny) * nz,
+              {std::numeric_limits<int>::max(), std::numeric_limits<int>::min()});
   for (const Eigen::Vector3i& v : samples)
     for (int z = v.z() - w; z <= v.z() + w; ++z)
       for (int y = v.y() - w; y <= v.y() + w; ++y) {
@@ -85,13 +90,20 @@ std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius
         x1 = std::max(x1, v.x() + w);
       }
   const double r2 = radius_v * radius_v;
-  std::vector<Eigen::Vector3i> tube;
+  tube.clear();
   Eigen::Vector3i o;
   std::size_t k = 0;
   for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
     for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k)
       for (o.x() = rows[k].first; o.x() <= rows[k].second; ++o.x())
         if (squaredDistance(o, d) <= r2) tube.push_back(o);
+}
+
+std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
+                                         const std::vector<Eigen::Vector3i>& samples) {
+  std::vector<std::pair<int, int>> rows;
+  std::vector<Eigen::Vector3i> tube;
+  segmentTube(d, radius_v, samples, rows, tube);
   return tube;
 }
 
@@ -128,13 +140,17 @@ std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double r
 void SegmentCache::refresh(SharedSegment& s, double radius_m,
                            const places::GridGeometry& geometry, BlockInterestCache& blocks) {
   s.used = updates_;
+  const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
   if (s.samples.empty() || s.segment.radius_m != radius_m) {
     const SegmentKey key = s.key;
     s = SharedSegment{};
     s.key = key;
     s.used = updates_;
     s.segment = {geometry.centerOf(key.lo), geometry.centerOf(key.hi), radius_m, false};
-    s.samples = translate(segmentSamples((key.hi - key.lo).vec()), key.lo, geometry, false);
+    segmentSamples(d, raw_samples_);
+    raw_key_ = key;
+    raw_valid_ = true;
+    s.samples = translate(raw_samples_, key.lo, geometry, false);
     ++built_;
   }
   if (s.checked != stamp_) {
@@ -147,18 +163,25 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
         const places::BlockIndex block = first->first;
         auto last = first;
         while (last != s.samples.end() && last->first == block) ++last;
-        s.read.emplace_back(block, blocks.generationOf(block));
-        s.blocked = blocks.anySettledOccupied(std::span<const VoxelRef>(first, last));
+        std::uint64_t generation = 0;
+        s.blocked = blocks.anySettledOccupied(block, std::span<const VoxelRef>(first, last),
+                                              generation);
+        s.read.emplace_back(block, generation);
         first = last;
       }
     }
     s.segment.blocked = s.blocked;
   }
   if (!s.blocked && !s.voxels) {
-    const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
+    // The offsets of the samples: those of the segment built last when it is this one.
+    if (!raw_valid_ || !(raw_key_ == s.key)) {
+      segmentSamples(d, raw_samples_);
+      raw_key_ = s.key;
+      raw_valid_ = true;
+    }
+    segmentTube(d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, raw_tube_);
     s.voxels = std::make_shared<const std::vector<VoxelRef>>(
-        translate(segmentTube(d, radius_m / geometry.voxel_size_m, segmentSamples(d)), s.key.lo,
-                  geometry, true));
+        translate(raw_tube_, s.key.lo, geometry, true));
   }
 }
 

@@ -68,6 +68,12 @@ struct SharedSegment {
 std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d);
 std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
                                          const std::vector<Eigen::Vector3i>& samples);
+// The same into caller-owned buffers (cleared first; `rows` is scratch), so that a cache
+// building many segments allocates only when a segment is longer than any before.
+void segmentSamples(const Eigen::Vector3i& d, std::vector<Eigen::Vector3i>& samples);
+void segmentTube(const Eigen::Vector3i& d, double radius_v,
+                 const std::vector<Eigen::Vector3i>& samples,
+                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube);
 struct SegmentTemplate {
   std::vector<Eigen::Vector3i> tube;
   std::vector<Eigen::Vector3i> samples;
@@ -105,6 +111,13 @@ class SegmentCache {
   std::uint64_t updates_ = 0;  // full updates
   std::size_t checks_ = 0;     // blocking checks re-sampled this update
   std::size_t built_ = 0;      // segments new this update
+  // Scratch of segment building (reused: no allocation per segment). `raw_samples_` holds
+  // the offsets of the segment built last (`raw_key_`), for its tube.
+  std::vector<Eigen::Vector3i> raw_samples_;
+  std::vector<Eigen::Vector3i> raw_tube_;
+  std::vector<std::pair<int, int>> rows_;
+  SegmentKey raw_key_{};
+  bool raw_valid_ = false;
 };
 
 }  // namespace dsgx::planner::detail

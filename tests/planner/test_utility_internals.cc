@@ -57,6 +57,26 @@ TEST(SegmentTemplate, TubeEqualsAScanOfTheBoundingBox) {
   }
 }
 
+// The buffer overloads (the cache's: scratch reused from segment to segment, long ones then
+// short ones) give what the returning ones give.
+TEST(SegmentTemplate, ReusedBuffersEqualFreshResults) {
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector3i> samples, tube;
+  std::vector<std::pair<int, int>> rows;
+  for (int it = 0; it < 300; ++it) {
+    const int range = it % 2 == 0 ? 30 : 3;
+    const Eigen::Vector3i d(static_cast<int>(rng() % (2 * range + 1)) - range,
+                            static_cast<int>(rng() % (2 * range + 1)) - range,
+                            static_cast<int>(rng() % 9) - 4);
+    const double radius = 0.5 + 0.25 * static_cast<double>(rng() % 4);
+    segmentSamples(d, samples);
+    segmentTube(d, radius, samples, rows, tube);
+    const SegmentTemplate t = segmentTemplate(d, radius);
+    ASSERT_EQ(samples, t.samples) << "d = " << d.transpose();
+    ASSERT_EQ(tube, t.tube) << "d = " << d.transpose() << ", radius " << radius;
+  }
+}
+
 // A segment's voxels from the cache (its tube translated to (block, linear), sorted) against
 // the tube's voxels found by a scan around the segment in global coordinates and sorted; two
 // a segment translated elsewhere has its voxels translated. Blocks of 8 voxels: a tube crosses
