@@ -216,23 +216,85 @@ ObjectUpdateStats ObjectExtractor::updateAll(const places::VoxelMap& map, dsg::S
                                              core::Timings* timings) {
   core::ScopedTimer timer(timings, "objects/update");
   checkGrid(map);
-  ObjectUpdateStats stats = recluster(map, graph, dirtyBlocks(map, nullptr), timings);
-  // A batch extraction searches every box not searched on its current voxels: one refitted
-  // along the axes of an earlier, partial view keeps that view's orientation.
-  for (auto& [id, object] : objects_)
-    if (object.voxels_at_obb_search != object.voxels.size()) {
-      object.summary.obb = orientedVoxelBox(object.voxels, grid_);
-      object.summary.wall_extension = wallExtensionOf(map, object.summary.class_id, object.summary.obb);
-      object.summary.floor_extension_m = floorExtensionOf(map, object.summary.class_id, object.summary.obb);
-      object.voxels_at_obb_search = object.voxels.size();
-      ++stats.obb_searches;
-      writeNode(graph, object);
-    }
+  ObjectUpdateStats stats;
+  const auto all = dirtyBlocks(map, nullptr);
+  stats.dirty_blocks = all.size();
+  // The batch extraction: an extractor without history clusters every voxel of the map (its
+  // ids are scratch ids, replaced by matchOntoTracked).
+  ObjectExtractor fresh(config_);
+  fresh.checkGrid(map);
+  dsg::SceneGraph scratch;
+  Pending pending = matchOntoTracked(fresh.plan(map, scratch, all, stats, timings), map, graph);
+  commit(map, graph, pending, stats, timings, true);
+  markSeen(map, all);
   if (config_.attach_to_places) {
     core::ScopedTimer attach_timer(timings, "objects/attach");
     stats.attached = attachAll(graph);
   }
   return stats;
+}
+
+ObjectExtractor::Pending ObjectExtractor::matchOntoTracked(Pending batch, const places::VoxelMap& map,
+                                                           const dsg::SceneGraph& graph) {
+  // Shared voxels between each batch object and each tracked object of its class; the most
+  // shared first (ties: smaller tracked id, then smaller batch id), one to one.
+  struct Candidate {
+    std::size_t shared;
+    dsg::NodeId tracked, batch;
+  };
+  std::vector<Candidate> candidates;
+  for (const auto& [bid, voxels] : batch.voxels) {
+    std::map<dsg::NodeId, std::size_t> votes;
+    for (const GlobalIndex& v : voxels) {
+      const auto it = owner_.find(v);
+      if (it != owner_.end() && objects_.at(it->second).summary.class_id == batch.classes.at(bid))
+        ++votes[it->second];
+    }
+    for (const auto& [id, n] : votes) candidates.push_back({n, id, bid});
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(b.shared, a.tracked, a.batch) < std::tie(a.shared, b.tracked, b.batch);
+  });
+  std::map<dsg::NodeId, dsg::NodeId> id_of;  // batch id -> node id
+  std::set<dsg::NodeId> kept;
+  for (const Candidate& c : candidates)
+    if (!id_of.count(c.batch) && !kept.count(c.tracked)) {
+      id_of[c.batch] = c.tracked;
+      kept.insert(c.tracked);
+    }
+  // No shared voxel (a re-integrated surface moved by a voxel): the nearest tracked object of
+  // the class within match_centroid_tolerance_m that kept no other (ties: smaller id).
+  Pending out;
+  for (const auto& [bid, voxels] : batch.voxels) {
+    if (id_of.count(bid)) continue;
+    const Eigen::Vector3d centre = voxelCubesAabb(voxels, map.geometry()).center();
+    std::optional<dsg::NodeId> match;
+    double best = 0.0;
+    for (const auto& [id, o] : objects_) {
+      const double d = (o.summary.centroid() - centre).norm();
+      if (!kept.count(id) && o.summary.class_id == batch.classes.at(bid) &&
+          d <= config_.match_centroid_tolerance_m && (!match || d < best))
+        best = d, match = id;
+    }
+    if (match) {
+      id_of[bid] = *match;
+      kept.insert(*match);
+    }
+  }
+  // The others are new nodes, numbered in the batch's order.
+  for (const auto& [bid, voxels] : batch.voxels)
+    if (!id_of.count(bid)) {
+      id_of[bid] = newId(graph);
+      out.created.insert(id_of[bid]);
+    }
+  for (const auto& [id, o] : objects_)
+    if (!kept.count(id)) out.removed.insert(id);
+  for (auto& [bid, voxels] : batch.voxels) {
+    out.voxels[id_of.at(bid)] = std::move(voxels);
+    out.classes[id_of.at(bid)] = batch.classes.at(bid);
+  }
+  out.surface = std::move(batch.surface);
+  return out;
 }
 
 std::size_t ObjectExtractor::attachAll(dsg::SceneGraph& graph) const {
@@ -248,6 +310,15 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
   ObjectUpdateStats stats;
   stats.dirty_blocks = dirty.size();
   if (dirty.empty()) return stats;
+  Pending pending = plan(map, graph, dirty, stats, timings);
+  commit(map, graph, pending, stats, timings, false);
+  markSeen(map, dirty);
+  return stats;
+}
+
+ObjectExtractor::Pending ObjectExtractor::plan(const places::VoxelMap& map, dsg::SceneGraph& graph,
+                                               const std::vector<BlockIndex>& dirty,
+                                               ObjectUpdateStats& stats, core::Timings* timings) {
   Pending pending;
   const places::GridGeometry& g = map.geometry();
   // Whether the pending object `id` was cut from the cluster `source` (a sibling piece).
@@ -449,13 +520,11 @@ ObjectUpdateStats ObjectExtractor::recluster(const places::VoxelMap& map, dsg::S
       break;
     }
   }
-  commit(map, graph, pending, stats, timings);
-  markSeen(map, dirty);
-  return stats;
+  return pending;
 }
 
 void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
-                             ObjectUpdateStats& stats, core::Timings* timings) {
+                             ObjectUpdateStats& stats, core::Timings* timings, bool batch) {
   const places::GridGeometry& g = map.geometry();
   for (const dsg::NodeId id : pending.removed) {
     forget(id);
@@ -492,15 +561,19 @@ void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph
         meanClassProbabilities(members, map.semanticModel(), config_.min_listed_probability);
     const bool same_set = existed && old->second.voxels == voxels;
     const double n0 = existed ? static_cast<double>(old->second.voxels_at_obb_search) : 0.0;
-    if (same_set) {
+    // A batch pass searches every box that was not searched on exactly these voxels.
+    if (same_set && (!batch || old->second.obb_exact)) {
       s.obb = old->second.summary.obb;
       object.voxels_at_obb_search = old->second.voxels_at_obb_search;
-    } else if (existed && std::abs(static_cast<double>(voxels.size()) - n0) <= config_.obb_refit_fraction * n0) {
+      object.obb_exact = old->second.obb_exact;
+    } else if (!batch && existed &&
+               std::abs(static_cast<double>(voxels.size()) - n0) <= config_.obb_refit_fraction * n0) {
       s.obb = fitCubesAlong(voxels, g, old->second.summary.obb.rotation);
       object.voxels_at_obb_search = old->second.voxels_at_obb_search;
-    } else if (stats.obb_searches < static_cast<std::size_t>(config_.max_obb_searches_per_update)) {
+    } else if (batch || stats.obb_searches < static_cast<std::size_t>(config_.max_obb_searches_per_update)) {
       s.obb = orientedVoxelBox(voxels, g);
       object.voxels_at_obb_search = voxels.size();
+      object.obb_exact = true;
       ++stats.obb_searches;
     } else {
       s.obb = uprightVoxelBox(voxels, g);
@@ -524,6 +597,7 @@ void ObjectExtractor::searchOwedBoxes(dsg::SceneGraph& graph, ObjectUpdateStats&
     if (object.voxels_at_obb_search != 0) continue;
     object.summary.obb = orientedVoxelBox(object.voxels, grid_);
     object.voxels_at_obb_search = object.voxels.size();
+    object.obb_exact = true;
     ++stats.obb_searches;
     writeNode(graph, object);
   }

@@ -490,6 +490,80 @@ TEST(ObjectExtractor, ObjectsWhoseBoxesContainEachOtherMerge) {
   }
 }
 
+// Table-class voxels x in [x0, x1], y in [0, 4], z in [0, 2].
+void paintSlab(places::VoxelMap& map, Cls c, int x0, int x1) {
+  for (int x = x0; x <= x1; ++x)
+    for (int y = 0; y <= 4; ++y)
+      for (int z = 0; z <= 2; ++z) paint(map, {x, y, z}, c);
+}
+
+std::vector<std::vector<places::GlobalIndex>> voxelSets(const ObjectExtractor& e) {
+  std::vector<std::vector<places::GlobalIndex>> out;
+  for (const auto& [id, o] : e.objects()) out.push_back(o.voxels);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Three table pieces in a row along x: A (x 0-4, 75 voxels), B (x 6-7, 30), C (x 9-13, 75).
+// B touches A and C (box gaps 0.1 m) and is small beside either (30 <= 0.6 * 75): it joins
+// the one it is tested against first; the union is then too large for the other to join
+// (75 > 0.6 * 105), and A and C lie 0.4 m apart. A batch tests clusters in voxel order: A + B,
+// C. An incremental run that saw C, then A, then B joins B to C, the older node. The finish
+// (updateAll) gives the batch's objects whatever the order of the views, with the ids of the
+// nodes that survive, and leaves an unchanged object elsewhere as it was (another module's
+// metadata included).
+TEST(ObjectExtractor, FinishGivesTheBatchObjectsWhateverTheOrderOfViewsAndKeepsIds) {
+  const Cls table = cls("table");
+  places::VoxelMap map;
+  dsg::SceneGraph graph;
+  ObjectExtractor extractor;
+  const Eigen::Vector3d sensor(0.7, 0.25, 1.0);
+  paintSlab(map, table, 9, 13);
+  paintSlab(map, cls("box"), 30, 33);
+  extractor.update(map, graph, sensor);
+  ASSERT_EQ(objectIds(graph).size(), 2u);
+  const dsg::NodeId c_id = *nearestObject(graph, table, {1.15, 0.25, 0.15});
+  const dsg::NodeId box_id = *nearestObject(graph, cls("box"), {3.2, 0.25, 0.15});
+  graph.findNode(box_id)->as<dsg::ObjectNodeAttributes>()->metadata["other_module"] = 7;
+  const dsg::ObjectNodeAttributes box_before = attrs(graph, box_id);
+  paintSlab(map, table, 0, 4);
+  extractor.update(map, graph, sensor);
+  const dsg::NodeId a_id = *nearestObject(graph, table, {0.25, 0.25, 0.15});
+  ASSERT_NE(a_id, c_id);
+  paintSlab(map, table, 6, 7);
+  extractor.update(map, graph, sensor);
+  // The history's result: B with C.
+  ASSERT_EQ(objectIds(graph).size(), 3u);
+  ASSERT_EQ(extractor.findObject(c_id)->voxels.size(), 105u);
+  ASSERT_EQ(extractor.findObject(a_id)->voxels.size(), 75u);
+
+  ObjectExtractor batch;
+  dsg::SceneGraph batch_graph;
+  batch.updateAll(map, batch_graph);
+  const auto stats = extractor.updateAll(map, graph);
+  EXPECT_TRUE(voxelSets(extractor) == voxelSets(batch));
+  EXPECT_EQ(stats.added + stats.removed, 0u);
+  EXPECT_EQ(objectIds(graph).size(), 3u);
+  ASSERT_TRUE(extractor.findObject(a_id) && extractor.findObject(c_id) && extractor.findObject(box_id));
+  EXPECT_EQ(extractor.findObject(a_id)->voxels.size(), 105u);  // A + B keeps A's id
+  EXPECT_EQ(extractor.findObject(c_id)->voxels.size(), 75u);
+  // Node attributes: the batch's, under the kept ids.
+  for (const dsg::NodeId id : {a_id, c_id}) {
+    const auto& a = attrs(graph, id);
+    const auto ref = nearestObject(batch_graph, table, a.position);
+    ASSERT_TRUE(ref);
+    EXPECT_LT((attrs(batch_graph, *ref).position - a.position).norm(), 1e-9);
+    EXPECT_TRUE(attrs(batch_graph, *ref).bounding_box.dimensions.isApprox(a.bounding_box.dimensions, 1e-9));
+  }
+  // The unchanged box: same node, attributes and metadata.
+  const auto& box = attrs(graph, box_id);
+  EXPECT_EQ(box.metadata, box_before.metadata);
+  EXPECT_EQ(box.metadata.value("other_module", 0), 7);
+  EXPECT_EQ(box.position, box_before.position);
+  EXPECT_EQ(box.bounding_box.dimensions, box_before.bounding_box.dimensions);
+  EXPECT_EQ(box.bounding_box.center, box_before.bounding_box.center);
+}
+
 // A table top (10 x 6 voxels at z = 7) and a 9-voxel piece of class `piece` spanning x in
 // [x0, x0 + 2], y = 2, z in [z0, z0 + 2]: a leg seen below the top past an occluder.
 std::size_t objectsWithPiece(Cls piece, int x0, int z0, bool incremental = false) {

@@ -76,6 +76,7 @@ struct TrackedObject {
   ObjectSummary summary;
   std::vector<places::GlobalIndex> voxels;  // member voxels, sorted
   std::size_t voxels_at_obb_search = 0;     // voxel count when the OBB axes were searched
+  bool obb_exact = false;                   // the OBB is a search on exactly `voxels`
 };
 
 class ObjectExtractor {
@@ -87,8 +88,13 @@ class ObjectExtractor {
   // Throws InputError when `map` has another grid than the one of the first update.
   ObjectUpdateStats update(const places::VoxelMap& map, dsg::SceneGraph& graph,
                            const Eigen::Vector3d& sensor_m, core::Timings* timings = nullptr);
-  // Reclusters every block of the map whatever the sensor position (a batch extraction), and
-  // attaches every object.
+  // The batch pass (the session's finish): clusters every voxel of the map from scratch, as an
+  // extractor without history would (same merges, splits and boxes: the incremental order of
+  // views leaves no trace), then matches the batch's objects onto the tracked ones (same class;
+  // most shared voxels first, ties by smaller id; then, with no shared voxel, the nearest
+  // centroid within match_centroid_tolerance_m), so a node that survives keeps its id; new
+  // ones get fresh ids in the batch's order, tracked objects left unmatched are removed. Every
+  // box not searched on exactly its voxels is searched; every object is re-attached.
   ObjectUpdateStats updateAll(const places::VoxelMap& map, dsg::SceneGraph& graph,
                               core::Timings* timings = nullptr);
   // Re-attaches every object to its nearest place; returns how many have a parent.
@@ -104,6 +110,12 @@ class ObjectExtractor {
   struct Pending;
   ObjectUpdateStats recluster(const places::VoxelMap& map, dsg::SceneGraph& graph,
                               const std::vector<places::BlockIndex>& dirty, core::Timings* timings);
+  // Clusters, matches and merges of a recluster of `dirty`, not yet written.
+  Pending plan(const places::VoxelMap& map, dsg::SceneGraph& graph,
+               const std::vector<places::BlockIndex>& dirty, ObjectUpdateStats& stats,
+               core::Timings* timings);
+  // A batch plan (another extractor's ids) renumbered onto the tracked objects (updateAll).
+  Pending matchOntoTracked(Pending batch, const places::VoxelMap& map, const dsg::SceneGraph& graph);
   void checkGrid(const places::VoxelMap& map);
   std::vector<places::BlockIndex> dirtyBlocks(const places::VoxelMap& map,
                                               const Eigen::Vector3d* sensor_m) const;
@@ -125,8 +137,10 @@ class ObjectExtractor {
   // fragment_max_ratio; same class only), or a small piece touching it (fragment_touch_*).
   bool shouldMerge(const Eigen::AlignedBox3d& a, std::size_t a_voxels, std::uint16_t a_class,
                    const Eigen::AlignedBox3d& b, std::size_t b_voxels, std::uint16_t b_class) const;
+  // Writes a plan; `batch`: every box not searched on exactly its voxels is searched (no refit,
+  // no limit).
   void commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,
-              ObjectUpdateStats& stats, core::Timings* timings);
+              ObjectUpdateStats& stats, core::Timings* timings, bool batch);
   void searchOwedBoxes(dsg::SceneGraph& graph, ObjectUpdateStats& stats, core::Timings* timings);
   void forget(dsg::NodeId id);
   void remember(TrackedObject object);
