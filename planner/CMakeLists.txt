@@ -2,6 +2,7 @@
 # graph, viewpoints, TSP ordering and navigation paths. Keep each source list alphabetical.
 set(DSGX_PLANNER_CORE_SOURCES
   src/dsg_planner.cc
+  src/dsg_planner_frontier.cc
   src/exploration.cc
   src/planner.cc
   src/target_memory.cc

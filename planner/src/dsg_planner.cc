@@ -10,6 +10,7 @@
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/planner/trajectory_terms.h"
 #include "dsgx/spectral/trajectory_utility.h"
+#include "dsg_planner_frontier.h"
 #include "target_memory.h"
 
 namespace dsgx::planner {
@@ -230,28 +231,37 @@ std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
   return gains;
 }
 
-PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationCondition& stop) {
-  core::ScopedTimer timer(timings_, "planner/decide");
-  last_ = {};
-  nav_failures_.clear();
-  PlanResult result;
+detail::FrontierBand DsgPlanner::frontierBand(const PlannerState& state) const {
+  return {state.floor_z_m, config_.clearance.min_height_m, config_.clearance.max_height_m};
+}
+
+std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state) const {
+  core::ScopedTimer timer(timings_, "planner/frontier");
+  // Only places with voxels of interest can hold frontier voxels (the evaluator counts every
+  // unobserved voxel next to observed free space); those above ε were candidates already.
+  std::vector<dsg::NodeId> ids;
+  std::map<dsg::NodeId, double> own;
+  for (const auto& [id, e] : utility_.entities()) {
+    if (!layout::isPlace(id) || e.num_voxels == 0 || e.own_utility > config_.utility.epsilon)
+      continue;
+    ids.push_back(id);
+    own[id] = e.own_utility;
+  }
+  std::vector<Candidate> out;
+  for (const detail::FrontierPlace& f :
+       detail::frontierPlaces(*state.graph, *state.map, ids, frontierBand(state),
+                              static_cast<std::size_t>(config_.frontier_min_voxels)))
+    out.push_back({f.id, own[f.id]});
+  // By decreasing utility, as UtilityEvaluator::candidates (ties: the lower id).
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
+  return out;
+}
+
+bool DsgPlanner::decideAmong(std::vector<Group> groups, const PlannerState& state,
+                             const TerminationCondition& stop, const std::string& prefix,
+                             PlanResult& result) {
   const dsg::SceneGraph& graph = *state.graph;
-  utility_.update(graph, *state.map, timings_);
-  last_.total_utility = utility_.total();
-  place_paths_.update(graph);
-  if (clearance_esdf_ != state.esdf || !clearance_) {
-    clearance_ = std::make_unique<EsdfClearance>(state.esdf->layer(), config_.clearance);
-    sampler_ = std::make_unique<ViewpointSampler>(config_.viewpoints, &place_paths_, clearance_.get());
-    clearance_esdf_ = state.esdf;
-  }
-  if (stop && stop()) {
-    result.status = PlannerStatus::kAborted;
-    result.message = "stopped before a decision";
-    return result;
-  }
-  const std::vector<Candidate> candidates = utility_.candidates();
-  last_.candidates = candidates.size();
-  std::vector<Group> groups = groupCandidates(graph, candidates);
   last_.groups = groups.size();
   while (!groups.empty()) {
     const Group* group = chooseGroup(groups, state);
@@ -305,7 +315,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
       if (stop && stop()) {
         result.status = PlannerStatus::kAborted;
         result.message = "stopped while planning the path";
-        return result;
+        return true;
       }
       const ViewpointSample& s = samples[tour.order[k] - 1];
       ++last_.navigation_attempts;
@@ -323,7 +333,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
       for (std::size_t j = k + 1; j < tour.order.size(); ++j)
         result.tour.push_back(samples[tour.order[j] - 1].viewpoint);
       last_.trajectory_gain = gains[tour.order[k] - 1];
-      result.message = fmt::format(
+      result.message = prefix + fmt::format(
           "{} candidates in {} rooms; room {} (utility {:.1f}); goal {} (utility {:.1f}) via a "
           "{:.1f} m path; {} viewpoints ordered{}",
           last_.candidates, last_.groups, last_.room ? dsg::symbolName(last_.room) : "-",
@@ -332,7 +342,7 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
       current_room_ = group->room;
       current_goal_ = s.viewpoint;
       current_keyed_ = keyed[tour.order[k] - 1];
-      return result;
+      return true;
     }
     // Nothing in this room was reachable: the next room.
     if (current_room_ == group->room) current_room_.reset();
@@ -342,10 +352,54 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
                  groups.end());
     result.status = PlannerStatus::kUnreachable;
   }
+  return false;
+}
+
+PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationCondition& stop) {
+  core::ScopedTimer timer(timings_, "planner/decide");
+  last_ = {};
+  nav_failures_.clear();
+  frontier_goal_ = false;
+  PlanResult result;
+  const dsg::SceneGraph& graph = *state.graph;
+  utility_.update(graph, *state.map, timings_);
+  last_.total_utility = utility_.total();
+  place_paths_.update(graph);
+  if (clearance_esdf_ != state.esdf || !clearance_) {
+    clearance_ = std::make_unique<EsdfClearance>(state.esdf->layer(), config_.clearance);
+    sampler_ = std::make_unique<ViewpointSampler>(config_.viewpoints, &place_paths_, clearance_.get());
+    clearance_esdf_ = state.esdf;
+  }
+  if (stop && stop()) {
+    result.status = PlannerStatus::kAborted;
+    result.message = "stopped before a decision";
+    return result;
+  }
+  const std::vector<Candidate> candidates = utility_.candidates();
+  last_.candidates = candidates.size();
+  if (decideAmong(groupCandidates(graph, candidates), state, stop, "", result)) return result;
+  if (config_.frontier_fallback) {
+    // No goal among the candidates above ε: a place where free space continues unobserved at
+    // the robot's height is a candidate still (dsg_planner_frontier.h).
+    const std::vector<Candidate> frontier = frontierCandidates(state);
+    last_.frontier_candidates = frontier.size();
+    if (!frontier.empty()) {
+      frontier_goal_ = true;
+      last_.navigation_attempts = 0;  // the fallback has its own attempts
+      const std::string prefix = fmt::format("frontier ({} places): ", frontier.size());
+      if (decideAmong(groupCandidates(graph, frontier), state, stop, prefix, result))
+        return result;
+      frontier_goal_ = false;
+    }
+  }
   if (result.status != PlannerStatus::kUnreachable) {
     result.status = PlannerStatus::kNoCandidates;
-    result.message = fmt::format("no entity has utility above {:.2f} with a viewpoint left",
-                                 config_.utility.epsilon);
+    result.message = fmt::format(
+        "no entity has utility above {:.2f} with a viewpoint left{}", config_.utility.epsilon,
+        config_.frontier_fallback
+            ? fmt::format(", no driving-height frontier place with one ({} such places)",
+                          last_.frontier_candidates)
+            : std::string());
   } else {
     result.message = "no viewpoint of any candidate is reachable (navigation:";
     for (const auto& [status, count] : nav_failures_) result.message += fmt::format(" {} x{}", status, count);
@@ -358,6 +412,15 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
 bool DsgPlanner::shouldReplan(const PlannerState& state) {
   if (!current_goal_) return false;
   core::ScopedTimer timer(timings_, "planner/should_replan");
+  if (frontier_goal_) {
+    // A frontier goal holds ≤ ε: it lasts while its place still borders unobserved space.
+    const dsg::Node* node = state.graph->findNode(current_goal_->target);
+    const auto* place = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
+    return place == nullptr ||
+           detail::countFrontierVoxels(*state.map, place->position, place->distance,
+                                       frontierBand(state)) <
+               static_cast<std::size_t>(config_.frontier_min_voxels);
+  }
   // Only the goal's own region is brought up to date (the next plan() updates everything).
   const std::optional<double> own =
       utility_.currentOwnUtility(*state.graph, *state.map, current_goal_->target);

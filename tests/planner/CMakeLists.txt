@@ -9,3 +9,5 @@ dsgx_add_test(test_planner_exploration SOURCES test_exploration.cc
 dsgx_add_test(test_planner_utility_internals SOURCES test_utility_internals.cc LIBS dsgx::planner)
 target_include_directories(test_planner_utility_internals PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 dsgx_add_test(test_planner_navigation_clearance SOURCES test_navigation_clearance.cc LIBS dsgx::planner)
+dsgx_add_test(test_planner_dsg_planner_frontier SOURCES test_dsg_planner_frontier.cc LIBS dsgx::planner)
+target_include_directories(test_planner_dsg_planner_frontier PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

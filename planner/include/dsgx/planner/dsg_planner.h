@@ -1,6 +1,6 @@
 #pragma once
 // dsgx's exploration strategy: the robot decides where to go by reasoning over the scene graph
-// itself (thesis Chapter 7), with no separate frontier search.
+// itself (thesis Chapter 7); a frontier test of its places is only the fallback of step 6.
 //
 // One decision (plan()):
 //  1. Utility: UtilityEvaluator::update over the DSG and the occupancy map (incremental); the
@@ -27,6 +27,12 @@
 //  5. Path: the Navigator plans the first leg only (map mode: A* over places + OMPL in the
 //     ESDF; ground_truth mode: the footprint). If it fails, the next viewpoint in the order is
 //     tried (max_navigation_attempts); the failed target's sector is blacklisted.
+//  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
+//     places on the driving-height frontier (free space continuing unobserved at the robot's
+//     body height inside the place's sphere, dsg_planner_frontier.h) go through steps 2-5 as
+//     candidates whatever their utility; such a goal is replanned once its place no longer
+//     borders unobserved space. Only when none is left is the answer no_candidates: a doorway
+//     place into a room never seen holds 20-30 nats, under ε, and a run stopped there.
 // The chosen goal and the rest of the order are returned (PlanResult::tour).
 #include <cstddef>
 #include <map>
@@ -50,7 +56,8 @@
 namespace dsgx::planner {
 
 namespace detail {
-class TargetMemory;  // target_memory.h
+class TargetMemory;    // target_memory.h
+struct FrontierBand;   // dsg_planner_frontier.h
 }
 
 struct DsgPlannerConfig {
@@ -74,6 +81,12 @@ struct DsgPlannerConfig {
   // three rooms entered instead of two, objects coverage 0.52 -> 0.70 (0.52 with 0.5).
   double target_match_distance_m = 0.5;
   double target_match_radius_fraction = 1.0;
+  // Before declaring no_candidates, places on the driving-height frontier (at least
+  // frontier_min_voxels unobserved voxels with an observed free neighbour sideways, inside the
+  // place's sphere at the clearance band's heights) are candidates whatever their utility: a
+  // doorway place into a room never seen holds 20-30 nats, under ε (dsg_planner_frontier.h).
+  bool frontier_fallback = true;
+  int frontier_min_voxels = 5;
 
   template <class V>
   void declare(V& v) {
@@ -98,12 +111,17 @@ struct DsgPlannerConfig {
     v.field("target_match_radius_fraction", target_match_radius_fraction,
             "centres closer than this fraction of the smaller radius are one target",
             Range{0.0, 2.0});
+    v.field("frontier_fallback", frontier_fallback,
+            "before no_candidates, places on the driving-height frontier are candidates");
+    v.field("frontier_min_voxels", frontier_min_voxels,
+            "driving-height frontier voxels that make a place a frontier place", Range{1, 100000});
   }
 };
 
 // What the last decision saw (for logs, summary.json and tests).
 struct DecisionInfo {
   std::size_t candidates = 0;
+  std::size_t frontier_candidates = 0;  // frontier places of the fallback (0 when not run)
   std::size_t groups = 0;
   dsg::NodeId room = 0;  // the chosen group's room (0: candidates without a room)
   std::size_t viewpoints = 0;
@@ -154,6 +172,14 @@ class DsgPlanner : public Planner {
                                                 std::vector<ViewTarget>& keyed);
   // Counts a visit (reached or given up on) of the target remembered as keyed.id.
   void countVisit(const ViewTarget& keyed);
+  // Chooses a goal among `groups` (room, viewpoints, TSP, path) into `result`; false when none
+  // is reachable (result.status kUnreachable when navigation failed). `prefix` heads the message.
+  bool decideAmong(std::vector<Group> groups, const PlannerState& state,
+                   const TerminationCondition& stop, const std::string& prefix,
+                   PlanResult& result);
+  // The fallback's candidates: frontier places at or under ε, by decreasing utility.
+  std::vector<Candidate> frontierCandidates(const PlannerState& state) const;
+  detail::FrontierBand frontierBand(const PlannerState& state) const;
   std::vector<double> trajectoryGains(const PlannerState& state,
                                       const std::vector<ViewpointSample>& samples);
 
@@ -173,6 +199,7 @@ class DsgPlanner : public Planner {
   std::optional<dsg::NodeId> current_room_;
   std::optional<Viewpoint> current_goal_;
   std::optional<ViewTarget> current_keyed_;  // the goal's target under its remembered id
+  bool frontier_goal_ = false;  // the current goal came from the frontier fallback
   DecisionInfo last_;
   std::map<std::string, int> nav_failures_;  // of the current decision, by status
 };

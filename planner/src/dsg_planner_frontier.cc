@@ -1,0 +1,64 @@
+#include "dsg_planner_frontier.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dsgx::planner::detail {
+
+namespace {
+
+// Observed with p < 0.5 (log-odds below the prior).
+bool observedFree(const places::VoxelMap& map, const places::GlobalIndex& g) {
+  const places::OccupancyVoxel* v = map.occupancy().findVoxel(g);
+  return v != nullptr && v->observed && v->log_odds < 0.0f;
+}
+
+bool unobserved(const places::VoxelMap& map, const places::GlobalIndex& g) {
+  const places::OccupancyVoxel* v = map.occupancy().findVoxel(g);
+  return v == nullptr || !v->observed;
+}
+
+}  // namespace
+
+std::size_t countFrontierVoxels(const places::VoxelMap& map, const Eigen::Vector3d& centre,
+                                double radius_m, const FrontierBand& band) {
+  const places::GridGeometry& grid = map.geometry();
+  const double z_lo = std::max(centre.z() - radius_m, band.floor_z_m + band.min_height_m);
+  const double z_hi = std::min(centre.z() + radius_m, band.floor_z_m + band.max_height_m);
+  if (z_lo > z_hi || radius_m <= 0.0) return 0;
+  const places::GlobalIndex lo =
+      grid.globalIndexOf({centre.x() - radius_m, centre.y() - radius_m, z_lo});
+  const places::GlobalIndex hi =
+      grid.globalIndexOf({centre.x() + radius_m, centre.y() + radius_m, z_hi});
+  const double r2 = radius_m * radius_m;
+  std::size_t count = 0;
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x) {
+        const places::GlobalIndex g(x, y, z);
+        const Eigen::Vector3d c = grid.centerOf(g);
+        if (c.z() < z_lo || c.z() > z_hi || (c - centre).squaredNorm() > r2) continue;
+        if (!unobserved(map, g)) continue;
+        if (observedFree(map, {x + 1, y, z}) || observedFree(map, {x - 1, y, z}) ||
+            observedFree(map, {x, y + 1, z}) || observedFree(map, {x, y - 1, z}))
+          ++count;
+      }
+  return count;
+}
+
+std::vector<FrontierPlace> frontierPlaces(const dsg::SceneGraph& graph,
+                                          const places::VoxelMap& map,
+                                          const std::vector<dsg::NodeId>& ids,
+                                          const FrontierBand& band, std::size_t min_voxels) {
+  std::vector<FrontierPlace> out;
+  for (const dsg::NodeId id : ids) {
+    const dsg::Node* node = graph.findNode(id);
+    const auto* place = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
+    if (place == nullptr) continue;
+    const std::size_t n = countFrontierVoxels(map, place->position, place->distance, band);
+    if (n >= min_voxels) out.push_back({id, n});
+  }
+  return out;
+}
+
+}  // namespace dsgx::planner::detail

@@ -1,0 +1,54 @@
+#pragma once
+// Places on the driving-height frontier: where observed free space continues, unobserved, at
+// the robot's body height (DsgPlanner's fallback before it declares no_candidates). Private to
+// planner/src.
+//
+// Why: a candidate is an entity whose utility exceeds ε (50 nats = 72 unobserved voxels), and a
+// place's sphere of influence is as wide as its distance to the nearest obstacle. A place in a
+// doorway has a 0.3-0.45 m sphere (about 110-380 voxels of 0.10 m), and what lies beyond the
+// door is no place yet (places grow only in observed free space), so a doorway into a room
+// never seen holds 20-30 nats and is no candidate. Generated 60 m² office, `needed`, seed 0:
+// the robot ended `no_candidates` at 123 s with the doorway places of Bathroom 1 at 20-28
+// nats; with `objects` it entered that room at 186 s through a doorway place that happened to
+// hold 52 nats. A frontier place is a candidate whatever its utility, so the planner never
+// stops while a passage leads to unobserved space at the height the robot drives in.
+//
+// A place is on the frontier when at least `min_voxels` voxels inside its sphere, at heights
+// [floor + min_height_m, floor + max_height_m] (the robot's body, traversability.h's band),
+// are unobserved and have an observed free face neighbour in x or y (log-odds below the prior,
+// p < 0.5); a voxel centre is inside when within the radius of the centre. Only sideways
+// neighbours count: the tall free space of a room leaves unobserved voxels above and below
+// observed ones that no camera in the room sees (README, exploration) and that no robot drives
+// into.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dsgx/dsg/scene_graph.h"
+#include "dsgx/places/voxel_map.h"
+
+namespace dsgx::planner::detail {
+
+struct FrontierBand {
+  double floor_z_m = 0.0;
+  double min_height_m = 0.3;  // above the floor [m]
+  double max_height_m = 1.2;
+};
+
+// Driving-height frontier voxels inside the sphere (centre, radius_m).
+std::size_t countFrontierVoxels(const places::VoxelMap& map, const Eigen::Vector3d& centre,
+                                double radius_m, const FrontierBand& band);
+
+struct FrontierPlace {
+  dsg::NodeId id = 0;
+  std::size_t voxels = 0;  // driving-height frontier voxels in its sphere
+};
+
+// The places of `graph` among `ids` with at least `min_voxels` frontier voxels, sorted by id.
+std::vector<FrontierPlace> frontierPlaces(const dsg::SceneGraph& graph,
+                                          const places::VoxelMap& map,
+                                          const std::vector<dsg::NodeId>& ids,
+                                          const FrontierBand& band, std::size_t min_voxels);
+
+}  // namespace dsgx::planner::detail
