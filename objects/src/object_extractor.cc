@@ -520,7 +520,39 @@ ObjectExtractor::Pending ObjectExtractor::plan(const places::VoxelMap& map, dsg:
       break;
     }
   }
+  dropSmallInsideOthers(g, pending);
   return pending;
+}
+
+void ObjectExtractor::dropSmallInsideOthers(const places::GridGeometry& g, Pending& pending) const {
+  // The boxes of every object after this plan: pending ones and tracked ones it leaves alone.
+  std::vector<std::pair<std::uint16_t, Eigen::AlignedBox3d>> boxes;
+  for (const auto& [id, voxels] : pending.voxels) boxes.emplace_back(pending.classes.at(id), voxelCubesAabb(voxels, g));
+  for (const auto& [id, o] : objects_)
+    if (!pending.voxels.count(id) && !pending.removed.count(id) && !pending.merged.count(id))
+      boxes.emplace_back(o.summary.class_id, o.summary.aabb);
+  std::vector<dsg::NodeId> drop;
+  for (const auto& [id, voxels] : pending.voxels) {
+    if (voxels.size() >= static_cast<std::size_t>(config_.min_points)) continue;
+    const std::uint16_t cls = pending.classes.at(id);
+    std::size_t inside = 0;
+    for (const GlobalIndex& v : voxels) {
+      const Eigen::Vector3d c = g.centerOf(v);
+      for (const auto& [other_cls, box] : boxes)
+        if (other_cls != cls && box.contains(c)) {
+          ++inside;
+          break;
+        }
+    }
+    if (static_cast<double>(inside) >= config_.small_inside_other_ratio * static_cast<double>(voxels.size()))
+      drop.push_back(id);
+  }
+  for (const dsg::NodeId id : drop) {
+    pending.voxels.erase(id);
+    pending.classes.erase(id);
+    pending.source.erase(id);
+    if (pending.created.erase(id) == 0) pending.removed.insert(id);
+  }
 }
 
 void ObjectExtractor::commit(const places::VoxelMap& map, dsg::SceneGraph& graph, Pending& pending,

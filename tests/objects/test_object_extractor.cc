@@ -637,6 +637,52 @@ TEST(ObjectExtractor, AFloorLampsBaseAndShadeAreOneLamp) {
   EXPECT_EQ(floorLampObjects(cls("lamp"), cfg), 2u);
 }
 
+TEST(ObjectExtractor, AShowersTrayAndHeadAreOneShower) {
+  // The shower's head 1.1 m above its tray, and 1.6 m (z 1.8-2.1 m): beyond the lamp's 1.5 m,
+  // within the shower's 2.0 m.
+  EXPECT_EQ(floorLampObjects(cls("shower")), 1u);
+  const auto objects = [](Cls c) {
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor;
+    for (int x = 0; x < 3; ++x)
+      for (int y = 0; y < 3; ++y) {
+        for (int z = 0; z < 2; ++z) paint(map, {x, y, z}, c);
+        for (int z = 18; z < 21; ++z) paint(map, {x, y, z}, c);
+      }
+    extractor.updateAll(map, graph);
+    return objectIds(graph).size();
+  };
+  EXPECT_EQ(objects(cls("shower")), 1u);
+  EXPECT_EQ(objects(cls("lamp")), 2u);
+}
+
+TEST(ObjectExtractor, SmallClustersInsideAnotherClassesBoxAreDroppedWhenEnabled) {
+  // A cabinet (front face x 0-5, y 0, z 10-18; top edge at y 3) and 4 lamp voxels at height
+  // `lamp_z` in its footprint: inside its box (z 10, its lower edge) they are mislabelled
+  // cabinet voxels; above it (z 20), a lamp on the cabinet.
+  const auto lamps = [](int lamp_z, int lamp_voxels, const ObjectsConfig& cfg) {
+    places::VoxelMap map;
+    dsg::SceneGraph graph;
+    ObjectExtractor extractor(cfg);
+    for (int x = 0; x <= 5; ++x) {
+      for (int z = 10; z <= 18; ++z) paint(map, {x, 0, z}, cls("cabinet"));
+      for (int y = 1; y <= 3; ++y) paint(map, {x, y, 18}, cls("cabinet"));
+    }
+    for (int i = 0; i < lamp_voxels; ++i) paint(map, {2 + i % 2, 1 + (i / 2) % 2, lamp_z + i / 4}, cls("lamp"));
+    extractor.updateAll(map, graph);
+    std::size_t n = 0;
+    for (const dsg::NodeId id : objectIds(graph)) n += attrs(graph, id).name == "lamp" ? 1 : 0;
+    return n;
+  };
+  ObjectsConfig on;
+  on.small_inside_other_ratio = 0.5;
+  EXPECT_EQ(lamps(10, 4, on), 0u);
+  EXPECT_EQ(lamps(20, 4, on), 1u);
+  EXPECT_EQ(lamps(10, 8, on), 1u);  // min_points 8: an object whatever lies around it
+  EXPECT_EQ(lamps(10, 4, {}), 1u);  // off by default
+}
+
 TEST(ObjectExtractor, SmallClassesHaveTheirOwnMinPoints) {
   // A 6-voxel lamp (a wall uplight seen from the front) and a 6-voxel box far apart.
   const auto found = [](const ObjectsConfig& cfg) {

@@ -114,6 +114,9 @@ class ObjectExtractor {
   Pending plan(const places::VoxelMap& map, dsg::SceneGraph& graph,
                const std::vector<places::BlockIndex>& dirty, ObjectUpdateStats& stats,
                core::Timings* timings);
+  // Drops the pending objects below min_points (kept by min_points_per_class) that lie inside
+  // another class's box (small_inside_other_ratio): mislabelled voxels of that object.
+  void dropSmallInsideOthers(const places::GridGeometry& g, Pending& pending) const;
   // A batch plan (another extractor's ids) renumbered onto the tracked objects (updateAll).
   Pending matchOntoTracked(Pending batch, const places::VoxelMap& map, const dsg::SceneGraph& graph);
   void checkGrid(const places::VoxelMap& map);

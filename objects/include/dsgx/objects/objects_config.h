@@ -31,6 +31,14 @@ struct ObjectsConfig {
   // voxels of 0.10 m seen from one side.
   // 4 since session 8 (5 before): house_4bed +2 matched lamps, no other bundled scene changed.
   std::map<std::string, double> min_points_per_class = {{"lamp", 4}};  // voxels
+  // A cluster kept only by min_points_per_class (fewer than min_points voxels) with at least
+  // this share of its voxel centres inside the box of an object of another class is no
+  // object: a few voxels of that object that took another label (the studio's lower edge of
+  // a kitchen upper cabinet labelled lamp). Above 1 (the default): never. At 0.5 it also
+  // dropped house_4bed's two work lamps (one on a nightstand inside the bed's box, whose
+  // headboard makes it 1.8 m high; one sharing a table's top layer): the box is no cue that
+  // tells them apart (objects/README.md, session 9).
+  double small_inside_other_ratio = 1.5;
   double max_extent_m = 6.0;   // clusters whose largest AABB edge exceeds this are no objects
   std::map<std::string, double> max_extent_per_class_m;  // overrides of max_extent_m per class
 
@@ -79,8 +87,9 @@ struct ObjectsConfig {
   // fragment_gap_m = 0 disables.
   double fragment_gap_m = 0.3;
   // fragment_gap_m per class name, for classes with parts thinner than a voxel between their
-  // pieces: a floor lamp's pole (its base and shade, 1.2 m apart, are all the map sees).
-  std::map<std::string, double> fragment_gap_per_class_m = {{"lamp", 1.5}};
+  // pieces: a floor lamp's pole (its base and shade, 1.2 m apart, are all the map sees), a
+  // shower's riser and glass between its tray (0-0.3 m) and its head (1.8-2.1 m).
+  std::map<std::string, double> fragment_gap_per_class_m = {{"lamp", 1.5}, {"shower", 2.0}};
   double fragment_max_ratio = 1.0;
   double fragment_min_footprint_overlap = 0.3;
   // A small piece near an object of its class (boxes at most fragment_touch_gap_m apart: up
@@ -153,6 +162,9 @@ struct ObjectsConfig {
     v.field("min_points", min_points, "smallest cluster, voxels", Range{1, 1e9});
     v.field("min_points_per_class", min_points_per_class, "min_points per class name",
             Range{1, 1e9});
+    v.field("small_inside_other_ratio", small_inside_other_ratio,
+            "share inside another class's box that drops a cluster below min_points (> 1: never)",
+            Range{0.0, 2.0});
     v.field("max_extent_m", max_extent_m, "largest AABB edge of an object", Range{1e-3, 1e4});
     v.field("max_extent_per_class_m", max_extent_per_class_m, "max_extent_m per class name",
             Range{1e-3, 1e4});
