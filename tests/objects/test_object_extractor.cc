@@ -610,16 +610,17 @@ TEST(ObjectExtractor, FragmentsJoinTheObjectAboveOrBelowThem) {
   }
 }
 
-// A floor lamp as the map sees it: a 3 x 3 x 2 base on the floor and a 3 x 3 x 3 shade 1.1 m
-// above it (the pole is thinner than a voxel), of class `c`; the objects found.
-std::size_t floorLampObjects(Cls c, const ObjectsConfig& cfg = {}) {
+// A floor lamp as the map sees it: a 3 x 3 x 2 base on the floor and a 3 x 3 x 3 shade whose
+// lowest voxel row is `top_z` (13: 1.1 m above the base; the pole is thinner than a voxel), of
+// class `c`; the objects found.
+std::size_t floorLampObjects(Cls c, const ObjectsConfig& cfg = {}, int top_z = 13) {
   places::VoxelMap map;
   dsg::SceneGraph graph;
   ObjectExtractor extractor(cfg);
   for (int x = 0; x < 3; ++x)
     for (int y = 0; y < 3; ++y) {
       for (int z = 0; z < 2; ++z) paint(map, {x, y, z}, c);
-      for (int z = 13; z < 16; ++z) paint(map, {x, y, z}, c);
+      for (int z = top_z; z < top_z + 3; ++z) paint(map, {x, y, z}, c);
     }
   extractor.updateAll(map, graph);
   return objectIds(graph).size();
@@ -641,20 +642,8 @@ TEST(ObjectExtractor, AShowersTrayAndHeadAreOneShower) {
   // The shower's head 1.1 m above its tray, and 1.6 m (z 1.8-2.1 m): beyond the lamp's 1.5 m,
   // within the shower's 2.0 m.
   EXPECT_EQ(floorLampObjects(cls("shower")), 1u);
-  const auto objects = [](Cls c) {
-    places::VoxelMap map;
-    dsg::SceneGraph graph;
-    ObjectExtractor extractor;
-    for (int x = 0; x < 3; ++x)
-      for (int y = 0; y < 3; ++y) {
-        for (int z = 0; z < 2; ++z) paint(map, {x, y, z}, c);
-        for (int z = 18; z < 21; ++z) paint(map, {x, y, z}, c);
-      }
-    extractor.updateAll(map, graph);
-    return objectIds(graph).size();
-  };
-  EXPECT_EQ(objects(cls("shower")), 1u);
-  EXPECT_EQ(objects(cls("lamp")), 2u);
+  EXPECT_EQ(floorLampObjects(cls("shower"), {}, 18), 1u);
+  EXPECT_EQ(floorLampObjects(cls("lamp"), {}, 18), 2u);
 }
 
 TEST(ObjectExtractor, SmallClustersInsideAnotherClassesBoxAreDroppedWhenEnabled) {

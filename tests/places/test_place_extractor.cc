@@ -291,29 +291,26 @@ TEST(PlaceExtractorTest, PositionHysteresisKeepsPlacesThroughNoiseNotThroughMove
   EXPECT_EQ(offBest(), 0u);
 }
 
+// Constructing an extractor from `c` throws an InputError that names `key`.
+void expectRejectedNaming(const PlacesConfig& c, const std::string& key) {
+  try {
+    PlaceExtractor e(c);
+    ADD_FAILURE() << "no throw for " << key;
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find(key), std::string::npos) << err.what();
+  }
+}
+
 TEST(PlacesConfigTest, RejectsBadValuesNamingTheKey) {
   PlacesConfig c;
   c.compression_distance_m = -1;
-  try {
-    PlaceExtractor e(c);
-    ADD_FAILURE() << "no throw";
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("places.compression_distance_m"), std::string::npos)
-        << err.what();
-  }
+  expectRejectedNaming(c, "places.compression_distance_m");
   PlacesConfig m;
   m.min_component_size = 0;
   EXPECT_THROW(PlaceExtractor{m}, InputError);
   PlacesConfig h;
   h.position_hysteresis_basis_points = -2;
-  try {
-    PlaceExtractor e(h);
-    ADD_FAILURE() << "no throw";
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("places.position_hysteresis_basis_points"),
-              std::string::npos)
-        << err.what();
-  }
+  expectRejectedNaming(h, "places.position_hysteresis_basis_points");
 }
 
 TEST(PlaceQueriesTest, NearestAndContainingPlace) {
