@@ -185,18 +185,28 @@ struct HysteresisCount {
   std::size_t violations = 0;  // places breaking the rule
 };
 
+int basisPoints(const EsdfIntegrator& esdf, const GlobalIndex& v) {
+  return esdf.layer().findVoxel(v)->num_basis_points;
+}
+
+// The most basis points of any voxel in place `id`'s GVD cluster.
+int bestBasisPoints(const PlaceExtractor& ex, const EsdfIntegrator& esdf, NodeId id) {
+  int best = 0;
+  for (const GlobalIndex& v : ex.placeVoxels(id)) best = std::max(best, basisPoints(esdf, v));
+  return best;
+}
+
 HysteresisCount checkHysteresis(const PlaceExtractor& ex, const EsdfIntegrator& esdf,
                                 const dsg::SceneGraph& g, const std::map<NodeId, GlobalIndex>& before,
                                 int margin) {
   const GridGeometry& geo = esdf.geometry();
-  auto basis = [&](const GlobalIndex& v) -> int { return esdf.layer().findVoxel(v)->num_basis_points; };
+  auto basis = [&](const GlobalIndex& v) { return basisPoints(esdf, v); };
   HysteresisCount out;
   for (const NodeId id : g.nodeIds(dsg::layout::kPlaceLayer)) {
     const auto old = before.find(id);
     if (old == before.end()) continue;
     const std::vector<GlobalIndex> cluster = ex.placeVoxels(id);
-    int best = 0;
-    for (const GlobalIndex& v : cluster) best = std::max(best, basis(v));
+    const int best = bestBasisPoints(ex, esdf, id);
     const GlobalIndex now = geo.globalIndexOf(place(g, id).position);
     if (now == old->second) {
       if (margin >= 0 && basis(now) < best - margin) ++out.violations;
@@ -277,11 +287,8 @@ TEST(PlaceExtractorTest, PositionHysteresisKeepsPlacesThroughNoiseNotThroughMove
   auto offBest = [&]() {
     std::size_t n = 0;
     for (const NodeId id : g_on.nodeIds(dsg::layout::kPlaceLayer)) {
-      int best = 0;
-      for (const GlobalIndex& v : on.placeVoxels(id))
-        best = std::max<int>(best, esdf.layer().findVoxel(v)->num_basis_points);
       const GlobalIndex at = geo.globalIndexOf(place(g_on, id).position);
-      n += esdf.layer().findVoxel(at)->num_basis_points < best ? 1 : 0;
+      n += basisPoints(esdf, at) < bestBasisPoints(on, esdf, id) ? 1 : 0;
     }
     return n;
   };
