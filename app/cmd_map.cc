@@ -1,7 +1,8 @@
 // `dsgx map`: passive mapping. The robot follows a given trajectory (`--trajectory T.tum`, one
 // frame per line: the camera poses `dsgx explore` writes, so mapping an exploration's
 // trajectory again reproduces its map) or its own exhaustive tour from the ground truth
-// (`--tour`: every counted room, a full turn in place at each) — the reference "exhaustive"
+// (`--tour`: every room, a full turn in place at each, and a look at each object no room
+// viewpoint sees: render/tour_visibility.h) — the reference "exhaustive"
 // DSG that explorers are compared with. Same sensor, front end and DSG stages as `dsgx explore`.
 #include <chrono>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "dsgx/core/progress.h"
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/scene_io.h"
+#include "dsgx/render/tour_visibility.h"
 #include "run_outputs.h"
 #include "run_support.h"
 #include "tum_trajectory.h"
@@ -35,7 +37,8 @@ struct MapOptions {
 std::vector<builder::TrajectorySample> posesToMap(const MapOptions& opt, const mesh::Scene& scene,
                                                   const AppConfig& cfg) {
   if (!opt.trajectory.empty()) return readTumTrajectory(opt.trajectory);
-  const auto tour = mesh::groundTruthTour(scene.ground_truth, cfg.tour);
+  const auto tour = render::sceneTour(scene, cfg.tour, cfg.sensor.camera, cfg.agent.camera_height_m,
+                                      cfg.agent.camera_pitch_rad);
   const double floor_z = scene.ground_truth.start->position.z();
   std::vector<builder::TrajectorySample> out;
   out.reserve(tour.size());

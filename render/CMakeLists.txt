@@ -6,6 +6,7 @@ add_library(dsgx_render
   src/frame_io.cc
   src/palette.cc
   src/sensor.cc
+  src/tour_visibility.cc
 )
 add_library(dsgx::render ALIAS dsgx_render)
 target_include_directories(dsgx_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

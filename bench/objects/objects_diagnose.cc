@@ -37,6 +37,7 @@
 #include "dsgx/objects/surface_voxels.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/render/sensor.h"
+#include "dsgx/render/tour_visibility.h"
 
 namespace dsgx::objects {
 namespace {
@@ -243,7 +244,7 @@ int run(const Options& opt) {
   scfg.noise.label_confusion_probability = 0.10;
   scfg.noise.seed = opt.seed;
   const render::Sensor sensor(scene, scfg);
-  const auto tour = mesh::groundTruthTour(gt, tcfg);
+  const auto tour = render::sceneTour(scene, tcfg, scfg.camera, camera_height_m, camera_pitch_rad);
   const double floor_z = gt.start->position.z();
   places::VoxelMap map;
   const double max_range = map.config().max_integration_range_m;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "dsgx/core/error.h"
@@ -99,6 +100,14 @@ class TourBuilder {
     turnBy(cfg_.turn_in_place_rad);
     if (cfg_.look_up_rad > 0.0) turnBy(cfg_.turn_in_place_rad, cfg_.look_up_rad);
   }
+  // The look at an object viewpoint: a sweep of object_look_rad centred on `yaw`, level, then
+  // back tilted up (look_up_rad > 0).
+  void lookAt(double yaw) {
+    const double half = cfg_.object_look_rad / 2;
+    turnTo(yaw - half);
+    turnBy(cfg_.object_look_rad);
+    if (cfg_.look_up_rad > 0.0) turnBy(-cfg_.object_look_rad, cfg_.look_up_rad);
+  }
   void follow(const std::vector<Eigen::Vector2d>& path) {
     const double step = cfg_.speed_m_s / cfg_.frame_rate_hz;
     for (const auto& target : path) {
@@ -134,6 +143,58 @@ std::vector<Eigen::Vector2d> simplify(const std::vector<Eigen::Vector2d>& path) 
   return out;
 }
 
+// A place the tour stops at: a room's viewpoint (full turns) or an object's (a look at it).
+struct Target {
+  Eigen::Vector2d xy;
+  std::optional<double> face_yaw_rad;  // set for an object viewpoint
+};
+
+// Whether the tour visits the room with this id.
+bool visitsRoom(const GroundTruth& gt, int id, const TourConfig& config) {
+  const GtRoom* room = gt.findRoom(id);
+  return room && (room->counted || config.visit_uncounted_rooms);
+}
+
+// The navigable cell nearest `object` (horizontally, ties by cell index) within
+// [object_view_min_m, object_view_max_m] from which it is visible; every other cell in x and y
+// is tried (0.1 m at the usual 0.05 m resolution: enough for a viewpoint, a quarter the rays).
+std::optional<Eigen::Vector2d> objectViewpoint(const NavigableFootprint& fp, const GtObject& object,
+                                               const TourConfig& config, const ObjectVisibility& visible) {
+  const Eigen::Vector2d c = object.centroid.head<2>();
+  std::vector<std::pair<double, Eigen::Vector2d>> candidates;
+  for (int y = 0; y < fp.height; y += 2)
+    for (int x = 0; x < fp.width; x += 2) {
+      if (!fp.cells[static_cast<std::size_t>(y) * fp.width + x]) continue;
+      const Eigen::Vector2d p = centreOf(fp, x, y);
+      const double d = (p - c).norm();
+      if (d >= config.object_view_min_m && d <= config.object_view_max_m) candidates.push_back({d, p});
+    }
+  // Stable: equal distances keep the cells' row-major order.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, p] : candidates)
+    if (visible(p, object)) return p;
+  return std::nullopt;
+}
+
+// Object viewpoints for the GT objects of visited rooms that no room viewpoint sees, in the
+// ground truth's order.
+std::vector<Target> objectTargets(const GroundTruth& gt, const TourConfig& config,
+                                  const std::vector<Target>& rooms, const ObjectVisibility& visible) {
+  std::vector<Target> out;
+  for (const auto& object : gt.objects) {
+    if (object.room < 0 || !visitsRoom(gt, object.room, config)) continue;
+    const bool seen = std::any_of(rooms.begin(), rooms.end(),
+                                  [&](const Target& t) { return visible(t.xy, object); });
+    if (seen) continue;
+    if (auto p = objectViewpoint(gt.footprint, object, config, visible)) {
+      const Eigen::Vector2d d = object.centroid.head<2>() - *p;
+      out.push_back({*p, std::atan2(d.y(), d.x())});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> footprintPath(const NavigableFootprint& fp, const Eigen::Vector2d& from,
@@ -150,15 +211,24 @@ std::vector<Eigen::Vector2d> footprintPath(const NavigableFootprint& fp, const E
   return path;
 }
 
-std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& config) {
+std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& config,
+                                      const ObjectVisibility& visible) {
   config::validateConfig(config, "tour");
+  if (config.object_view_min_m > config.object_view_max_m)
+    throw InputError("tour.object_view_min_m must not exceed tour.object_view_max_m");
   if (!gt.start) throw InputError("ground truth has no start pose: cannot plan a tour");
   if (gt.footprint.empty()) throw InputError("ground truth has no navigable footprint");
   const auto& fp = gt.footprint;
-  std::vector<Eigen::Vector2d> targets;
+  // The start is a room viewpoint too (the tour turns there first).
+  std::vector<Target> targets = {{gt.start->position.head<2>(), std::nullopt}};
   for (const auto& room : gt.rooms)
     if (room.counted || config.visit_uncounted_rooms)
-      if (auto p = roomViewpoint(fp, room)) targets.push_back(*p);
+      if (auto p = roomViewpoint(fp, room)) targets.push_back({*p, std::nullopt});
+  if (visible && config.object_viewpoints) {
+    const auto objects = objectTargets(gt, config, targets, visible);
+    targets.insert(targets.end(), objects.begin(), objects.end());
+  }
+  targets.erase(targets.begin());  // the start: visited below
   TourBuilder tour(config, {0.0, gt.start->position.head<2>(), gt.start->yaw_rad});
   tour.lookAround();
   std::vector<bool> visited(targets.size(), false);
@@ -170,7 +240,7 @@ std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& c
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t < targets.size(); ++t) {
       if (visited[t]) continue;
-      const auto c = cellOf(fp, targets[t]);
+      const auto c = cellOf(fp, targets[t].xy);
       const double d = c ? dist[c->y * fp.width + c->x] : std::numeric_limits<double>::infinity();
       if (d < best_d) {
         best_d = d;
@@ -179,8 +249,9 @@ std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& c
     }
     if (best < 0) break;  // the rest are unreachable
     visited[best] = true;
-    tour.follow(simplify(footprintPath(fp, tour.last().xy, targets[best])));
-    tour.lookAround();
+    tour.follow(simplify(footprintPath(fp, tour.last().xy, targets[best].xy)));
+    if (targets[best].face_yaw_rad) tour.lookAt(*targets[best].face_yaw_rad);
+    else tour.lookAround();
   }
   return tour.take();
 }

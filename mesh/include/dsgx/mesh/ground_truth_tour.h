@@ -5,6 +5,14 @@
 // with the camera tilted up (wall lamps, upper cabinets, pendant lamps are above a level
 // camera's view from the middle of a room). It is the trajectory of the reference
 // ("exhaustive") mapping run, and a fixed trajectory for benchmarks.
+//
+// Object viewpoints (optional, given an ObjectVisibility built from the scene's geometry): a GT
+// object inside a room that no room viewpoint sees (a chair behind a table from the room's
+// centre, a lamp in an alcove round a corner) gets a viewpoint of its own: the navigable cell
+// nearest it, at least object_view_min_m away (the object fits in the frame), from which it is
+// seen; the tour faces it there and sweeps object_look_rad level and tilted up. Objects seen
+// from no cell within object_view_max_m (inside a cabinet, outside the windows) get none.
+#include <functional>
 #include <vector>
 
 #include "dsgx/core/config.h"
@@ -21,6 +29,13 @@ struct TourConfig {
   // angle (TourPose::tilt_up_rad); 0 = no second turn.
   double look_up_rad = 0.5;
   bool visit_uncounted_rooms = true;  // rooms the ground truth does not count are visited too
+  bool object_viewpoints = true;      // a viewpoint for each GT object no room viewpoint sees
+  double object_view_min_m = 0.8;     // an object viewpoint's least distance to the object
+  double object_view_max_m = 3.0;     // and its largest (horizontal, to the GT centroid)
+  double object_look_rad = 1.0;       // yaw sweep centred on the object, level then tilted up
+  // A viewpoint sees an object only this near (the map integrates to 5 m, but far surfaces
+  // leave few voxels, each needing two fused labels); ObjectVisibility's range.
+  double object_seen_range_m = 4.0;
 
   template <class V>
   void declare(V& v) {
@@ -32,6 +47,12 @@ struct TourConfig {
     v.field("look_up_rad", look_up_rad, "camera tilt of a second turn at each room (0 = none)",
             Range{0.0, 1.5});
     v.field("visit_uncounted_rooms", visit_uncounted_rooms, "visit rooms the GT does not count");
+    v.field("object_viewpoints", object_viewpoints, "a viewpoint for each object no room viewpoint sees");
+    v.field("object_view_min_m", object_view_min_m, "least distance of an object viewpoint", Range{0.0, 10.0});
+    v.field("object_view_max_m", object_view_max_m, "largest distance of an object viewpoint", Range{0.1, 20.0});
+    v.field("object_look_rad", object_look_rad, "yaw sweep centred on the object", Range{0.0, 6.3});
+    v.field("object_seen_range_m", object_seen_range_m, "farthest distance at which a viewpoint sees an object",
+            Range{0.1, 100.0});
   }
 };
 
@@ -42,10 +63,18 @@ struct TourPose {
   double tilt_up_rad = 0.0;  // camera tilt above the agent's own pitch (positive looks up)
 };
 
+// Whether a camera at the robot position `xy` turning in place (level, then tilted up as the
+// tour does) sees some part of `object`. The caller that holds the scene's geometry supplies
+// it (render::tourVisibility casts rays); the tour itself knows only the ground truth.
+using ObjectVisibility = std::function<bool(const Eigen::Vector2d& xy, const GtObject& object)>;
+
 // Starts at gt.start, visits the rooms (the counted ones, or all with visit_uncounted_rooms)
-// in greedy nearest-first order of path length (rooms with no navigable cell are skipped). Throws InputError when the ground truth has no
-// start pose or no footprint.
-std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& config);
+// and, given `visible` and object_viewpoints, the object viewpoints of the GT objects in
+// those rooms that no room viewpoint sees, in greedy nearest-first order of path length
+// (rooms with no navigable cell are skipped). Throws InputError when the ground truth has no
+// start pose or no footprint, or when object_view_min_m > object_view_max_m.
+std::vector<TourPose> groundTruthTour(const GroundTruth& gt, const TourConfig& config,
+                                      const ObjectVisibility& visible = {});
 
 // Shortest 8-connected path between two navigable points over the footprint (cell centres),
 // empty when unreachable.
