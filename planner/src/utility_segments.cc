@@ -24,16 +24,53 @@ double squaredDistance(const Eigen::Vector3i& o, const Eigen::Vector3i& d) {
   return static_cast<double>(dot(c, c)) / static_cast<double>(dd);
 }
 
-// The voxels of `t` translated by `lo`, as (block, linear), sorted.
-std::vector<VoxelRef> translate(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
-                                const places::GridGeometry& g, bool sort) {
-  std::vector<VoxelRef> out;
+// The voxels of `t` translated by `lo`, as (block, linear), in `t`'s order, into `out`.
+void translate(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
+               const places::GridGeometry& g, std::vector<VoxelRef>& out) {
+  out.clear();
   out.reserve(t.size());
+  const int n = g.voxels_per_side;
   for (const Eigen::Vector3i& o : t) {
     const places::GlobalIndex v(lo.x + o.x(), lo.y + o.y(), lo.z + o.z());
-    out.emplace_back(g.blockOf(v), static_cast<std::uint32_t>(g.linear(g.voxelOf(v))));
+    const places::BlockIndex b = g.blockOf(v);
+    const places::VoxelIndex local(v.x - b.x * n, v.y - b.y * n, v.z - b.z * n);
+    out.emplace_back(b, static_cast<std::uint32_t>(g.linear(local)));
   }
-  if (sort) std::sort(out.begin(), out.end());
+}
+
+// The voxels of tube `t` (distinct offsets in z, y, x order) translated by `lo`, sorted by
+// block, then linear index. Within one block the z, y, x order is increasing linear order, so
+// a stable grouping by block sorts them: no comparison sort of the voxels (the result is the
+// sorted one, the pairs being distinct). `refs` and `blocks` are scratch.
+std::vector<VoxelRef> translateSorted(const std::vector<Eigen::Vector3i>& t,
+                                      const places::GlobalIndex& lo, const places::GridGeometry& g,
+                                      std::vector<VoxelRef>& refs,
+                                      std::vector<std::pair<places::BlockIndex, std::size_t>>& blocks) {
+  translate(t, lo, g, refs);
+  // The blocks with their voxel counts (a tube touches few blocks: a linear search), then in
+  // block order with each one's first position in the output.
+  blocks.clear();
+  for (const VoxelRef& v : refs) {
+    auto it = std::find_if(blocks.begin(), blocks.end(),
+                           [&](const auto& e) { return e.first == v.first; });
+    if (it == blocks.end())
+      blocks.emplace_back(v.first, 1);
+    else
+      ++it->second;
+  }
+  std::sort(blocks.begin(), blocks.end());
+  std::size_t first = 0;
+  for (auto& entry : blocks) {
+    const std::size_t count = entry.second;
+    entry.second = first;
+    first += count;
+  }
+  std::vector<VoxelRef> out(refs.size());
+  for (const VoxelRef& v : refs) {
+    auto it = std::lower_bound(blocks.begin(), blocks.end(), v.first,
+                               [](const auto& e, const places::BlockIndex& b) { return e.first < b; });
+    out[it->second++] = v;
+  }
   return out;
 }
 
@@ -49,15 +86,26 @@ bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
 void segmentSamples(const Eigen::Vector3i& d, std::vector<Eigen::Vector3i>& samples) {
   samples.clear();
   // The voxel holding 0.5 + d * i / steps (the first voxel's centre is 0.5), in integers:
-  // floor((steps + 2 d i) / (2 steps)).
+  // floor((steps + 2 d i) / (2 steps)), kept per axis as quotient and remainder from step to
+  // step (no division): the numerator grows by 2 d[a] < den per step (steps >= 4 |d[a]|),
+  // so the quotient moves by at most one.
   const int steps = std::max(1, static_cast<int>(std::ceil(d.cast<double>().norm() / 0.25)));
   const std::int64_t den = 2 * static_cast<std::int64_t>(steps);
-  const auto floorDiv = [den](std::int64_t a) { return a >= 0 ? a / den : -((-a + den - 1) / den); };
+  std::int64_t rem[3] = {steps, steps, steps};  // numerator - quotient * den, in [0, den)
+  Eigen::Vector3i v = Eigen::Vector3i::Zero();   // the quotients
   samples.reserve(static_cast<std::size_t>(d.cwiseAbs().sum()) + 1);
   for (std::int64_t i = 0; i <= steps; ++i) {
-    Eigen::Vector3i v;
-    for (int a = 0; a < 3; ++a) v[a] = static_cast<int>(floorDiv(steps + 2 * d[a] * i));
     if (samples.empty() || samples.back() != v) samples.push_back(v);
+    for (int a = 0; a < 3; ++a) {
+      rem[a] += 2 * static_cast<std::int64_t>(d[a]);
+      if (rem[a] >= den) {
+        rem[a] -= den;
+        ++v[a];
+      } else if (rem[a] < 0) {
+        rem[a] += den;
+        --v[a];
+      }
+    }
   }
 }
 
@@ -150,7 +198,7 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
     segmentSamples(d, raw_samples_);
     raw_key_ = key;
     raw_valid_ = true;
-    s.samples = translate(raw_samples_, key.lo, geometry, false);
+    translate(raw_samples_, key.lo, geometry, s.samples);
     ++built_;
   }
   if (s.checked != stamp_) {
@@ -181,7 +229,7 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
     }
     segmentTube(d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, raw_tube_);
     s.voxels = std::make_shared<const std::vector<VoxelRef>>(
-        translate(raw_tube_, s.key.lo, geometry, true));
+        translateSorted(raw_tube_, s.key.lo, geometry, raw_refs_, tube_blocks_));
   }
 }
 

@@ -116,6 +116,8 @@ class SegmentCache {
   std::vector<Eigen::Vector3i> raw_samples_;
   std::vector<Eigen::Vector3i> raw_tube_;
   std::vector<std::pair<int, int>> rows_;
+  std::vector<VoxelRef> raw_refs_;  // a tube's voxels before grouping by block
+  std::vector<std::pair<places::BlockIndex, std::size_t>> tube_blocks_;
   SegmentKey raw_key_{};
   bool raw_valid_ = false;
 };
