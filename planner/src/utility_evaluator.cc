@@ -47,7 +47,7 @@ using Cache = UtilityEvaluator::RegionCache;
 // left the region.
 bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
                   const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
-                  detail::SegmentCache& segments) {
+                  detail::SegmentCache& segments, detail::CountPool& counts) {
   const bool same = cache.built && cache.key == in.key;
   if (same) {
     // The same primitives: only a segment's blocking can have changed (a partner may have
@@ -142,7 +142,7 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
     if (!s->blocked) lists.push_back(s->voxels);
   }
   const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
-  return cache.voxels.assign(std::move(lists), n * n * n);
+  return cache.voxels.assign(std::move(lists), n * n * n, &counts);
 }
 
 // Re-sums the parts whose block entry changed, then the region. Returns the voxels read.
@@ -184,7 +184,8 @@ UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoo
       blocks_(std::make_unique<detail::BlockInterestCache>(
           detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
                                 config.unobserved_at_frontier_only})),
-      segments_(std::make_unique<detail::SegmentCache>()) {
+      segments_(std::make_unique<detail::SegmentCache>()),
+      counts_(std::make_unique<detail::CountPool>()) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
@@ -262,7 +263,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
         it != regions_.end() ? it->second : std::make_shared<RegionCache>();
     ++stats.regions;
     const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
-                                      *blocks_, *segments_);
+                                      *blocks_, *segments_, *counts_);
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
@@ -307,7 +308,7 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   blocks_->beginUpdate(layer);
   segments_->beginUpdate(false);
   syncGeometry(*cache, *input, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
-               *segments_);
+               *segments_, *counts_);
   evaluate(*cache, *blocks_, interest);
   const double entropy = cache->result.entropy;
   if (layout::isPlace(id)) return config_.w_geometric_places * entropy;

@@ -1,6 +1,7 @@
 #include "utility_region_voxels.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -15,7 +16,20 @@ bool byAddress(const VoxelList& a, const VoxelList& b) {
 
 }  // namespace
 
-bool RegionVoxels::assign(std::vector<VoxelList> lists, std::size_t voxels_per_block) {
+std::vector<std::uint16_t> CountPool::take(std::size_t size) {
+  if (free_.empty() || free_.back().size() != size) return std::vector<std::uint16_t>(size, 0);
+  std::vector<std::uint16_t> a = std::move(free_.back());
+  free_.pop_back();
+  return a;
+}
+
+void CountPool::give(std::vector<std::uint16_t>&& zeroed) {
+  if (free_.size() < kMaxArrays) free_.push_back(std::move(zeroed));
+}
+
+bool RegionVoxels::assign(std::vector<VoxelList> lists, std::size_t voxels_per_block,
+                          CountPool* pool) {
+  pool_ = pool;
   std::vector<VoxelList> next = std::move(lists);
   std::erase(next, nullptr);
   std::sort(next.begin(), next.end(), byAddress);
@@ -73,7 +87,10 @@ RegionVoxels::Part& RegionVoxels::partOf(const places::BlockIndex& block,
   if (it != parts_.end() && it->block == block) return *it;
   Part part;
   part.block = block;
-  part.count.assign(voxels_per_block, 0);
+  if (pool_ != nullptr)
+    part.count = pool_->take(voxels_per_block);
+  else
+    part.count.assign(voxels_per_block, 0);
   return *parts_.insert(it, std::move(part));
 }
 
@@ -84,15 +101,21 @@ bool RegionVoxels::relist() {
     if (!part.dirty) continue;
     part.dirty = false;
     linear.clear();
-    // Four counts at a time: most of a block is outside the region.
+    // Sixteen counts at a time (four words ORed): most of a block is outside the region. In a
+    // word the count of the lowest index is the lowest 16 bits (little endian).
+    static_assert(std::endian::native == std::endian::little);
     const std::size_t size = part.count.size();
     std::size_t i = 0;
-    for (; i + 4 <= size; i += 4) {
-      std::uint64_t four = 0;
-      std::memcpy(&four, part.count.data() + i, sizeof four);
-      if (four == 0) continue;
-      for (std::size_t j = i; j < i + 4; ++j)
-        if (part.count[j] != 0) linear.push_back(static_cast<std::uint32_t>(j));
+    for (; i + 16 <= size; i += 16) {
+      std::uint64_t words[4];
+      std::memcpy(words, part.count.data() + i, sizeof words);
+      if ((words[0] | words[1] | words[2] | words[3]) == 0) continue;
+      for (std::size_t k = 0; k < 4; ++k)
+        for (std::uint64_t w = words[k]; w != 0;) {  // the word's non-zero counts, in order
+          const int lane = std::countr_zero(w) / 16;
+          linear.push_back(static_cast<std::uint32_t>(i + 4 * k + static_cast<std::size_t>(lane)));
+          w &= ~(std::uint64_t{0xFFFF} << (16 * lane));
+        }
     }
     for (; i < size; ++i)
       if (part.count[i] != 0) linear.push_back(static_cast<std::uint32_t>(i));
@@ -101,7 +124,12 @@ bool RegionVoxels::relist() {
     part.version = 0;
     changed = true;
   }
-  std::erase_if(parts_, [](const Part& p) { return p.linear.empty(); });
+  // An empty part's counts are all 0 (its list holds every voxel with a count).
+  std::erase_if(parts_, [this](Part& p) {
+    if (!p.linear.empty()) return false;
+    if (pool_ != nullptr) pool_->give(std::move(p.count));
+    return true;
+  });
   return changed;
 }
 

@@ -21,6 +21,23 @@ namespace dsgx::planner::detail {
 // a list is identified by its address.
 using VoxelList = std::shared_ptr<const std::vector<VoxelRef>>;
 
+// Zeroed per-voxel count arrays of block parts that emptied, handed to new parts (of any
+// region sharing the pool): a new part then costs neither an allocation nor the page faults
+// of fresh heap (a part's array is 2 bytes per voxel of a block: 1 KB at 8^3). At most
+// kMaxArrays are kept (the rest are freed).
+class CountPool {
+ public:
+  static constexpr std::size_t kMaxArrays = 2048;
+  // An array of `size` zeros (a pooled one when its size matches).
+  std::vector<std::uint16_t> take(std::size_t size);
+  // Keeps `zeroed` (every count 0) for a later take().
+  void give(std::vector<std::uint16_t>&& zeroed);
+  std::size_t size() const { return free_.size(); }
+
+ private:
+  std::vector<std::vector<std::uint16_t>> free_;
+};
+
 class RegionVoxels {
  public:
   // The region's voxels in one block, and their partial sum.
@@ -40,8 +57,10 @@ class RegionVoxels {
   // Makes the region the union of `lists` (null entries are skipped; a list given twice
   // counts twice, as a union it is once): the lists not counted yet are counted in, those no
   // longer given counted out, by address. Returns whether any voxel entered or left.
-  // `voxels_per_block` is the blocks' voxel count (every list's indices are below it).
-  bool assign(std::vector<VoxelList> lists, std::size_t voxels_per_block);
+  // `voxels_per_block` is the blocks' voxel count (every list's indices are below it). New
+  // parts take their count arrays from `pool` and emptied parts give theirs back (when set).
+  bool assign(std::vector<VoxelList> lists, std::size_t voxels_per_block,
+              CountPool* pool = nullptr);
 
   // Re-sums the parts whose block entry changed, then the region, in block order (equal
   // voxel sets and codes give bit-identical sums however the region got there).
@@ -58,6 +77,7 @@ class RegionVoxels {
 
   std::vector<VoxelList> counted_;  // sorted by address (a multiset)
   std::vector<Part> parts_;         // sorted by block
+  CountPool* pool_ = nullptr;       // during assign()
 };
 
 }  // namespace dsgx::planner::detail

@@ -3,7 +3,9 @@
 // its whole bounding box, the cache's translated tubes against a scan in global coordinates
 // (across block boundaries, wherever the segment lies), a sphere's range of squared radii with
 // the same voxels against a scan of its box, and a region's incrementally counted voxels
-// against the plain union of its lists, through random sequences of lists coming and going.
+// against the plain union of its lists, through random sequences of lists coming and going
+// (count arrays recycled through a pool shared with another region); the centre line's
+// samples against their closed form.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -54,6 +56,30 @@ TEST(SegmentTemplate, TubeEqualsAScanOfTheBoundingBox) {
     ASSERT_FALSE(t.samples.empty());
     EXPECT_EQ(t.samples.front(), Eigen::Vector3i::Zero());
     EXPECT_EQ(t.samples.back(), d);
+  }
+}
+
+// The centre line's samples (computed step to step without division) against the closed form:
+// the voxel floor((steps + 2 d i) / (2 steps)) of each of the steps + 1 samples, repeats
+// dropped, in every octant.
+TEST(SegmentTemplate, SamplesEqualTheClosedForm) {
+  std::mt19937 rng(7);
+  const auto floorDiv = [](std::int64_t a, std::int64_t b) {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+  };
+  for (int it = 0; it < 500; ++it) {
+    const int range = it % 3 == 0 ? 3 : 40;
+    const Eigen::Vector3i d(static_cast<int>(rng() % (2 * range + 1)) - range,
+                            static_cast<int>(rng() % (2 * range + 1)) - range,
+                            static_cast<int>(rng() % (2 * range + 1)) - range);
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.cast<double>().norm() / 0.25)));
+    std::vector<Eigen::Vector3i> expected;
+    for (std::int64_t i = 0; i <= steps; ++i) {
+      Eigen::Vector3i v;
+      for (int a = 0; a < 3; ++a) v[a] = static_cast<int>(floorDiv(steps + 2 * d[a] * i, 2 * steps));
+      if (expected.empty() || expected.back() != v) expected.push_back(v);
+    }
+    ASSERT_EQ(segmentSamples(d), expected) << "d = " << d.transpose();
   }
 }
 
@@ -197,6 +223,10 @@ TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
   std::vector<VoxelList> pool;
   for (int k = 0; k < 12; ++k) pool.push_back(randomList(rng, kPerBlock));
   RegionVoxels region;
+  // A second region shares the count pool: it takes arrays the first gives back, and the
+  // first takes its (each must come back zeroed for the unions to hold).
+  RegionVoxels other;
+  CountPool counts;
   std::vector<VoxelList> current;
   std::map<places::BlockIndex, std::set<std::uint32_t>> previous;
   for (int round = 0; round < 200; ++round) {
@@ -213,7 +243,11 @@ TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
     std::map<places::BlockIndex, std::set<std::uint32_t>> expected;
     for (const VoxelList& l : current)
       for (const auto& [b, i] : *l) expected[b].insert(i);
-    const bool changed = region.assign(given, kPerBlock);
+    const bool changed = region.assign(given, kPerBlock, &counts);
+    if (round % 3 == 0) {  // the other region churns through arrays: taking and giving back
+      other.assign({pool[rng() % pool.size()], pool[rng() % pool.size()]}, kPerBlock, &counts);
+      other.assign({}, kPerBlock, &counts);
+    }
     EXPECT_EQ(changed, expected != previous);  // whether a voxel entered or left
     ASSERT_EQ(region.parts().size(), expected.size());
     auto e = expected.begin();

@@ -125,6 +125,7 @@ struct UtilityUpdateStats {
 namespace detail {
 class BlockInterestCache;  // utility_blocks.h
 class SegmentCache;        // utility_segments.h
+class CountPool;           // utility_region_voxels.h
 }
 
 class UtilityEvaluator {
@@ -198,6 +199,7 @@ class UtilityEvaluator {
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
   std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
   std::unique_ptr<detail::SegmentCache> segments_;      // per place pair
+  std::unique_ptr<detail::CountPool> counts_;           // regions' emptied count arrays
   double total_ = 0.0;
 };
 
