@@ -276,6 +276,9 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   stats.segment_checks = segments_->checksThisUpdate();
   stats.segments_built = segments_->builtThisUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
+  // The regions that left give their count arrays back for the ones that came.
+  for (auto& [id, cache] : regions_)
+    if (!kept.contains(id)) cache->voxels.release(*counts_);
   regions_ = std::move(kept);
   regions_timer.stop();
   core::ScopedTimer aggregate_timer(timings, "planner/utility_aggregate");

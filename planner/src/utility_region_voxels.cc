@@ -133,6 +133,18 @@ bool RegionVoxels::relist() {
   return changed;
 }
 
+void RegionVoxels::release(CountPool& pool) {
+  for (Part& part : parts_) {
+    if (part.dirty)
+      std::fill(part.count.begin(), part.count.end(), std::uint16_t{0});
+    else
+      for (const std::uint32_t i : part.linear) part.count[i] = 0;  // the only non-zero counts
+    pool.give(std::move(part.count));
+  }
+  parts_.clear();
+  counted_.clear();
+}
+
 RegionEntropy RegionVoxels::evaluate(BlockInterestCache& blocks, const VoxelInterest& interest) {
   const double log2 = std::log(2.0);
   RegionEntropy r;

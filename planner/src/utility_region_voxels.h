@@ -66,6 +66,10 @@ class RegionVoxels {
   // voxel sets and codes give bit-identical sums however the region got there).
   RegionEntropy evaluate(BlockInterestCache& blocks, const VoxelInterest& interest);
 
+  // Empties the region, giving its parts' count arrays (zeroed) to `pool`: for a region that
+  // leaves (a place or object gone), so that the regions replacing it reuse them.
+  void release(CountPool& pool);
+
   const std::vector<Part>& parts() const { return parts_; }
 
  private:

@@ -246,7 +246,11 @@ TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
     const bool changed = region.assign(given, kPerBlock, &counts);
     if (round % 3 == 0) {  // the other region churns through arrays: taking and giving back
       other.assign({pool[rng() % pool.size()], pool[rng() % pool.size()]}, kPerBlock, &counts);
-      other.assign({}, kPerBlock, &counts);
+      if (round % 2 == 0)
+        other.assign({}, kPerBlock, &counts);
+      else
+        other.release(counts);  // as a region that leaves
+      ASSERT_TRUE(other.parts().empty());
     }
     EXPECT_EQ(changed, expected != previous);  // whether a voxel entered or left
     ASSERT_EQ(region.parts().size(), expected.size());
