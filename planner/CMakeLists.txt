@@ -5,6 +5,7 @@ set(DSGX_PLANNER_CORE_SOURCES
   src/dsg_planner_frontier.cc
   src/exploration.cc
   src/planner.cc
+  src/room_progress.cc
   src/target_memory.cc
   src/trajectory_terms.cc
 )

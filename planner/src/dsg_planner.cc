@@ -11,6 +11,7 @@
 #include "dsgx/planner/trajectory_terms.h"
 #include "dsgx/spectral/trajectory_utility.h"
 #include "dsg_planner_frontier.h"
+#include "room_progress.h"
 #include "target_memory.h"
 
 namespace dsgx::planner {
@@ -52,7 +53,10 @@ DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel mo
       place_paths_(config_.place_graph, timings),
       navigator_(config_.navigation, timings),
       memory_(std::make_unique<detail::TargetMemory>(config_.target_match_distance_m,
-                                                      config_.target_match_radius_fraction)) {}
+                                                      config_.target_match_radius_fraction)),
+      room_progress_(std::make_unique<detail::RoomProgress>(detail::RoomProgressRule{
+          config_.room_stall_window_s, config_.room_stall_min_drop_fraction,
+          config_.room_stall_regrow_fraction})) {}
 
 DsgPlanner::~DsgPlanner() = default;
 
@@ -231,6 +235,23 @@ std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
   return gains;
 }
 
+std::vector<DsgPlanner::Group> DsgPlanner::takeStalledGroups(std::vector<Group>& groups,
+                                                             const PlannerState& state) {
+  std::vector<Group> stalled;
+  const double elapsed_s = last_plan_t_s_ ? state.sim_time_s - *last_plan_t_s_ : 0.0;
+  last_plan_t_s_ = state.sim_time_s;
+  if (config_.room_stall_window_s <= 0.0) return stalled;
+  if (current_room_) {
+    for (const Group& g : groups)
+      if (g.room == *current_room_) room_progress_->charge(g.room, g.utility, elapsed_s);
+  }
+  std::vector<Group> active;
+  for (Group& g : groups)
+    (room_progress_->stalled(g.room, g.utility) ? stalled : active).push_back(std::move(g));
+  groups = std::move(active);
+  return stalled;
+}
+
 detail::FrontierBand DsgPlanner::frontierBand(const PlannerState& state) const {
   return {state.floor_z_m, config_.clearance.min_height_m, config_.clearance.max_height_m};
 }
@@ -377,7 +398,10 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
   }
   const std::vector<Candidate> candidates = utility_.candidates();
   last_.candidates = candidates.size();
-  if (decideAmong(groupCandidates(graph, candidates), state, stop, "", result)) return result;
+  std::vector<Group> groups = groupCandidates(graph, candidates);
+  std::vector<Group> stalled = takeStalledGroups(groups, state);
+  last_.stalled_groups = stalled.size();
+  if (decideAmong(std::move(groups), state, stop, "", result)) return result;
   if (config_.frontier_fallback) {
     // No goal among the candidates above ε: a place where free space continues unobserved at
     // the robot's height is a candidate still (dsg_planner_frontier.h).
@@ -391,6 +415,12 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
         return result;
       frontier_goal_ = false;
     }
+  }
+  if (!stalled.empty()) {
+    // Only rooms whose utility stopped falling are left: their residue still counts.
+    last_.navigation_attempts = 0;
+    const std::string prefix = fmt::format("stalled rooms ({}): ", stalled.size());
+    if (decideAmong(std::move(stalled), state, stop, prefix, result)) return result;
   }
   if (result.status != PlannerStatus::kUnreachable) {
     result.status = PlannerStatus::kNoCandidates;

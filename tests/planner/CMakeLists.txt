@@ -11,3 +11,5 @@ target_include_directories(test_planner_utility_internals PRIVATE ${PROJECT_SOUR
 dsgx_add_test(test_planner_navigation_clearance SOURCES test_navigation_clearance.cc LIBS dsgx::planner)
 dsgx_add_test(test_planner_dsg_planner_frontier SOURCES test_dsg_planner_frontier.cc LIBS dsgx::planner)
 target_include_directories(test_planner_dsg_planner_frontier PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+dsgx_add_test(test_planner_room_progress SOURCES test_room_progress.cc LIBS dsgx::planner)
+target_include_directories(test_planner_room_progress PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

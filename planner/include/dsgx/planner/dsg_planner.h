@@ -27,6 +27,10 @@
 //  5. Path: the Navigator plans the first leg only (map mode: A* over places + OMPL in the
 //     ESDF; ground_truth mode: the footprint). If it fails, the next viewpoint in the order is
 //     tried (max_navigation_attempts); the failed target's sector is blacklisted.
+//  Stalled rooms (opt-in, room_stall_window_s > 0, room_progress.h): a room whose utility fell by
+//     less than room_stall_min_drop_fraction over room_stall_window_s of simulated time spent
+//     in it is tried only after the other rooms and the fallback of step 6 (its residue is
+//     what no reachable viewpoint removes), until its utility regrows.
 //  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
 //     places on the driving-height frontier (free space continuing unobserved at the robot's
 //     body height inside the place's sphere, dsg_planner_frontier.h) go through steps 2-5 as
@@ -58,6 +62,7 @@ namespace dsgx::planner {
 namespace detail {
 class TargetMemory;    // target_memory.h
 struct FrontierBand;   // dsg_planner_frontier.h
+class RoomProgress;    // room_progress.h
 }
 
 struct DsgPlannerConfig {
@@ -87,6 +92,17 @@ struct DsgPlannerConfig {
   // doorway place into a room never seen holds 20-30 nats, under ε (dsg_planner_frontier.h).
   bool frontier_fallback = true;
   int frontier_min_voxels = 5;
+  // A room in which room_stall_window_s of simulated time lowered its utility by less than
+  // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
+  // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
+  // office_600, quick, 1800 s, seed 0: the corridor room held 26-31 k nats and 127 of the 130
+  // decisions from 900 s on while 12 of 32 rooms were never entered. Off by default until
+  // measured over 1800 s: with 90 s, 600 s runs gave office 9 rooms / 51 objects matched
+  // (off: 8 DSG rooms / 50 objects at 600 s), apartment_2bed 49 objects (off: 51), studio
+  // the same trajectory.
+  double room_stall_window_s = 0.0;
+  double room_stall_min_drop_fraction = 0.05;
+  double room_stall_regrow_fraction = 0.10;
 
   template <class V>
   void declare(V& v) {
@@ -115,6 +131,12 @@ struct DsgPlannerConfig {
             "before no_candidates, places on the driving-height frontier are candidates");
     v.field("frontier_min_voxels", frontier_min_voxels,
             "driving-height frontier voxels that make a place a frontier place", Range{1, 100000});
+    v.field("room_stall_window_s", room_stall_window_s,
+            "time in a room between stall checks, 0 = off [s]", Range{0.0, 1e6});
+    v.field("room_stall_min_drop_fraction", room_stall_min_drop_fraction,
+            "least share of a room's utility a window must remove", Range{0.0, 1.0});
+    v.field("room_stall_regrow_fraction", room_stall_regrow_fraction,
+            "utility growth that brings a stalled room back", Range{0.0, 100.0});
   }
 };
 
@@ -122,6 +144,7 @@ struct DsgPlannerConfig {
 struct DecisionInfo {
   std::size_t candidates = 0;
   std::size_t frontier_candidates = 0;  // frontier places of the fallback (0 when not run)
+  std::size_t stalled_groups = 0;       // candidate groups in stalled rooms
   std::size_t groups = 0;
   dsg::NodeId room = 0;  // the chosen group's room (0: candidates without a room)
   std::size_t viewpoints = 0;
@@ -180,6 +203,9 @@ class DsgPlanner : public Planner {
   // The fallback's candidates: frontier places at or under ε, by decreasing utility.
   std::vector<Candidate> frontierCandidates(const PlannerState& state) const;
   detail::FrontierBand frontierBand(const PlannerState& state) const;
+  // Moves the groups of stalled rooms out of `groups` into the result, after charging the
+  // time since the last decision to the previous goal's room.
+  std::vector<Group> takeStalledGroups(std::vector<Group>& groups, const PlannerState& state);
   std::vector<double> trajectoryGains(const PlannerState& state,
                                       const std::vector<ViewpointSample>& samples);
 
@@ -197,6 +223,8 @@ class DsgPlanner : public Planner {
   std::map<dsg::NodeId, int> visits_;  // viewpoints reached or given up on, per target
   std::set<dsg::NodeId> dropped_;   // targets with no sector left
   std::optional<dsg::NodeId> current_room_;
+  std::unique_ptr<detail::RoomProgress> room_progress_;
+  std::optional<double> last_plan_t_s_;
   std::optional<Viewpoint> current_goal_;
   std::optional<ViewTarget> current_keyed_;  // the goal's target under its remembered id
   bool frontier_goal_ = false;  // the current goal came from the frontier fallback
