@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "dsgx/render/camera.h"
+
 namespace dsgx::render {
 namespace {
 
@@ -24,11 +26,6 @@ std::vector<Eigen::Vector3d> samplePoints(const mesh::OrientedBox& box) {
 }
 
 }  // namespace
-
-double verticalFovRad(const CameraConfig& camera) {
-  const double half_h = camera.horizontal_fov_deg * M_PI / 360.0;
-  return 2.0 * std::atan(std::tan(half_h) * camera.height_px / camera.width_px);
-}
 
 mesh::ObjectVisibility tourVisibility(const RaycastScene& raycast, const mesh::Scene& scene,
                                       const TourCamera& camera) {
@@ -57,7 +54,8 @@ std::vector<mesh::TourPose> sceneTour(const mesh::Scene& scene, const mesh::Tour
   if (!tour.object_viewpoints || !gt.start || scene.triangleCount() == 0) return mesh::groundTruthTour(gt, tour);
   const RaycastScene raycast(scene);
   const TourCamera view{gt.start->position.z() + camera_height_m, pitch_rad, tour.look_up_rad,
-                        verticalFovRad(camera), tour.object_seen_range_m};
+                        Intrinsics::fromConfig(camera).verticalFovDeg() * M_PI / 180.0,
+                        tour.object_seen_range_m};
   return mesh::groundTruthTour(gt, tour, tourVisibility(raycast, scene, view));
 }
 

@@ -21,9 +21,6 @@ struct TourCamera {
   double range_m = 4.0;             // farthest sample point that counts
 };
 
-// The camera's vertical field of view [rad] from its image size and horizontal field of view.
-double verticalFovRad(const CameraConfig& camera);
-
 // The visibility test; `raycast` and `scene` must outlive the returned function.
 mesh::ObjectVisibility tourVisibility(const RaycastScene& raycast, const mesh::Scene& scene,
                                       const TourCamera& camera);
