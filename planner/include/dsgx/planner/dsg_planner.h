@@ -96,10 +96,9 @@ struct DsgPlannerConfig {
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
   // office_600, quick, 1800 s, seed 0: the corridor room held 26-31 k nats and 127 of the 130
-  // decisions from 900 s on while 12 of 32 rooms were never entered. Off by default until
-  // measured over 1800 s: with 90 s, 600 s runs gave office 9 rooms / 51 objects matched
-  // (off: 8 DSG rooms / 50 objects at 600 s), apartment_2bed 49 objects (off: 51), studio
-  // the same trajectory.
+  // decisions from 900 s on while 12 of 32 rooms were never entered. Off by default: with
+  // 90 s the office's 1800 s matched 21 rooms and 0.51 of its objects (off: 20, 0.50),
+  // apartment_2bed 49 objects (off: 51), the studio the same trajectory (README).
   double room_stall_window_s = 0.0;
   double room_stall_min_drop_fraction = 0.05;
   double room_stall_regrow_fraction = 0.10;
