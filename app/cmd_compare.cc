@@ -3,7 +3,8 @@
 // the same sensor, start pose and budget, plus the exhaustive ground-truth tour per scene (`dsgx
 // map --tour`, the ceiling). `--plan` only writes the manifest (compare_manifest.h), `--collect
 // DIR` only builds the table and plots from finished run folders, and the plain command does
-// both around a local process pool (compare_pool.h).
+// both around a local process pool (compare_pool.h). `--resume DIR` runs only the lines of DIR's
+// manifest that have not finished cleanly, then collects every line.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -44,6 +45,7 @@ struct CompareOptions {
   std::string out = "results/compare";
   bool plan_only = false;
   std::string collect;
+  std::string resume;
 };
 
 void rejectDuplicates(const std::vector<std::string>& names, const char* option) {
@@ -142,13 +144,48 @@ int collect(const fs::path& dir, const std::vector<CompareRun>& runs) {
   return 0;
 }
 
+// Runs `pending` (a subset of `runs`) in the local pool, then collects every run of `runs`.
+int runAndCollect(const fs::path& dir, const std::vector<CompareRun>& runs,
+                  const std::vector<CompareRun>& pending, const CompareOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  PoolOptions pool;
+  pool.jobs = opt.jobs.value_or(std::max(1u, std::thread::hardware_concurrency()));
+  InterruptGuard guard;
+  pool.interrupted = [&guard] { return guard.interrupted(); };
+  core::Progress progress(fmt::format("compare ({} at once)", pool.jobs), pending.size(), "runs");
+  pool.on_progress = [&progress](std::size_t done, std::size_t) { progress.update(done); };
+  runProcessPool(pending, dir, pool);
+  progress.finish();
+  const int rc = collect(dir, runs);
+  std::cout << fmt::format("compare: {:.1f} s wall\n", std::chrono::duration<double>(
+                                                           std::chrono::steady_clock::now() - wall_start)
+                                                           .count());
+  return guard.interrupted() ? kInterruptedExitCode : rc;
+}
+
+// The runs of DIR's manifest still to do: those without a clean exit of the same command, or
+// whose outputs do not read back (missing metrics, an interrupted stop).
+std::vector<CompareRun> unfinishedRuns(const fs::path& dir, const std::vector<CompareRun>& runs) {
+  std::vector<CompareRun> pending;
+  for (const auto& run : runs)
+    if (!runExitedCleanly(run, dir) || !readRunResult(dir, run).ok) pending.push_back(run);
+  return pending;
+}
+
 int runCompare(const GlobalOptions& global, const CompareOptions& opt) {
   if (!opt.collect.empty()) {
     if (opt.plan_only) throw InputError("--collect: cannot be combined with --plan");
     const fs::path dir(opt.collect);
     return collect(dir, readManifest(dir));
   }
-  const auto wall_start = std::chrono::steady_clock::now();
+  if (!opt.resume.empty()) {
+    if (opt.plan_only) throw InputError("--resume: cannot be combined with --plan");
+    const fs::path dir = fs::absolute(opt.resume).lexically_normal();
+    const std::vector<CompareRun> runs = readManifest(dir, "--resume");
+    const std::vector<CompareRun> pending = unfinishedRuns(dir, runs);
+    std::cout << fmt::format("compare --resume: {} of {} runs left to do\n", pending.size(), runs.size());
+    return runAndCollect(dir, runs, pending, opt);
+  }
   const std::vector<CompareRun> runs = plan(global, opt);
   const fs::path dir = fs::absolute(opt.out).lexically_normal();
   fs::create_directories(dir);
@@ -157,19 +194,7 @@ int runCompare(const GlobalOptions& global, const CompareOptions& opt) {
     std::cout << fmt::format("Wrote {} ({} runs)\n", (dir / kManifestFile).string(), runs.size());
     return 0;
   }
-  PoolOptions pool;
-  pool.jobs = opt.jobs.value_or(std::max(1u, std::thread::hardware_concurrency()));
-  InterruptGuard guard;
-  pool.interrupted = [&guard] { return guard.interrupted(); };
-  core::Progress progress(fmt::format("compare ({} at once)", pool.jobs), runs.size(), "runs");
-  pool.on_progress = [&progress](std::size_t done, std::size_t) { progress.update(done); };
-  runProcessPool(runs, dir, pool);
-  progress.finish();
-  const int rc = collect(dir, runs);
-  std::cout << fmt::format("compare: {:.1f} s wall\n", std::chrono::duration<double>(
-                                                           std::chrono::steady_clock::now() - wall_start)
-                                                           .count());
-  return guard.interrupted() ? kInterruptedExitCode : rc;
+  return runAndCollect(dir, runs, runs, opt);
 }
 
 }  // namespace
@@ -197,8 +222,16 @@ void registerCompareCommand(CLI::App& root, AppContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Comparison folder")->capture_default_str();
   cmd->add_flag("--plan", opt->plan_only, "Only write OUT/manifest.jsonl (one run per line)");
-  cmd->add_option("--collect", opt->collect,
-                  "Only build table.md/json and the plots from the finished runs of DIR's manifest");
+  auto* collect_opt = cmd->add_option(
+      "--collect", opt->collect,
+      "Only build table.md/json and the plots from the finished runs of DIR's manifest");
+  auto* resume_opt = cmd->add_option(
+      "--resume", opt->resume,
+      "Run only the lines of DIR's manifest without a clean exit of the same command, then "
+      "build the table from all of them");
+  resume_opt->excludes(collect_opt);
+  for (const char* planning : {"--scenes", "--planners", "--budget-s", "--seeds", "--profile", "--out"})
+    resume_opt->excludes(cmd->get_option(planning));
   cmd->callback([&ctx, opt]() { ctx.action = [&ctx, opt]() { return runCompare(ctx.global, *opt); }; });
 }
 

@@ -134,11 +134,11 @@ void writeManifest(const fs::path& dir, const std::vector<CompareRun>& runs) {
   core::writeFileAtomic(dir / kManifestFile, text);
 }
 
-std::vector<CompareRun> readManifest(const fs::path& dir) {
+std::vector<CompareRun> readManifest(const fs::path& dir, const std::string& option) {
   const fs::path file = dir / kManifestFile;
   if (!fs::is_regular_file(file))
-    throw InputError(fmt::format("--collect {}: no {} there (write one with `dsgx compare --plan "
-                                 "--out {}`)", dir.string(), kManifestFile, dir.string()));
+    throw InputError(fmt::format("{} {}: no {} there (write one with `dsgx compare --plan "
+                                 "--out {}`)", option, dir.string(), kManifestFile, dir.string()));
   std::istringstream in(core::readFile(file));
   std::vector<CompareRun> runs;
   std::string line;
@@ -153,7 +153,7 @@ std::vector<CompareRun> readManifest(const fs::path& dir) {
     }
     runs.push_back(CompareRun::fromJson(j, where));
   }
-  if (runs.empty()) throw InputError(fmt::format("--collect {}: {} lists no run", dir.string(), file.string()));
+  if (runs.empty()) throw InputError(fmt::format("{} {}: {} lists no run", option, dir.string(), file.string()));
   return runs;
 }
 

@@ -66,8 +66,10 @@ std::vector<CompareRun> planComparison(const ComparePlanRequest& request);
 
 // DIR/manifest.jsonl, one run per line (written atomically).
 void writeManifest(const std::filesystem::path& dir, const std::vector<CompareRun>& runs);
-// Throws InputError naming --collect when DIR has no manifest, and file:line on a bad line.
-std::vector<CompareRun> readManifest(const std::filesystem::path& dir);
+// Throws InputError naming `option` (the command-line option that gave DIR) when DIR has no
+// manifest or an empty one, and file:line on a bad line.
+std::vector<CompareRun> readManifest(const std::filesystem::path& dir,
+                                     const std::string& option = "--collect");
 
 // The folder name of a scene in the comparison: a bundled scene's name, or a scene file's stem.
 std::string sceneKey(const std::string& scene);

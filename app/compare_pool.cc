@@ -75,6 +75,18 @@ void recordExit(const CompareRun& run, const fs::path& run_dir, const RunExit& e
 
 }  // namespace
 
+bool runExitedCleanly(const CompareRun& run, const fs::path& dir) {
+  const fs::path status = dir / run.out / kRunStatusFile;
+  if (!fs::is_regular_file(status)) return false;
+  try {
+    const auto j = nlohmann::json::parse(core::readFile(status));
+    return j.value("exit_code", -1) == 0 && j.value("signal", 0) == 0 &&
+           j.value("command", std::string()) == run.commandLine();
+  } catch (const std::exception&) {
+    return false;  // unreadable: the run is done again
+  }
+}
+
 std::vector<RunExit> runProcessPool(const std::vector<CompareRun>& runs, const fs::path& dir,
                                     const PoolOptions& options) {
   std::vector<RunExit> exits(runs.size());

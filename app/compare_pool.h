@@ -33,6 +33,10 @@ struct PoolOptions {
   std::function<void(std::size_t, std::size_t)> on_progress = [](std::size_t, std::size_t) {};
 };
 
+// Whether `run` already finished in <dir>/<run.out>: its run_status.json records exit code 0
+// for the same command line (a manifest re-planned with other options runs again).
+bool runExitedCleanly(const CompareRun& run, const std::filesystem::path& dir);
+
 // Each run's folder is emptied first (stale outputs of an earlier comparison must not pass
 // for this one's). Returns one RunExit per run, in order.
 std::vector<RunExit> runProcessPool(const std::vector<CompareRun>& runs,

@@ -1,6 +1,7 @@
 // `dsgx compare` end to end on the studio at a tiny budget: the real binary runs the
 // exhaustive tour and two planners as separate processes, then the table and plot are checked
-// for form; `--collect` after removing one run's outputs shows that run as failed; bad input
+// for form; `--collect` after removing one run's outputs shows that run as failed and
+// `--resume` runs only that one again; bad input
 // exits 2 naming the option.
 #include <gtest/gtest.h>
 
@@ -50,6 +51,8 @@ TEST(CompareCommand, BadInputExitsTwoNamingTheOption) {
       {"compare --plan --profile fast" + out, "--profile"},
       {"compare --plan --scenes studio,studio" + out, "--scenes"},
       {"compare --collect " + shellQuote(dir.string()), "--collect"},
+      {"compare --resume " + shellQuote(dir.string()), "--resume"},
+      {"compare --resume " + shellQuote(dir.string()) + " --scenes studio", "--resume"},
       {"--set sensor.camera.width_px=0 compare --plan" + out, "width_px"}};
   for (const auto& [args, option] : cases) {
     const Result r = dsgx(args);
@@ -134,6 +137,29 @@ TEST(CompareCommand, StudioTwoPlannersTinyBudget) {
   EXPECT_EQ(cell["failed"][0]["reason"], "no metrics.json");
   EXPECT_FALSE(j2["scenes"][0]["rows"][0]["cells"][kExhaustiveColumn]["mean"].is_null());
   EXPECT_NE(core::readFile(dir / "table.md").find("failed (no metrics.json)"), std::string::npos);
+
+  // --resume runs that one again (its outputs do not read back) and leaves the others as they
+  // were; the table is whole again.
+  const auto status_time = [&](const CompareRun& run) {
+    return std::filesystem::last_write_time(dir / run.out / "run_status.json");
+  };
+  std::vector<std::filesystem::file_time_type> before;
+  for (const auto& run : runs) before.push_back(status_time(run));
+  const Result resumed = dsgx("compare --resume " + shellQuote(dir.string()) + " --jobs 1");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("1 of " + std::to_string(runs.size()) + " runs left"),
+            std::string::npos) << resumed.output;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (i == 1) EXPECT_NE(status_time(runs[i]), before[i]) << runs[i].out;
+    else EXPECT_EQ(status_time(runs[i]), before[i]) << runs[i].out;
+    EXPECT_TRUE(readRunResult(dir, runs[i]).ok) << runs[i].out;
+  }
+  const auto j3 = nlohmann::json::parse(core::readFile(dir / "table.json"));
+  EXPECT_TRUE(j3["scenes"][0]["rows"][0]["cells"]["dsg"]["failed"].empty());
+  // Nothing left: a second --resume runs nothing.
+  const Result again = dsgx("compare --resume " + shellQuote(dir.string()));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 of "), std::string::npos) << again.output;
   std::filesystem::remove_all(dir);
 }
 
