@@ -235,16 +235,17 @@ std::vector<double> DsgPlanner::trajectoryGains(const PlannerState& state,
   return gains;
 }
 
-std::vector<DsgPlanner::Group> DsgPlanner::takeStalledGroups(std::vector<Group>& groups,
-                                                             const PlannerState& state) {
-  std::vector<Group> stalled;
+void DsgPlanner::chargeRoomProgress(const std::vector<Group>& groups, const PlannerState& state) {
   const double elapsed_s = last_plan_t_s_ ? state.sim_time_s - *last_plan_t_s_ : 0.0;
   last_plan_t_s_ = state.sim_time_s;
+  if (config_.room_stall_window_s <= 0.0 || !current_room_) return;
+  for (const Group& g : groups)
+    if (g.room == *current_room_) room_progress_->charge(g.room, g.utility, elapsed_s);
+}
+
+std::vector<DsgPlanner::Group> DsgPlanner::takeStalledGroups(std::vector<Group>& groups) {
+  std::vector<Group> stalled;
   if (config_.room_stall_window_s <= 0.0) return stalled;
-  if (current_room_) {
-    for (const Group& g : groups)
-      if (g.room == *current_room_) room_progress_->charge(g.room, g.utility, elapsed_s);
-  }
   std::vector<Group> active;
   for (Group& g : groups)
     (room_progress_->stalled(g.room, g.utility) ? stalled : active).push_back(std::move(g));
@@ -252,27 +253,45 @@ std::vector<DsgPlanner::Group> DsgPlanner::takeStalledGroups(std::vector<Group>&
   return stalled;
 }
 
+std::vector<DsgPlanner::Group> DsgPlanner::frontierGroups(
+    const dsg::SceneGraph& graph, const std::vector<Candidate>& frontier) const {
+  if (config_.frontier_rank == "room") return groupCandidates(graph, frontier);
+  Group all;  // room 0: no room's extent caps the viewpoints
+  for (const Candidate& c : frontier) {
+    if (!dropped_.empty()) {
+      const auto target = targetOf(graph, c);
+      if (target && dropped_.count(memory_->canonicalId(*target))) continue;
+    }
+    all.utility += c.utility;
+    all.candidates.push_back(c);
+  }
+  if (all.candidates.empty()) return {};
+  return {std::move(all)};
+}
+
 detail::FrontierBand DsgPlanner::frontierBand(const PlannerState& state) const {
   return {state.floor_z_m, config_.clearance.min_height_m, config_.clearance.max_height_m};
 }
 
-std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state) const {
+std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
+                                                      double ceiling) const {
   core::ScopedTimer timer(timings_, "planner/frontier");
   // Only places with voxels of interest can hold frontier voxels (the evaluator counts every
-  // unobserved voxel next to observed free space); those above ε were candidates already.
+  // unobserved voxel next to observed free space); those above the ceiling were candidates
+  // already.
   std::vector<dsg::NodeId> ids;
   std::map<dsg::NodeId, double> own;
   for (const auto& [id, e] : utility_.entities()) {
-    if (!layout::isPlace(id) || e.num_voxels == 0 || e.own_utility > config_.utility.epsilon)
-      continue;
+    if (!layout::isPlace(id) || e.num_voxels == 0 || e.own_utility > ceiling) continue;
     ids.push_back(id);
     own[id] = e.own_utility;
   }
   std::vector<Candidate> out;
+  const bool by_voxels = config_.frontier_rank == "voxels";
   for (const detail::FrontierPlace& f :
        detail::frontierPlaces(*state.graph, *state.map, ids, frontierBand(state),
                               static_cast<std::size_t>(config_.frontier_min_voxels)))
-    out.push_back({f.id, own[f.id]});
+    out.push_back({f.id, by_voxels ? static_cast<double>(f.voxels) * std::log(2.0) : own[f.id]});
   // By decreasing utility, as UtilityEvaluator::candidates (ties: the lower id).
   std::stable_sort(out.begin(), out.end(),
                    [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
@@ -398,23 +417,41 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
   }
   const std::vector<Candidate> candidates = utility_.candidates();
   last_.candidates = candidates.size();
-  std::vector<Group> groups = groupCandidates(graph, candidates);
-  std::vector<Group> stalled = takeStalledGroups(groups, state);
+  // The coarse pass splits the candidates at coarse_epsilon_nats (both keep their order).
+  std::vector<Candidate> first, fine;
+  for (const Candidate& c : candidates)
+    (!coarsePass() || c.utility > config_.coarse_epsilon_nats ? first : fine).push_back(c);
+  if (coarsePass()) last_.coarse_candidates = first.size();
+  std::vector<Group> groups = groupCandidates(graph, first);
+  // The time since the last decision goes to the previous goal's room, whichever pass holds it.
+  chargeRoomProgress(coarsePass() ? groupCandidates(graph, candidates) : groups, state);
+  std::vector<Group> stalled = takeStalledGroups(groups);
   last_.stalled_groups = stalled.size();
-  if (decideAmong(std::move(groups), state, stop, "", result)) return result;
+  if (decideAmong(std::move(groups), state, stop, coarsePass() ? "coarse: " : "", result))
+    return result;
   if (config_.frontier_fallback) {
-    // No goal among the candidates above ε: a place where free space continues unobserved at
-    // the robot's height is a candidate still (dsg_planner_frontier.h).
-    const std::vector<Candidate> frontier = frontierCandidates(state);
+    // No goal among the candidates above ε (or the coarse threshold): a place where free space
+    // continues unobserved at the robot's height is a candidate still (dsg_planner_frontier.h).
+    const std::vector<Candidate> frontier = frontierCandidates(
+        state, coarsePass() ? config_.coarse_epsilon_nats : config_.utility.epsilon);
     last_.frontier_candidates = frontier.size();
     if (!frontier.empty()) {
       frontier_goal_ = true;
       last_.navigation_attempts = 0;  // the fallback has its own attempts
       const std::string prefix = fmt::format("frontier ({} places): ", frontier.size());
-      if (decideAmong(groupCandidates(graph, frontier), state, stop, prefix, result))
+      if (decideAmong(frontierGroups(graph, frontier), state, stop, prefix, result))
         return result;
       frontier_goal_ = false;
     }
+  }
+  if (!fine.empty()) {
+    // The coarse pass's second half: the residues between ε and the coarse threshold.
+    last_.navigation_attempts = 0;
+    std::vector<Group> fine_groups = groupCandidates(graph, fine);
+    std::vector<Group> fine_stalled = takeStalledGroups(fine_groups);
+    for (Group& g : fine_stalled) stalled.push_back(std::move(g));
+    const std::string prefix = fmt::format("fine ({} candidates): ", fine.size());
+    if (decideAmong(std::move(fine_groups), state, stop, prefix, result)) return result;
   }
   if (!stalled.empty()) {
     // Only rooms whose utility stopped falling are left: their residue still counts.

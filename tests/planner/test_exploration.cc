@@ -4,6 +4,8 @@
 // separate; the same seed must give the same trajectory and the same DSG.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "dsgx/builder/mapping_session.h"
 #include "dsgx/dsg/dsg_io.h"
 #include "dsgx/eval/metrics.h"
@@ -23,7 +25,8 @@ struct Explored {
   eval::DsgMetrics metrics;
 };
 
-Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed) {
+Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed,
+                 const DsgPlannerConfig& base = {}) {
   render::SensorConfig sensor;
   sensor.noise.depth_noise_coeff_per_m = 0.0025;
   sensor.noise.label_confusion_probability = 0.1;
@@ -31,7 +34,7 @@ Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed) 
   builder::MappingSession session(scene, sensor, {});
   const mesh::StartPose start = *scene.ground_truth.start;
   builder::SimulatedAgent agent({}, {start.position.head<2>(), start.yaw_rad}, start.position.z());
-  DsgPlannerConfig pc;
+  DsgPlannerConfig pc = base;
   pc.viewpoints.seed += seed;
   pc.tsp.seed += seed;
   pc.navigation.seed += seed;
@@ -93,6 +96,42 @@ TEST(Exploration, FindsEveryRoomOfASmallGeneratedOffice) {
       << run.result.stop_reason << " after " << run.trajectory.back().t_s << " s: "
       << (run.result.decisions.empty() ? "" : run.result.decisions.back().message);
   EXPECT_GT(run.metrics.objects.precision, 0.8);
+}
+
+// The coarse pass (planner.coarse_epsilon_nats): goals above the coarse threshold first, then
+// the driving-height frontier, then the residues between ε and the threshold. Read back from
+// the decision log: each goal's utility lies in the range of the pass that chose it, every
+// pass is used, and the floor's rooms are all found as with the pass off.
+TEST(Exploration, CoarsePassChoosesLargeUtilitiesFirst) {
+  mesh::OfficeConfig office;
+  office.area_m2 = 60.0;
+  office.seed = 1;
+  const mesh::Scene scene = mesh::generateOffice(office);
+  DsgPlannerConfig pc;
+  pc.coarse_epsilon_nats = 200.0;
+  const Explored run = explore(scene, 240.0, 0, pc);
+  const std::regex goal(R"(goal \S+ \(utility ([0-9.]+)\))");
+  std::size_t coarse = 0, fine = 0, frontier = 0;
+  for (const auto& d : run.result.decisions) {
+    std::smatch m;
+    if (!std::regex_search(d.message, m, goal)) continue;
+    const double u = std::stod(m[1]);
+    if (d.message.starts_with("coarse: ")) {
+      ++coarse;
+      EXPECT_GT(u, pc.coarse_epsilon_nats) << d.message;
+    } else if (d.message.starts_with("fine (")) {
+      ++fine;
+      EXPECT_GT(u, pc.utility.epsilon - 0.05) << d.message;
+      EXPECT_LE(u, pc.coarse_epsilon_nats + 0.05) << d.message;
+    } else {
+      ASSERT_TRUE(d.message.starts_with("frontier (")) << d.message;
+      ++frontier;
+    }
+  }
+  EXPECT_GT(coarse, 0u);
+  EXPECT_GT(fine + frontier, 0u);
+  EXPECT_EQ(run.metrics.rooms.matched, run.metrics.rooms.gt_count)
+      << run.metrics.rooms.count << " DSG rooms; stop " << run.result.stop_reason;
 }
 
 TEST(Exploration, SameSeedSameTrajectoryAndGraph) {

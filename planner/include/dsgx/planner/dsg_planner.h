@@ -33,10 +33,15 @@
 //     what no reachable viewpoint removes), until its utility regrows.
 //  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
 //     places on the driving-height frontier (free space continuing unobserved at the robot's
-//     body height inside the place's sphere, dsg_planner_frontier.h) go through steps 2-5 as
-//     candidates whatever their utility; such a goal is replanned once its place no longer
-//     borders unobserved space. Only when none is left is the answer no_candidates: a doorway
-//     place into a room never seen holds 20-30 nats, under ε, and a run stopped there.
+//     body height inside the place's sphere, dsg_planner_frontier.h) go through steps 3-5 as
+//     candidates whatever their utility, in one group ranked by their frontier voxels
+//     (frontier_rank "voxels"; "room": through step 2 by their own utility); such a goal is
+//     replanned once its place no longer borders unobserved space. Only when none is left is
+//     the answer no_candidates: a doorway place into a room never seen holds 20-30 nats,
+//     under ε, and a run stopped there.
+//  Coarse pass (coarse_epsilon_nats, dsgx's addition): steps 2-5 run first over the candidates
+//     above the coarse threshold only, then the fallback over the places at or under it, then
+//     steps 2-5 over the candidates between ε and the threshold: new space before residues.
 // The chosen goal and the rest of the order are returned (PlanResult::tour).
 #include <cstddef>
 #include <map>
@@ -92,6 +97,14 @@ struct DsgPlannerConfig {
   // doorway place into a room never seen holds 20-30 nats, under ε (dsg_planner_frontier.h).
   bool frontier_fallback = true;
   int frontier_min_voxels = 5;
+  // How the fallback ranks its places. "voxels": one group over every frontier place (rooms
+  // ignored), each worth its driving-height frontier voxels x log 2 [nats], so the widest
+  // openings into unobserved space come first; "room": grouped by room like the candidates
+  // above ε (the room of the highest aggregated utility), each place worth its own utility.
+  // office_600, quick, 1800 s, seed 0, coarse pass at 300 nats: with "room" the fallback
+  // took 165 of 257 decisions, mostly in the merged corridor room, and 22 rooms were matched;
+  // with "voxels" 25 (README).
+  std::string frontier_rank = "voxels";
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
@@ -102,6 +115,16 @@ struct DsgPlannerConfig {
   double room_stall_window_s = 0.0;
   double room_stall_min_drop_fraction = 0.05;
   double room_stall_regrow_fraction = 0.10;
+  // Coarse pass (dsgx's addition; 0: off): when above utility.epsilon, the candidates above
+  // coarse_epsilon_nats are chosen from first; when none of them gives a reachable viewpoint,
+  // the frontier fallback runs over the places at or under coarse_epsilon_nats, and only then
+  // the candidates between the two thresholds. The robot enters new space before it cleans up
+  // the small residues of the space it has (a large floor otherwise spends its budget on
+  // them: steps 1 and 6 above). 300 nats = 433 unobserved voxels (0.43 m³ of 0.10 m voxels),
+  // about what a place of a room entered for the first time holds. office_600, quick, 1800 s,
+  // seed 0: off, 20 of 32 rooms matched, objects 0.50; 150: 20, 0.57; 300: 22, 0.61; 300 with
+  // frontier_rank "voxels": 25, 0.70 (README).
+  double coarse_epsilon_nats = 300.0;
 
   template <class V>
   void declare(V& v) {
@@ -130,12 +153,18 @@ struct DsgPlannerConfig {
             "before no_candidates, places on the driving-height frontier are candidates");
     v.field("frontier_min_voxels", frontier_min_voxels,
             "driving-height frontier voxels that make a place a frontier place", Range{1, 100000});
+    v.field("frontier_rank", frontier_rank,
+            "the fallback's places: one group by frontier voxels, or by room and own utility",
+            OneOf{{"voxels", "room"}});
     v.field("room_stall_window_s", room_stall_window_s,
             "time in a room between stall checks, 0 = off [s]", Range{0.0, 1e6});
     v.field("room_stall_min_drop_fraction", room_stall_min_drop_fraction,
             "least share of a room's utility a window must remove", Range{0.0, 1.0});
     v.field("room_stall_regrow_fraction", room_stall_regrow_fraction,
             "utility growth that brings a stalled room back", Range{0.0, 100.0});
+    v.field("coarse_epsilon_nats", coarse_epsilon_nats,
+            "candidates above it go first, then the frontier, then those above epsilon (0 = off)",
+            Range{0.0, 1e9});
   }
 };
 
@@ -143,6 +172,7 @@ struct DsgPlannerConfig {
 struct DecisionInfo {
   std::size_t candidates = 0;
   std::size_t frontier_candidates = 0;  // frontier places of the fallback (0 when not run)
+  std::size_t coarse_candidates = 0;    // candidates above coarse_epsilon_nats (coarse pass on)
   std::size_t stalled_groups = 0;       // candidate groups in stalled rooms
   std::size_t groups = 0;
   dsg::NodeId room = 0;  // the chosen group's room (0: candidates without a room)
@@ -199,12 +229,20 @@ class DsgPlanner : public Planner {
   bool decideAmong(std::vector<Group> groups, const PlannerState& state,
                    const TerminationCondition& stop, const std::string& prefix,
                    PlanResult& result);
-  // The fallback's candidates: frontier places at or under ε, by decreasing utility.
-  std::vector<Candidate> frontierCandidates(const PlannerState& state) const;
+  // The fallback's candidates: frontier places whose utility is at or under `ceiling` (ε, or
+  // the coarse threshold in the coarse pass), by decreasing utility.
+  std::vector<Candidate> frontierCandidates(const PlannerState& state, double ceiling) const;
+  // The fallback's groups (frontier_rank): one over every place not dropped, or by room.
+  std::vector<Group> frontierGroups(const dsg::SceneGraph& graph,
+                                    const std::vector<Candidate>& frontier) const;
+  // Whether the coarse pass is on (coarse_epsilon_nats above utility.epsilon).
+  bool coarsePass() const { return config_.coarse_epsilon_nats > config_.utility.epsilon; }
   detail::FrontierBand frontierBand(const PlannerState& state) const;
-  // Moves the groups of stalled rooms out of `groups` into the result, after charging the
-  // time since the last decision to the previous goal's room.
-  std::vector<Group> takeStalledGroups(std::vector<Group>& groups, const PlannerState& state);
+  // Charges the simulated time since the last decision to the previous goal's room (its
+  // group among `groups`, which should hold every candidate's room).
+  void chargeRoomProgress(const std::vector<Group>& groups, const PlannerState& state);
+  // Moves the groups of stalled rooms out of `groups` into the result.
+  std::vector<Group> takeStalledGroups(std::vector<Group>& groups);
   std::vector<double> trajectoryGains(const PlannerState& state,
                                       const std::vector<ViewpointSample>& samples);
 
