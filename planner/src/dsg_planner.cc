@@ -415,6 +415,43 @@ PlanResult DsgPlanner::plan(const PlannerState& state, const TerminationConditio
     result.message = "stopped before a decision";
     return result;
   }
+  result = decide(state, stop);
+  if (result.status == PlannerStatus::kNoCandidates && mayRetryDropped(state)) {
+    // Targets were dropped against a smaller map: their sectors may have viewpoints now.
+    const std::size_t forgotten = forgetDropped(state);
+    const std::string why = result.message;
+    result = decide(state, stop);
+    result.message = fmt::format("retry ({} dropped targets forgotten): {}", forgotten,
+                                 result.status == PlannerStatus::kNoCandidates ? why : result.message);
+  }
+  return result;
+}
+
+bool DsgPlanner::mayRetryDropped(const PlannerState& state) const {
+  if (config_.retry_min_growth_fraction < 0.0 || (dropped_.empty() && visits_.empty())) return false;
+  if (!retried_at_blocks_) return true;
+  const double blocks = static_cast<double>(state.map->occupancy().blockCount());
+  return blocks > (1.0 + config_.retry_min_growth_fraction) * static_cast<double>(*retried_at_blocks_);
+}
+
+std::size_t DsgPlanner::forgetDropped(const PlannerState& state) {
+  const std::size_t n = dropped_.size();
+  dropped_.clear();
+  visits_.clear();
+  visited_.clear();
+  sampler_ = std::make_unique<ViewpointSampler>(config_.viewpoints, &place_paths_, clearance_.get());
+  retried_at_blocks_ = state.map->occupancy().blockCount();
+  return n;
+}
+
+PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondition& stop) {
+  const double total_utility = last_.total_utility;
+  last_ = {};
+  last_.total_utility = total_utility;
+  nav_failures_.clear();
+  frontier_goal_ = false;
+  PlanResult result;
+  const dsg::SceneGraph& graph = *state.graph;
   const std::vector<Candidate> candidates = utility_.candidates();
   last_.candidates = candidates.size();
   // The coarse pass splits the candidates at coarse_epsilon_nats (both keep their order).

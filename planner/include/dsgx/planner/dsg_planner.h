@@ -42,6 +42,9 @@
 //  Coarse pass (coarse_epsilon_nats, dsgx's addition): steps 2-5 run first over the candidates
 //     above the coarse threshold only, then the fallback over the places at or under it, then
 //     steps 2-5 over the candidates between ε and the threshold: new space before residues.
+//  Retry (retry_min_growth_fraction): before answering no_candidates, once the map has grown
+//     since the last retry, the dropped targets, visit counts and sector blacklists are
+//     forgotten and the decision is made again.
 // The chosen goal and the rest of the order are returned (PlanResult::tour).
 #include <cstddef>
 #include <map>
@@ -125,6 +128,14 @@ struct DsgPlannerConfig {
   // seed 0: off, 20 of 32 rooms matched, objects 0.50; 150: 20, 0.57; 300: 22, 0.61; 300 with
   // frontier_rank "voxels": 25, 0.70 (README).
   double coarse_epsilon_nats = 300.0;
+  // Before answering no_candidates: when the occupancy map has allocated this share more blocks
+  // than at the last such retry (any share before the first), the dropped targets, the visit
+  // counts and the sectors' blacklists are forgotten and the decision is made once more.
+  // Targets dropped against a small map (no sector had a viewpoint in its free space, or the
+  // leg failed from a cramped start) may have viewpoints in the larger one. apartment_2bed,
+  // quick, seed 2 with the coarse pass: without it, no_candidates at 33 s with 1 of 6 rooms
+  // (README). Negative: off.
+  double retry_min_growth_fraction = 0.05;
 
   template <class V>
   void declare(V& v) {
@@ -162,6 +173,10 @@ struct DsgPlannerConfig {
             "least share of a room's utility a window must remove", Range{0.0, 1.0});
     v.field("room_stall_regrow_fraction", room_stall_regrow_fraction,
             "utility growth that brings a stalled room back", Range{0.0, 100.0});
+    v.field("retry_min_growth_fraction", retry_min_growth_fraction,
+            "map growth (share of blocks) since the last retry that allows forgetting dropped "
+            "targets before no_candidates (negative = off)",
+            Range{-1.0, 1e6});
     v.field("coarse_epsilon_nats", coarse_epsilon_nats,
             "candidates above it go first, then the frontier, then those above epsilon (0 = off)",
             Range{0.0, 1e9});
@@ -232,6 +247,12 @@ class DsgPlanner : public Planner {
   // The fallback's candidates: frontier places whose utility is at or under `ceiling` (ε, or
   // the coarse threshold in the coarse pass), by decreasing utility.
   std::vector<Candidate> frontierCandidates(const PlannerState& state, double ceiling) const;
+  // One decision over the current utility (the passes, the fallback, the stalled rooms).
+  PlanResult decide(const PlannerState& state, const TerminationCondition& stop);
+  // Whether a no_candidates answer may forget the dropped targets and decide again
+  // (retry_min_growth_fraction); forgetDropped does so and returns how many were dropped.
+  bool mayRetryDropped(const PlannerState& state) const;
+  std::size_t forgetDropped(const PlannerState& state);
   // The fallback's groups (frontier_rank): one over every place not dropped, or by room.
   std::vector<Group> frontierGroups(const dsg::SceneGraph& graph,
                                     const std::vector<Candidate>& frontier) const;
@@ -260,6 +281,7 @@ class DsgPlanner : public Planner {
   std::map<dsg::NodeId, int> visits_;  // viewpoints reached or given up on, per target
   std::set<dsg::NodeId> dropped_;   // targets with no sector left
   std::optional<dsg::NodeId> current_room_;
+  std::optional<std::size_t> retried_at_blocks_;  // occupancy blocks at the last retry
   std::unique_ptr<detail::RoomProgress> room_progress_;
   std::optional<double> last_plan_t_s_;
   std::optional<Viewpoint> current_goal_;
