@@ -1,6 +1,7 @@
 # dsgx::planner — exploration: the Planner interface, the weighted-entropy utility of the scene
 # graph, viewpoints, TSP ordering and navigation paths. Keep each source list alphabetical.
 set(DSGX_PLANNER_CORE_SOURCES
+  src/backtrack.cc
   src/dsg_planner.cc
   src/dsg_planner_frontier.cc
   src/exploration.cc

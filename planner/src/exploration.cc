@@ -7,6 +7,7 @@
 #include "dsgx/core/error.h"
 #include "dsgx/places/observed_area.h"
 #include "dsgx/spectral/low_rank_dopt.h"
+#include "backtrack.h"
 
 namespace dsgx::planner {
 
@@ -95,6 +96,9 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
   if (config_.initial_turn_rad > 0) agent_.turnInPlace(config_.initial_turn_rad);
   bool has_goal = false;
   int failures = 0;
+  detail::DrivenPath driven;
+  driven.add(agent_.pose().xy);
+  bool backtracking = false;  // driving back: its positions are not added to `driven`
   double last_decision_t = agent_.timeS();
   double last_replan_check_t = agent_.timeS();
   while (true) {
@@ -148,8 +152,17 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
           result.stop_reason = "unreachable";
           break;
         }
-        // Look around for more map, then decide again.
-        agent_.turnInPlace(config_.recovery_turn_rad);
+        // Look around for more map, then decide again; from the second failure on, drive
+        // back the way the robot came when it can.
+        std::vector<Eigen::Vector2d> back;
+        if (failures >= 2 && config_.recovery_backtrack_m > 0)
+          back = driven.takeBack(agent_.pose().xy, config_.recovery_backtrack_m);
+        if (back.size() >= 2) {
+          agent_.setPath(std::move(back), std::nullopt, std::nullopt);
+          backtracking = true;
+        } else {
+          agent_.turnInPlace(config_.recovery_turn_rad);
+        }
       }
       if (config_.use_spectral_stop && session_.dsg().agentGraph().numKeyframes() >= 2) {
         const double d = spectral::DOptEvaluator::fromAgentGraph(session_.dsg().agentGraph()).dOpt();
@@ -163,6 +176,8 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
       }
     }
     stepFrame();
+    if (backtracking && agent_.idle()) backtracking = false;
+    if (!backtracking) driven.add(agent_.pose().xy);
     if (on_step) on_step(agent_.timeS());
   }
   result.upkeep_cpu_s = upkeep_cpu_s_;

@@ -13,3 +13,5 @@ dsgx_add_test(test_planner_dsg_planner_frontier SOURCES test_dsg_planner_frontie
 target_include_directories(test_planner_dsg_planner_frontier PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 dsgx_add_test(test_planner_room_progress SOURCES test_room_progress.cc LIBS dsgx::planner)
 target_include_directories(test_planner_room_progress PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+dsgx_add_test(test_planner_backtrack SOURCES test_backtrack.cc LIBS dsgx::planner)
+target_include_directories(test_planner_backtrack PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -19,7 +19,9 @@
 //                    use_spectral_stop; it is fed every decision with the agent pose graph's
 //                    D-opt and the observed floor area A (places/observed_area.h), as in the
 //                    thesis; every planner, baselines included, stops on the same evidence;
-//   "unreachable"    max_consecutive_failures decisions in a row found no reachable goal;
+//   "unreachable"    max_consecutive_failures decisions in a row found no reachable goal (after
+//                    the first failure the robot turns in place, after the next ones it drives
+//                    back recovery_backtrack_m along its own path);
 //   "interrupted"    the caller's interrupt condition fired (SIGINT/SIGTERM).
 // Decision time is the deciding thread's CPU time (CLOCK_THREAD_CPUTIME_ID), so that runs that
 // share cores stay comparable.
@@ -44,6 +46,9 @@ struct ExplorationConfig {
   double replan_period_s = 0.0;        // re-decide this often while moving; 0 = on events only
   double path_check_ahead_m = 1.0;     // blocked-path look-ahead [m]
   int max_consecutive_failures = 4;    // failed decisions in a row before "unreachable"
+  // From the second failed decision in a row on, the robot drives back this far along its own
+  // path instead of turning in place (it came that way: planner/src/backtrack.h); 0 = off [m].
+  double recovery_backtrack_m = 1.0;
   bool use_spectral_stop = false;      // stop by eq. 5.15 too
   spectral::StoppingConfig stopping;
 
@@ -59,6 +64,8 @@ struct ExplorationConfig {
     v.field("path_check_ahead_m", path_check_ahead_m, "blocked-path look-ahead [m]", Range{0.0, 100.0});
     v.field("max_consecutive_failures", max_consecutive_failures,
             "failed decisions in a row before stopping", Range{1, 1000});
+    v.field("recovery_backtrack_m", recovery_backtrack_m,
+            "drive back along the own path after repeated failures, 0 = off [m]", Range{0.0, 100.0});
     v.field("use_spectral_stop", use_spectral_stop, "also stop by the spectral criterion (eq. 5.15)");
     v.section("stopping", stopping);
   }
