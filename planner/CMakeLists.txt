@@ -12,6 +12,7 @@ set(DSGX_PLANNER_CORE_SOURCES
 )
 # Utility of the DSG's entities (thesis eq. 7.17-7.31).
 set(DSGX_PLANNER_UTILITY_SOURCES
+  src/utility_block_masks.cc
   src/utility_blocks.cc
   src/utility_config.cc
   src/utility_evaluator.cc

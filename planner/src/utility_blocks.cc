@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "utility_block_masks.h"
+
 namespace dsgx::planner::detail {
 namespace {
 
@@ -84,7 +86,9 @@ const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b,
   e.version = next_version_++;
   const int n = layer_->geometry().voxels_per_side;
   const std::size_t count = static_cast<std::size_t>(n) * n * n;
-  e.codes.assign(count, VoxelCode::kNone);
+  const std::size_t words = maskWords(count);
+  e.unobserved.assign(words, 0);
+  e.uncertain.assign(words, 0);
   const auto flagAt = [&](const Local& l, std::size_t i) -> std::uint8_t {
     return l.flags.empty() ? 0 : l.flags[i];
   };
@@ -114,10 +118,11 @@ const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b,
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x, ++linear) {
         const std::uint8_t f = flagAt(own, linear);
+        const std::uint64_t bit = std::uint64_t{1} << (linear % 64);
         if (f & kUncertain) {
-          e.codes[linear] = VoxelCode::kUncertain;
+          e.uncertain[linear / 64] |= bit;
         } else if (!(f & kObserved) && (!interest_.frontier_only || freeNeighbour(x, y, z))) {
-          e.codes[linear] = VoxelCode::kUnobserved;
+          e.unobserved[linear / 64] |= bit;
         }
       }
   return e;

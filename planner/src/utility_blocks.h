@@ -6,7 +6,8 @@
 // face neighbours' generations are unchanged (an unobserved voxel on a block face is of
 // interest when the voxel across the face is observed free). Each recomputation gives the
 // entry a new `version`, so that a region's cached partial sum over the block can tell whether
-// it is stale without looking at voxels.
+// it is stale without looking at voxels. An entry holds its voxels of interest as two bit masks
+// (utility_block_masks.h): a region's part of the block is ANDed with them.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -19,21 +20,18 @@
 
 namespace dsgx::planner::detail {
 
-// What one voxel adds to a region it lies in.
-enum class VoxelCode : std::uint8_t {
-  kNone = 0,        // settled, or unobserved but not at the frontier
-  kUnobserved = 1,  // unobserved and of interest: log 2
-  kUncertain = 2,   // observed, free_max < p < occupied_min: binary entropy of p
-};
-
 class BlockInterestCache {
  public:
   using OccupancyLayer = places::Layer<places::OccupancyVoxel>;
 
   struct Entry {
-    std::uint64_t version = 0;  // > 0; changes whenever `codes` may have changed
+    std::uint64_t version = 0;  // > 0; changes whenever the masks may have changed
     const places::Block<places::OccupancyVoxel>* block = nullptr;  // null: not allocated
-    std::vector<VoxelCode> codes;  // per linear voxel index
+    // Masks by linear voxel index (maskWords words each). Unobserved and of interest (at the
+    // frontier when frontier_only): log 2 each. Observed with free_max < p < occupied_min: the
+    // binary entropy of p. Settled voxels are in neither.
+    std::vector<std::uint64_t> unobserved;
+    std::vector<std::uint64_t> uncertain;
     std::array<std::uint64_t, 7> generations{};  // own, then the 6 face neighbours
     std::uint64_t checked = 0;  // the update stamp of the last validation
   };

@@ -21,7 +21,7 @@ struct UtilityEvaluator::RegionCache {
   // One sphere's or shell's voxels, keyed by its kind and numbers.
   struct Primitive {
     std::array<double, 8> key{};
-    detail::VoxelList voxels;
+    detail::MaskList voxels;
     // A sphere's squared radii with the same voxels about the same centre (empty for shells).
     double lo2 = 0.0;
     double hi2 = 0.0;
@@ -32,8 +32,8 @@ struct UtilityEvaluator::RegionCache {
   // The segments of `key`, in the input's order: kept while the key holds (no look-ups).
   std::vector<std::shared_ptr<detail::SharedSegment>> segments;
   std::vector<dsg::NodeId> partners;  // the other place of each segment (increasing)
-  // The voxel list each segment was counted with (null: blocked), in the same order.
-  std::vector<const std::vector<detail::VoxelRef>*> counted;
+  // The masks each segment was counted with (null: blocked), in the same order.
+  std::vector<const detail::BlockMasks*> counted;
   detail::RegionVoxels voxels;
   detail::RegionEntropy result;
 };
@@ -47,7 +47,9 @@ using Cache = UtilityEvaluator::RegionCache;
 // left the region.
 bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
                   const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
-                  detail::SegmentCache& segments, detail::CountPool& counts) {
+                  detail::SegmentCache& segments) {
+  const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
+  const std::size_t voxels_per_block = n * n * n;
   const bool same = cache.built && cache.key == in.key;
   if (same) {
     // The same primitives: only a segment's blocking can have changed (a partner may have
@@ -97,7 +99,7 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
           return &o;
       return nullptr;
     };
-    const auto keep = [&](const std::array<double, 8>& key, detail::VoxelList voxels,
+    const auto keep = [&](const std::array<double, 8>& key, detail::MaskList voxels,
                           double lo2, double hi2) {
       for (Cache::Primitive& o : old)
         if (o.voxels && o.key[0] == key[0] && *o.voxels == *voxels) {
@@ -114,8 +116,8 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
         continue;
       }
       double lo2 = 0.0, hi2 = 0.0;
-      auto voxels = std::make_shared<const std::vector<detail::VoxelRef>>(
-          detail::primitiveVoxels(p, geometry, &lo2, &hi2));
+      auto voxels = std::make_shared<const detail::BlockMasks>(
+          detail::masksOf(detail::primitiveVoxels(p, geometry, &lo2, &hi2), voxels_per_block));
       keep(key, std::move(voxels), lo2, hi2);
     }
     for (const detail::Shell& p : in.region.shells) {
@@ -126,14 +128,14 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
         continue;
       }
       keep(key,
-           std::make_shared<const std::vector<detail::VoxelRef>>(
-               detail::primitiveVoxels(p, geometry)),
+           std::make_shared<const detail::BlockMasks>(
+               detail::masksOf(detail::primitiveVoxels(p, geometry), voxels_per_block)),
            0.0, 0.0);
     }
     cache.key = in.key;
     cache.built = true;
   }
-  std::vector<detail::VoxelList> lists;
+  std::vector<detail::MaskList> lists;
   lists.reserve(cache.primitives.size() + cache.segments.size());
   for (const Cache::Primitive& p : cache.primitives) lists.push_back(p.voxels);
   cache.counted.clear();
@@ -141,8 +143,7 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
     cache.counted.push_back(s->blocked ? nullptr : s->voxels.get());
     if (!s->blocked) lists.push_back(s->voxels);
   }
-  const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
-  return cache.voxels.assign(std::move(lists), n * n * n, &counts);
+  return cache.voxels.assign(std::move(lists), detail::maskWords(voxels_per_block));
 }
 
 // Re-sums the parts whose block entry changed, then the region. Returns the voxels read.
@@ -184,8 +185,7 @@ UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoo
       blocks_(std::make_unique<detail::BlockInterestCache>(
           detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
                                 config.unobserved_at_frontier_only})),
-      segments_(std::make_unique<detail::SegmentCache>()),
-      counts_(std::make_unique<detail::CountPool>()) {
+      segments_(std::make_unique<detail::SegmentCache>()) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
@@ -263,7 +263,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
         it != regions_.end() ? it->second : std::make_shared<RegionCache>();
     ++stats.regions;
     const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
-                                      *blocks_, *segments_, *counts_);
+                                      *blocks_, *segments_);
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
@@ -276,9 +276,6 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   stats.segment_checks = segments_->checksThisUpdate();
   stats.segments_built = segments_->builtThisUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
-  // The regions that left give their count arrays back for the ones that came.
-  for (auto& [id, cache] : regions_)
-    if (!kept.contains(id)) cache->voxels.release(*counts_);
   regions_ = std::move(kept);
   regions_timer.stop();
   core::ScopedTimer aggregate_timer(timings, "planner/utility_aggregate");
@@ -311,7 +308,7 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   blocks_->beginUpdate(layer);
   segments_->beginUpdate(false);
   syncGeometry(*cache, *input, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
-               *segments_, *counts_);
+               *segments_);
   evaluate(*cache, *blocks_, interest);
   const double entropy = cache->result.entropy;
   if (layout::isPlace(id)) return config_.w_geometric_places * entropy;

@@ -3,172 +3,165 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <stdexcept>
 
 namespace dsgx::planner::detail {
 namespace {
 
-bool byAddress(const VoxelList& a, const VoxelList& b) {
-  return std::less<const std::vector<VoxelRef>*>()(a.get(), b.get());
+bool byAddress(const MaskList& a, const MaskList& b) {
+  return std::less<const BlockMasks*>()(a.get(), b.get());
 }
 
-}  // namespace
-
-std::vector<std::uint16_t> CountPool::take(std::size_t size) {
-  if (free_.empty() || free_.back().size() != size) return std::vector<std::uint16_t>(size, 0);
-  std::vector<std::uint16_t> a = std::move(free_.back());
-  free_.pop_back();
-  return a;
-}
-
-void CountPool::give(std::vector<std::uint16_t>&& zeroed) {
-  if (free_.size() < kMaxArrays) free_.push_back(std::move(zeroed));
-}
-
-bool RegionVoxels::assign(std::vector<VoxelList> lists, std::size_t voxels_per_block,
-                          CountPool* pool) {
-  pool_ = pool;
-  std::vector<VoxelList> next = std::move(lists);
-  std::erase(next, nullptr);
-  std::sort(next.begin(), next.end(), byAddress);
-  if (next == counted_) return false;
-  // Multiset differences of the two sorted lists.
-  std::vector<const std::vector<VoxelRef>*> added, removed;
-  auto o = counted_.begin();
+// The lists of `next` not in `counted` and those of `counted` not in `next` (both sorted by
+// address, multisets).
+std::vector<const BlockMasks*> difference(const std::vector<MaskList>& counted,
+                                          const std::vector<MaskList>& next) {
+  std::vector<const BlockMasks*> changed;
+  auto o = counted.begin();
   auto n = next.begin();
-  while (o != counted_.end() || n != next.end()) {
-    if (n == next.end() || (o != counted_.end() && byAddress(*o, *n))) {
-      removed.push_back((o++)->get());
-    } else if (o == counted_.end() || byAddress(*n, *o)) {
-      added.push_back((n++)->get());
+  while (o != counted.end() || n != next.end()) {
+    if (n == next.end() || (o != counted.end() && byAddress(*o, *n))) {
+      changed.push_back((o++)->get());
+    } else if (o == counted.end() || byAddress(*n, *o)) {
+      changed.push_back((n++)->get());
     } else {
       ++o;
       ++n;
     }
   }
-  if (added.size() + removed.size() < next.size()) {
-    for (const auto* l : removed) count(*l, -1, voxels_per_block);
-    for (const auto* l : added) count(*l, +1, voxels_per_block);
-  } else {
-    // Most lists changed: count the new ones afresh (the parts and their sums stay, to be
-    // kept where a block's voxels come out the same).
-    for (Part& part : parts_) {
-      std::fill(part.count.begin(), part.count.end(), std::uint16_t{0});
-      part.dirty = true;
-    }
-    for (const VoxelList& l : next) count(*l, +1, voxels_per_block);
-  }
-  counted_ = std::move(next);
-  return relist();
-}
-
-void RegionVoxels::count(const std::vector<VoxelRef>& list, int delta,
-                         std::size_t voxels_per_block) {
-  for (auto first = list.begin(); first != list.end();) {
-    Part& part = partOf(first->first, voxels_per_block);
-    part.dirty = true;
-    auto last = first;
-    for (; last != list.end() && last->first == part.block; ++last) {
-      std::uint16_t& c = part.count[last->second];
-      if (delta > 0 && c == UINT16_MAX)
-        throw std::logic_error("utility: more than 65535 primitives cover one voxel of a region");
-      c = static_cast<std::uint16_t>(c + delta);
-    }
-    first = last;
-  }
-}
-
-RegionVoxels::Part& RegionVoxels::partOf(const places::BlockIndex& block,
-                                         std::size_t voxels_per_block) {
-  auto it = std::lower_bound(parts_.begin(), parts_.end(), block,
-                             [](const Part& p, const places::BlockIndex& b) { return p.block < b; });
-  if (it != parts_.end() && it->block == block) return *it;
-  Part part;
-  part.block = block;
-  if (pool_ != nullptr)
-    part.count = pool_->take(voxels_per_block);
-  else
-    part.count.assign(voxels_per_block, 0);
-  return *parts_.insert(it, std::move(part));
-}
-
-bool RegionVoxels::relist() {
-  bool changed = false;
-  std::vector<std::uint32_t> linear;
-  for (Part& part : parts_) {
-    if (!part.dirty) continue;
-    part.dirty = false;
-    linear.clear();
-    // Sixteen counts at a time (four words ORed): most of a block is outside the region. In a
-    // word the count of the lowest index is the lowest 16 bits (little endian).
-    static_assert(std::endian::native == std::endian::little);
-    const std::size_t size = part.count.size();
-    std::size_t i = 0;
-    for (; i + 16 <= size; i += 16) {
-      std::uint64_t words[4];
-      std::memcpy(words, part.count.data() + i, sizeof words);
-      if ((words[0] | words[1] | words[2] | words[3]) == 0) continue;
-      for (std::size_t k = 0; k < 4; ++k)
-        for (std::uint64_t w = words[k]; w != 0;) {  // the word's non-zero counts, in order
-          const int lane = std::countr_zero(w) / 16;
-          linear.push_back(static_cast<std::uint32_t>(i + 4 * k + static_cast<std::size_t>(lane)));
-          w &= ~(std::uint64_t{0xFFFF} << (16 * lane));
-        }
-    }
-    for (; i < size; ++i)
-      if (part.count[i] != 0) linear.push_back(static_cast<std::uint32_t>(i));
-    if (linear == part.linear) continue;
-    part.linear.swap(linear);
-    part.version = 0;
-    changed = true;
-  }
-  // An empty part's counts are all 0 (its list holds every voxel with a count).
-  std::erase_if(parts_, [this](Part& p) {
-    if (!p.linear.empty()) return false;
-    if (pool_ != nullptr) pool_->give(std::move(p.count));
-    return true;
-  });
   return changed;
 }
 
-void RegionVoxels::release(CountPool& pool) {
-  for (Part& part : parts_) {
-    if (part.dirty)
-      std::fill(part.count.begin(), part.count.end(), std::uint16_t{0});
-    else
-      for (const std::uint32_t i : part.linear) part.count[i] = 0;  // the only non-zero counts
-    pool.give(std::move(part.count));
+}  // namespace
+
+PartSum sumPart(std::span<const std::uint64_t> mask, const BlockInterestCache::Entry& e,
+                const VoxelInterest& interest) {
+  static const double kLog2 = std::log(2.0);
+  if (e.unobserved.size() != mask.size() || e.uncertain.size() != mask.size())
+    throw std::logic_error("utility: a region's block mask and the block entry differ in size");
+  PartSum s;
+  for (std::size_t w = 0; w < mask.size(); ++w) {
+    const std::uint64_t unobserved = mask[w] & e.unobserved[w];
+    for (std::uint64_t bits = unobserved | (mask[w] & e.uncertain[w]); bits != 0; bits &= bits - 1) {
+      const int b = std::countr_zero(bits);
+      if ((unobserved >> b) & 1) {
+        s.entropy += kLog2;
+      } else {
+        bool of_interest = false;
+        s.entropy += interest.entropy(&e.block->voxel(64 * w + static_cast<std::size_t>(b)), of_interest);
+      }
+      ++s.num_voxels;
+    }
   }
-  parts_.clear();
-  counted_.clear();
+  return s;
+}
+
+bool RegionVoxels::assign(std::vector<MaskList> lists, std::size_t words) {
+  std::vector<MaskList> next = std::move(lists);
+  std::erase(next, nullptr);
+  std::sort(next.begin(), next.end(), byAddress);
+  for (const MaskList& l : next)
+    if (l->words != words) throw std::logic_error("utility: a voxel mask of another block size");
+  if (words != words_) {  // another grid: nothing kept
+    counted_.clear();
+    parts_.clear();
+    bits_.clear();
+    words_ = words;
+  }
+  if (next == counted_) return false;
+  const std::vector<const BlockMasks*> changed = difference(counted_, next);
+  // Most lists changed: every block is re-ORed (parts whose mask comes out the same keep
+  // their sums).
+  touchedBlocks(changed, changed.size() >= next.size(), next);
+  orTouched(next);
+  counted_ = std::move(next);
+  return mergeTouched();
+}
+
+void RegionVoxels::touchedBlocks(const std::vector<const BlockMasks*>& changed, bool all,
+                                 const std::vector<MaskList>& next) {
+  touched_.clear();
+  if (all) {
+    for (const MaskList& l : next) touched_.insert(touched_.end(), l->blocks.begin(), l->blocks.end());
+    for (const Part& p : parts_) touched_.push_back(p.block);
+  } else {
+    for (const BlockMasks* l : changed)
+      touched_.insert(touched_.end(), l->blocks.begin(), l->blocks.end());
+  }
+  std::sort(touched_.begin(), touched_.end());
+  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+}
+
+void RegionVoxels::orTouched(const std::vector<MaskList>& next) {
+  acc_.assign(touched_.size() * words_, 0);
+  for (const MaskList& l : next) {
+    // The list's blocks among the touched ones (both increasing): a search from the last hit.
+    auto from = l->blocks.begin();
+    for (std::size_t j = 0; j < touched_.size() && from != l->blocks.end(); ++j) {
+      from = std::lower_bound(from, l->blocks.end(), touched_[j]);
+      if (from == l->blocks.end() || !(*from == touched_[j])) continue;
+      const auto mask = l->mask(static_cast<std::size_t>(from - l->blocks.begin()));
+      std::uint64_t* acc = acc_.data() + j * words_;
+      for (std::size_t w = 0; w < words_; ++w) acc[w] |= mask[w];
+    }
+  }
+}
+
+bool RegionVoxels::mergeTouched() {
+  next_parts_.clear();
+  next_bits_.clear();
+  bool changed = false;
+  const auto keep = [&](std::size_t i) {
+    next_parts_.push_back(parts_[i]);
+    const auto m = mask(i);
+    next_bits_.insert(next_bits_.end(), m.begin(), m.end());
+  };
+  std::size_t i = 0, j = 0;
+  while (i < parts_.size() || j < touched_.size()) {
+    if (j == touched_.size() || (i < parts_.size() && parts_[i].block < touched_[j])) {
+      keep(i++);
+      continue;
+    }
+    const bool existed = i < parts_.size() && parts_[i].block == touched_[j];
+    const std::span<const std::uint64_t> acc(acc_.data() + j * words_, words_);
+    const std::size_t voxels = popcount(acc);
+    if (existed && voxels == parts_[i].voxels && std::equal(acc.begin(), acc.end(), mask(i).begin())) {
+      keep(i);
+    } else if (voxels > 0) {
+      Part part;
+      part.block = touched_[j];
+      part.voxels = voxels;
+      next_parts_.push_back(part);
+      next_bits_.insert(next_bits_.end(), acc.begin(), acc.end());
+      changed = true;
+    } else {
+      changed = changed || existed;
+    }
+    if (existed) ++i;
+    ++j;
+  }
+  parts_.swap(next_parts_);
+  bits_.swap(next_bits_);
+  return changed;
 }
 
 RegionEntropy RegionVoxels::evaluate(BlockInterestCache& blocks, const VoxelInterest& interest) {
-  const double log2 = std::log(2.0);
   RegionEntropy r;
-  for (Part& part : parts_) {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    Part& part = parts_[k];
     const BlockInterestCache::Entry& e = blocks.entry(part.block, part.entry);
     part.entry = &e;
     if (part.version != e.version) {
       part.version = e.version;
-      part.entropy = 0.0;
-      part.num_voxels = 0;
-      for (const std::uint32_t i : part.linear) {
-        const VoxelCode code = e.codes[i];
-        if (code == VoxelCode::kNone) continue;
-        bool of_interest = false;
-        part.entropy += code == VoxelCode::kUnobserved
-                            ? log2
-                            : interest.entropy(&e.block->voxel(i), of_interest);
-        ++part.num_voxels;
-      }
-      r.visited += part.linear.size();
+      const PartSum s = sumPart(mask(k), e, interest);
+      part.entropy = s.entropy;
+      part.num_voxels = s.num_voxels;
+      r.visited += part.voxels;
     }
     r.entropy += part.entropy;
     r.num_voxels += part.num_voxels;
-    r.region_voxels += part.linear.size();
+    r.region_voxels += part.voxels;
   }
   return r;
 }

@@ -24,54 +24,33 @@ double squaredDistance(const Eigen::Vector3i& o, const Eigen::Vector3i& d) {
   return static_cast<double>(dot(c, c)) / static_cast<double>(dd);
 }
 
+// Voxel lo + o as (block, linear).
+VoxelRef refOf(const places::GlobalIndex& lo, const Eigen::Vector3i& o, const places::GridGeometry& g) {
+  const int n = g.voxels_per_side;
+  const places::GlobalIndex v(lo.x + o.x(), lo.y + o.y(), lo.z + o.z());
+  const places::BlockIndex b = g.blockOf(v);
+  const places::VoxelIndex local(v.x - b.x * n, v.y - b.y * n, v.z - b.z * n);
+  return {b, static_cast<std::uint32_t>(g.linear(local))};
+}
+
 // The voxels of `t` translated by `lo`, as (block, linear), in `t`'s order, into `out`.
 void translate(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
                const places::GridGeometry& g, std::vector<VoxelRef>& out) {
   out.clear();
   out.reserve(t.size());
-  const int n = g.voxels_per_side;
-  for (const Eigen::Vector3i& o : t) {
-    const places::GlobalIndex v(lo.x + o.x(), lo.y + o.y(), lo.z + o.z());
-    const places::BlockIndex b = g.blockOf(v);
-    const places::VoxelIndex local(v.x - b.x * n, v.y - b.y * n, v.z - b.z * n);
-    out.emplace_back(b, static_cast<std::uint32_t>(g.linear(local)));
-  }
+  for (const Eigen::Vector3i& o : t) out.push_back(refOf(lo, o, g));
 }
 
-// The voxels of tube `t` (distinct offsets in z, y, x order) translated by `lo`, sorted by
-// block, then linear index. Within one block the z, y, x order is increasing linear order, so
-// a stable grouping by block sorts them: no comparison sort of the voxels (the result is the
-// sorted one, the pairs being distinct). `refs` and `blocks` are scratch.
-std::vector<VoxelRef> translateSorted(const std::vector<Eigen::Vector3i>& t,
-                                      const places::GlobalIndex& lo, const places::GridGeometry& g,
-                                      std::vector<VoxelRef>& refs,
-                                      std::vector<std::pair<places::BlockIndex, std::size_t>>& blocks) {
-  translate(t, lo, g, refs);
-  // The blocks with their voxel counts (a tube touches few blocks: a linear search), then in
-  // block order with each one's first position in the output.
-  blocks.clear();
-  for (const VoxelRef& v : refs) {
-    auto it = std::find_if(blocks.begin(), blocks.end(),
-                           [&](const auto& e) { return e.first == v.first; });
-    if (it == blocks.end())
-      blocks.emplace_back(v.first, 1);
-    else
-      ++it->second;
+// The voxels of tube `t` translated by `lo`, as block masks.
+BlockMasks translateMasks(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
+                          const places::GridGeometry& g, MaskBuilder& builder) {
+  const auto n = static_cast<std::size_t>(g.voxels_per_side);
+  builder.begin(n * n * n);
+  for (const Eigen::Vector3i& o : t) {
+    const VoxelRef r = refOf(lo, o, g);
+    builder.add(r.first, r.second);
   }
-  std::sort(blocks.begin(), blocks.end());
-  std::size_t first = 0;
-  for (auto& entry : blocks) {
-    const std::size_t count = entry.second;
-    entry.second = first;
-    first += count;
-  }
-  std::vector<VoxelRef> out(refs.size());
-  for (const VoxelRef& v : refs) {
-    auto it = std::lower_bound(blocks.begin(), blocks.end(), v.first,
-                               [](const auto& e, const places::BlockIndex& b) { return e.first < b; });
-    out[it->second++] = v;
-  }
-  return out;
+  return builder.finish();
 }
 
 bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
@@ -228,8 +207,8 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
       raw_valid_ = true;
     }
     segmentTube(d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, raw_tube_);
-    s.voxels = std::make_shared<const std::vector<VoxelRef>>(
-        translateSorted(raw_tube_, s.key.lo, geometry, raw_refs_, tube_blocks_));
+    s.voxels = std::make_shared<const BlockMasks>(
+        translateMasks(raw_tube_, s.key.lo, geometry, tube_masks_));
   }
 }
 

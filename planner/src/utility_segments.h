@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "dsgx/places/index.h"
+#include "utility_block_masks.h"
 #include "utility_blocks.h"
 #include "utility_regions.h"
 
@@ -49,8 +50,9 @@ struct SharedSegment {
   SegmentKey key;
   Segment segment;  // centre of `lo`'s voxel to centre of `hi`'s
   bool blocked = false;
-  // Sorted; built on first use. A region counts this list (by address) while unblocked.
-  std::shared_ptr<const std::vector<VoxelRef>> voxels;
+  // The tube's voxels as block masks; built on first use. A region counts them (by address)
+  // while unblocked.
+  MaskList voxels;
   // The centre line's samples (every quarter voxel, from lo to hi) as voxels, in sampling
   // order (a block's voxels consecutive), each once. Built once.
   std::vector<VoxelRef> samples;
@@ -116,8 +118,7 @@ class SegmentCache {
   std::vector<Eigen::Vector3i> raw_samples_;
   std::vector<Eigen::Vector3i> raw_tube_;
   std::vector<std::pair<int, int>> rows_;
-  std::vector<VoxelRef> raw_refs_;  // a tube's voxels before grouping by block
-  std::vector<std::pair<places::BlockIndex, std::size_t>> tube_blocks_;
+  MaskBuilder tube_masks_;
   SegmentKey raw_key_{};
   bool raw_valid_ = false;
 };

@@ -1,11 +1,12 @@
 // The utility's private building blocks (planner/src/utility_segments.h, utility_regions.h,
-// utility_region_voxels.h) against brute force: a segment's tube template against a scan of
-// its whole bounding box, the cache's translated tubes against a scan in global coordinates
-// (across block boundaries, wherever the segment lies), a sphere's range of squared radii with
-// the same voxels against a scan of its box, and a region's incrementally counted voxels
-// against the plain union of its lists, through random sequences of lists coming and going
-// (count arrays recycled through a pool shared with another region); the centre line's
-// samples against their closed form.
+// utility_block_masks.h, utility_region_voxels.h) against brute force: a segment's tube
+// template against a scan of its whole bounding box, the cache's translated tubes against a
+// scan in global coordinates (across block boundaries, wherever the segment lies), a sphere's
+// range of squared radii with the same voxels against a scan of its box, voxel masks (from
+// sorted voxels and from the builder) against the voxels they came from, a region's
+// incrementally ORed voxels against the plain union of its lists through random sequences of
+// lists coming and going, a block part's entropy from masks against a sum voxel by voxel; the
+// centre line's samples against their closed form.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "dsgx/places/layer.h"
+#include "utility_block_masks.h"
 #include "utility_blocks.h"
 #include "utility_region_voxels.h"
 #include "utility_segments.h"
@@ -143,7 +145,7 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
     const auto s = cache.get(key, radius_m, geometry, blocks);
     ASSERT_FALSE(s->blocked);
     ASSERT_TRUE(s->voxels);
-    ASSERT_EQ(*s->voxels, expected) << "lo " << key.lo.vec().transpose() << ", d "
+    ASSERT_EQ(voxelsOf(*s->voxels), expected) << "lo " << key.lo.vec().transpose() << ", d "
                                     << offset.transpose();
     // The same offset elsewhere: the same voxels, translated.
     const places::GlobalIndex shift(coordinate(30), coordinate(30), coordinate(5));
@@ -156,7 +158,9 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
                            static_cast<std::uint32_t>(geometry.linear(geometry.voxelOf(e))));
     }
     std::sort(shifted.begin(), shifted.end());
-    ASSERT_EQ(*t->voxels, shifted);
+    ASSERT_EQ(voxelsOf(*t->voxels), shifted);
+    const std::size_t per_block = static_cast<std::size_t>(GetParam()) * GetParam() * GetParam();
+    ASSERT_EQ(*t->voxels, masksOf(shifted, per_block));
     cache.endUpdate();
     blocks.endUpdate();
   }
@@ -205,31 +209,59 @@ TEST(SphereVoxels, RadiusRangeEqualsAScanOfTheBox) {
 }
 
 // A random voxel list over a few blocks, sorted by block then index, each voxel once.
-VoxelList randomList(std::mt19937& rng, std::size_t voxels_per_block) {
+std::vector<VoxelRef> randomVoxels(std::mt19937& rng, std::size_t voxels_per_block) {
   std::set<VoxelRef> voxels;
   const int n = 1 + static_cast<int>(rng() % 40);
   for (int k = 0; k < n; ++k)
     voxels.emplace(places::BlockIndex(static_cast<int>(rng() % 3), static_cast<int>(rng() % 2), 0),
                    static_cast<std::uint32_t>(rng() % voxels_per_block));
-  return std::make_shared<const std::vector<VoxelRef>>(voxels.begin(), voxels.end());
+  return {voxels.begin(), voxels.end()};
 }
+
+// Three block sizes: masks of one word (8 voxels), of several, and the default 8^3.
+class BlockMasksOf : public ::testing::TestWithParam<std::size_t> {};
+
+// Masks from sorted voxels and from the builder (voxels in any order, repeated) give back the
+// voxels; each mask's popcount is its block's voxel count.
+TEST_P(BlockMasksOf, RoundTripTheVoxels) {
+  const std::size_t kPerBlock = GetParam();
+  std::mt19937 rng(9);
+  MaskBuilder builder;
+  for (int it = 0; it < 200; ++it) {
+    const std::vector<VoxelRef> voxels = randomVoxels(rng, kPerBlock);
+    const BlockMasks m = masksOf(voxels, kPerBlock);
+    ASSERT_EQ(m.words, maskWords(kPerBlock));
+    ASSERT_EQ(voxelsOf(m), voxels);
+    ASSERT_EQ(m.voxels(), voxels.size());
+    std::map<places::BlockIndex, std::size_t> per_block;
+    for (const auto& v : voxels) ++per_block[v.first];
+    ASSERT_EQ(m.blocks.size(), per_block.size());
+    for (std::size_t k = 0; k < m.blocks.size(); ++k)
+      ASSERT_EQ(popcount(m.mask(k)), per_block.at(m.blocks[k]));
+    std::vector<VoxelRef> shuffled = voxels;
+    shuffled.insert(shuffled.end(), voxels.begin(), voxels.begin() + static_cast<std::ptrdiff_t>(voxels.size() / 2));
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    builder.begin(kPerBlock);
+    for (const auto& [b, i] : shuffled) builder.add(b, i);
+    ASSERT_EQ(builder.finish(), m);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BlockSizes, BlockMasksOf, ::testing::Values(8, 64, 512));
 
 // Two block sizes: parts of few and of many voxels.
 class RegionVoxelsUnion : public ::testing::TestWithParam<std::size_t> {};
 
-TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
+TEST_P(RegionVoxelsUnion, OredUnionEqualsThePlainUnion) {
   const std::size_t kPerBlock = GetParam();
   std::mt19937 rng(5);
-  std::vector<VoxelList> pool;
-  for (int k = 0; k < 12; ++k) pool.push_back(randomList(rng, kPerBlock));
+  std::vector<MaskList> pool;
+  for (int k = 0; k < 12; ++k)
+    pool.push_back(std::make_shared<const BlockMasks>(masksOf(randomVoxels(rng, kPerBlock), kPerBlock)));
   RegionVoxels region;
-  // A second region shares the count pool: it takes arrays the first gives back, and the
-  // first takes its (each must come back zeroed for the unions to hold).
-  RegionVoxels other;
-  CountPool counts;
-  std::vector<VoxelList> current;
+  std::vector<MaskList> current;
   std::map<places::BlockIndex, std::set<std::uint32_t>> previous;
-  for (int round = 0; round < 200; ++round) {
+  for (int round = 0; round < 300; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     // Add, drop or replace a few lists (sometimes the same list twice, sometimes nothing).
     const int op = static_cast<int>(rng() % 4);
@@ -237,34 +269,99 @@ TEST_P(RegionVoxelsUnion, CountedUnionEqualsThePlainUnion) {
     if (op == 1 && !current.empty()) current.erase(current.begin() + rng() % current.size());
     if (op == 2) current[rng() % current.size()] = pool[rng() % pool.size()];
     if (round % 50 == 49) current.clear();
-    std::vector<VoxelList> given = current;
+    if (round % 23 == 22)  // most lists replaced at once: every block re-ORed
+      for (MaskList& l : current) l = pool[rng() % pool.size()];
+    std::vector<MaskList> given = current;
     if (round % 7 == 0) given.push_back(nullptr);  // skipped
     std::shuffle(given.begin(), given.end(), rng);
     std::map<places::BlockIndex, std::set<std::uint32_t>> expected;
-    for (const VoxelList& l : current)
-      for (const auto& [b, i] : *l) expected[b].insert(i);
-    const bool changed = region.assign(given, kPerBlock, &counts);
-    if (round % 3 == 0) {  // the other region churns through arrays: taking and giving back
-      other.assign({pool[rng() % pool.size()], pool[rng() % pool.size()]}, kPerBlock, &counts);
-      if (round % 2 == 0)
-        other.assign({}, kPerBlock, &counts);
-      else
-        other.release(counts);  // as a region that leaves
-      ASSERT_TRUE(other.parts().empty());
-    }
+    for (const MaskList& l : current)
+      for (const auto& [b, i] : voxelsOf(*l)) expected[b].insert(i);
+    const bool changed = region.assign(given, maskWords(kPerBlock));
     EXPECT_EQ(changed, expected != previous);  // whether a voxel entered or left
     ASSERT_EQ(region.parts().size(), expected.size());
     auto e = expected.begin();
-    for (const RegionVoxels::Part& part : region.parts()) {
+    for (std::size_t k = 0; k < region.parts().size(); ++k, ++e) {
+      const RegionVoxels::Part& part = region.parts()[k];
       ASSERT_EQ(part.block, e->first);
-      ASSERT_EQ(part.linear, std::vector<std::uint32_t>(e->second.begin(), e->second.end()));
-      ++e;
+      ASSERT_EQ(part.voxels, e->second.size());
+      std::vector<VoxelRef> want;
+      for (const std::uint32_t i : e->second) want.emplace_back(e->first, i);
+      ASSERT_EQ(region.mask(k).size(), maskWords(kPerBlock));
+      ASSERT_EQ(masksOf(want, kPerBlock).bits,
+                std::vector<std::uint64_t>(region.mask(k).begin(), region.mask(k).end()));
     }
     previous = std::move(expected);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(BlockSizes, RegionVoxelsUnion, ::testing::Values(64, 512));
+
+// A block part's sum from masks (popcount x log 2 plus the uncertain voxels' entropies)
+// against a voxel-by-voxel sum over the part's voxels of their entropy and interest, on a
+// random block (unobserved, free, uncertain and occupied voxels; frontier_only off and on,
+// the block's face neighbours unallocated or observed free).
+TEST(RegionVoxelsSum, PartSumEqualsAVoxelByVoxelSum) {
+  const places::GridGeometry g{0.1, 8};
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int it = 0; it < 40; ++it) {
+    places::Layer<places::OccupancyVoxel> layer(g);
+    const places::BlockIndex b(0, 0, 0);
+    auto& block = layer.allocateBlock(b);
+    for (std::size_t i = 0; i < block.voxels().size(); ++i) {
+      const double r = u(rng);
+      if (r < 0.3) continue;  // unobserved
+      places::OccupancyVoxel& v = block.voxel(i);
+      v.observed = true;
+      v.log_odds = static_cast<float>(r < 0.5 ? -2.0 : (r < 0.8 ? 4 * u(rng) - 2 : 3.5));
+    }
+    if (it % 2 == 1)  // a free face neighbour: its face's unobserved voxels become frontier
+      for (auto& v : layer.allocateBlock(places::BlockIndex(-1, 0, 0)).voxels()) {
+        v.observed = true;
+        v.log_odds = -2.0f;
+      }
+    const VoxelInterest interest{0.35, 0.65, it % 4 >= 2};
+    BlockInterestCache blocks(interest);
+    blocks.beginUpdate(layer);
+    const BlockInterestCache::Entry& e = blocks.entry(b);
+    std::vector<VoxelRef> part;
+    for (std::uint32_t i = 0; i < 512; ++i)
+      if (rng() % 3 != 0) part.emplace_back(b, i);
+    // The reference: each voxel's entropy; unobserved ones count when of interest at all
+    // (frontier_only: next to an observed free voxel inside the block or across x = 0).
+    double entropy = 0.0;
+    std::size_t num = 0;
+    for (const auto& [pb, i] : part) {
+      const places::OccupancyVoxel& v = block.voxel(i);
+      bool of_interest = false;
+      const double h = interest.entropy(&v, of_interest);
+      if (!v.observed && interest.frontier_only) {
+        const places::VoxelIndex x = g.fromLinear(i);
+        of_interest = false;
+        for (int f = 0; f < 6; ++f) {
+          places::VoxelIndex q = x;
+          (f < 2 ? q.x : f < 4 ? q.y : q.z) += f % 2 == 0 ? 1 : -1;
+          const int c = f < 2 ? q.x : f < 4 ? q.y : q.z;
+          if (c >= 8 || (c < 0 && f != 1)) continue;
+          if (c < 0) {
+            of_interest = of_interest || it % 2 == 1;
+            continue;
+          }
+          const places::OccupancyVoxel& n = block.voxel(g.linear(q));
+          of_interest = of_interest || (n.observed && occupancyProbability(n) <= interest.free_max);
+        }
+      }
+      if (!of_interest) continue;
+      entropy += h;
+      ++num;
+    }
+    const PartSum s = sumPart(masksOf(part, 512).mask(0), e, interest);
+    EXPECT_EQ(s.num_voxels, num) << "it " << it;
+    EXPECT_NEAR(s.entropy, entropy, 1e-9) << "it " << it;
+    blocks.endUpdate();
+  }
+}
 
 }  // namespace
 }  // namespace dsgx::planner::detail

@@ -39,12 +39,14 @@
 // unobserved at the frontier, uncertain) are computed once per change of the block or of a
 // face neighbour (Block::generation) and shared by every region over the block. A region
 // keeps its primitives (sphere or shell, and pointers to its segments while its key -- position,
-// radius, box, nearby places' voxels -- holds) and, per block, how many of them cover each
-// voxel: when primitives come or go (a neighbour moved, a segment got blocked) only theirs are
-// counted in or out and only the blocks they touch are re-listed; a sphere whose radius
-// changed without crossing a voxel centre keeps its voxels. Each block's partial sum is
-// re-summed only when that block's voxel list or codes changed. Sums run in block order, so
-// the incremental values are bit-identical to a fresh evaluation. Semantic terms are
+// radius, box, nearby places' voxels -- holds), each primitive's voxels as one bit mask per
+// block, and per block the OR of its primitives' masks: when primitives come or go (a
+// neighbour moved, a segment got blocked) only the blocks they touch are re-ORed; a sphere
+// whose radius changed without crossing a voxel centre keeps its voxels. Each block's
+// partial sum (unobserved voxels of interest counted by popcount, times log 2, plus the
+// uncertain voxels' entropies) is re-summed only when that block's mask or its masks of
+// interest changed. Sums run in block order, so the incremental values are bit-identical to
+// a fresh evaluation. Semantic terms are
 // recomputed every update (no voxels).
 #include <cstddef>
 #include <cstdint>
@@ -125,7 +127,6 @@ struct UtilityUpdateStats {
 namespace detail {
 class BlockInterestCache;  // utility_blocks.h
 class SegmentCache;        // utility_segments.h
-class CountPool;           // utility_region_voxels.h
 }
 
 class UtilityEvaluator {
@@ -199,7 +200,6 @@ class UtilityEvaluator {
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
   std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
   std::unique_ptr<detail::SegmentCache> segments_;      // per place pair
-  std::unique_ptr<detail::CountPool> counts_;           // regions' emptied count arrays
   double total_ = 0.0;
 };
 
