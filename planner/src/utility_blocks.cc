@@ -138,13 +138,25 @@ bool BlockInterestCache::anySettledOccupied(std::span<const VoxelRef> voxels) {
 }
 
 bool BlockInterestCache::anySettledOccupied(const BlockIndex& b, std::span<const VoxelRef> voxels,
-                                            std::uint64_t& generation) {
+                                            GenerationRef& generation) {
   const Local& l = local(b);
-  generation = l.generation;
+  GenerationRef& record = generations_[b];
+  if (!record) record = std::make_shared<Generation>(Generation{b, 0, 0});
+  record->value = l.generation;
+  record->stamp = stamp_;
+  generation = record;
   if (l.flags.empty()) return false;
   for (const VoxelRef& v : voxels)
     if (l.flags[v.second] & kOccupied) return true;
   return false;
+}
+
+std::uint64_t BlockInterestCache::generationNow(Generation& g) const {
+  if (g.stamp != stamp_) {
+    g.value = generationOf(g.block);
+    g.stamp = stamp_;
+  }
+  return g.value;
 }
 
 void BlockInterestCache::endUpdate() {
@@ -152,11 +164,15 @@ void BlockInterestCache::endUpdate() {
     it = it->second.checked == stamp_ ? std::next(it) : entries_.erase(it);
   for (auto it = locals_.begin(); it != locals_.end();)
     it = it->second.used == stamp_ ? std::next(it) : locals_.erase(it);
+  if (stamp_ % kRecordSweep == 0)
+    for (auto it = generations_.begin(); it != generations_.end();)
+      it = it->second.use_count() > 1 ? std::next(it) : generations_.erase(it);
 }
 
 void BlockInterestCache::clear() {
   entries_.clear();
   locals_.clear();
+  generations_.clear();
 }
 
 }  // namespace dsgx::planner::detail

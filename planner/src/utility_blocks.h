@@ -10,6 +10,7 @@
 // (utility_block_masks.h): a region's part of the block is ANDed with them.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -47,9 +48,19 @@ class BlockInterestCache {
   const Entry& entry(const places::BlockIndex& b, const Entry* hint = nullptr);
   // Whether any of the voxels (all in one block) is observed with p >= occupied_min.
   bool anySettledOccupied(std::span<const VoxelRef> voxels);
-  // The same for voxels of block `b`, also giving b's generationOf() (one look-up for both).
+  // A block's Block::generation read from the layer at most once per update, however many
+  // segments' blocking checks ask (they hold the record: no look-up to re-validate them).
+  struct Generation {
+    places::BlockIndex block;
+    std::uint64_t value = 0;  // generationOf(block) at update `stamp`
+    std::uint64_t stamp = 0;
+  };
+  using GenerationRef = std::shared_ptr<Generation>;
+  // The same for voxels of block `b`, also giving b's generation record (its value current).
   bool anySettledOccupied(const places::BlockIndex& b, std::span<const VoxelRef> voxels,
-                          std::uint64_t& generation);
+                          GenerationRef& generation);
+  // The record's block's generation in the layer of this update.
+  std::uint64_t generationNow(Generation& g) const;
   // The block's Block::generation in the layer of this update (a constant when absent).
   std::uint64_t generationOf(const places::BlockIndex& b) const;
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).
@@ -74,6 +85,9 @@ class BlockInterestCache {
   std::size_t recomputed_ = 0;  // this update
   std::unordered_map<places::BlockIndex, Entry, places::BlockIndexHash> entries_;
   std::unordered_map<places::BlockIndex, Local, places::BlockIndexHash> locals_;
+  // Records handed out; those no segment holds any more are dropped every kRecordSweep updates.
+  static constexpr std::uint64_t kRecordSweep = 16;
+  std::unordered_map<places::BlockIndex, GenerationRef, places::BlockIndexHash> generations_;
 };
 
 }  // namespace dsgx::planner::detail

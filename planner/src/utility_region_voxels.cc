@@ -95,15 +95,28 @@ void RegionVoxels::touchedBlocks(const std::vector<const BlockMasks*>& changed, 
 
 void RegionVoxels::orTouched(const std::vector<MaskList>& next) {
   acc_.assign(touched_.size() * words_, 0);
+  const auto orInto = [this](std::size_t j, std::span<const std::uint64_t> mask) {
+    std::uint64_t* acc = acc_.data() + j * words_;
+    for (std::size_t w = 0; w < words_; ++w) acc[w] |= mask[w];
+  };
   for (const MaskList& l : next) {
-    // The list's blocks among the touched ones (both increasing): a search from the last hit.
-    auto from = l->blocks.begin();
-    for (std::size_t j = 0; j < touched_.size() && from != l->blocks.end(); ++j) {
-      from = std::lower_bound(from, l->blocks.end(), touched_[j]);
-      if (from == l->blocks.end() || !(*from == touched_[j])) continue;
-      const auto mask = l->mask(static_cast<std::size_t>(from - l->blocks.begin()));
-      std::uint64_t* acc = acc_.data() + j * words_;
-      for (std::size_t w = 0; w < words_; ++w) acc[w] |= mask[w];
+    // The blocks both increasing: the shorter sequence is walked, each of its blocks searched
+    // in the other from the last hit on.
+    const auto& blocks = l->blocks;
+    if (blocks.size() <= touched_.size()) {
+      auto from = touched_.begin();
+      for (std::size_t k = 0; k < blocks.size() && from != touched_.end(); ++k) {
+        from = std::lower_bound(from, touched_.end(), blocks[k]);
+        if (from != touched_.end() && *from == blocks[k])
+          orInto(static_cast<std::size_t>(from - touched_.begin()), l->mask(k));
+      }
+    } else {
+      auto from = blocks.begin();
+      for (std::size_t j = 0; j < touched_.size() && from != blocks.end(); ++j) {
+        from = std::lower_bound(from, blocks.end(), touched_[j]);
+        if (from != blocks.end() && *from == touched_[j])
+          orInto(j, l->mask(static_cast<std::size_t>(from - blocks.begin())));
+      }
     }
   }
 }

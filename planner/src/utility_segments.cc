@@ -55,8 +55,8 @@ BlockMasks translateMasks(const std::vector<Eigen::Vector3i>& t, const places::G
 
 bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
   if (s.read.empty()) return false;
-  for (const auto& [block, generation] : s.read)
-    if (blocks.generationOf(block) != generation) return false;
+  for (const auto& [record, generation] : s.read)
+    if (blocks.generationNow(*record) != generation) return false;
   return true;
 }
 
@@ -155,13 +155,38 @@ void SegmentCache::beginUpdate(bool full) {
 std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double radius_m,
                                                  const places::GridGeometry& geometry,
                                                  BlockInterestCache& blocks) {
-  std::shared_ptr<SharedSegment>& s = entries_[key];
-  if (!s) {
-    s = std::make_shared<SharedSegment>();
-    s->key = key;
+  if (2 * (entries_.size() + 1) > index_.size()) reindex(std::max<std::size_t>(1024, 2 * index_.size()));
+  Slot& slot = index_[slotOf(key)];
+  if (slot.entry == kEmpty) {
+    slot = {key, static_cast<std::uint32_t>(entries_.size())};
+    entries_.push_back(std::make_shared<SharedSegment>());
+    entries_.back()->key = key;
   }
+  std::shared_ptr<SharedSegment> s = entries_[slot.entry];
   refresh(*s, radius_m, geometry, blocks);
   return s;
+}
+
+std::size_t SegmentCache::slotOf(const SegmentKey& key) const {
+  // The key's hash mixed (splitmix64's finaliser) so that its low bits pick the slot.
+  std::uint64_t h = SegmentKeyHash()(key);
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+  h ^= h >> 31;
+  const std::size_t mask = index_.size() - 1;
+  for (std::size_t i = h & mask;; i = (i + 1) & mask)
+    if (index_[i].entry == kEmpty || index_[i].key == key) return i;
+}
+
+void SegmentCache::reindex(std::size_t capacity) {
+  index_.assign(capacity, Slot{});
+  for (std::size_t e = 0; e < entries_.size(); ++e)
+    index_[slotOf(entries_[e]->key)] = {entries_[e]->key, static_cast<std::uint32_t>(e)};
+}
+
+void SegmentCache::clear() {
+  entries_.clear();
+  index_.clear();
 }
 
 void SegmentCache::refresh(SharedSegment& s, double radius_m,
@@ -190,10 +215,11 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
         const places::BlockIndex block = first->first;
         auto last = first;
         while (last != s.samples.end() && last->first == block) ++last;
-        std::uint64_t generation = 0;
+        BlockInterestCache::GenerationRef generation;
         s.blocked = blocks.anySettledOccupied(block, std::span<const VoxelRef>(first, last),
                                               generation);
-        s.read.emplace_back(block, generation);
+        const std::uint64_t value = generation->value;
+        s.read.emplace_back(std::move(generation), value);
         first = last;
       }
     }
@@ -216,8 +242,13 @@ void SegmentCache::endUpdate() {
   // A sweep every kKeepUpdates updates: an entry lives kKeepUpdates to 2 kKeepUpdates - 1
   // updates after its last use.
   if (updates_ % kKeepUpdates != 0) return;
-  for (auto it = entries_.begin(); it != entries_.end();)
-    it = updates_ - it->second->used < kKeepUpdates ? std::next(it) : entries_.erase(it);
+  std::erase_if(entries_, [this](const std::shared_ptr<SharedSegment>& s) {
+    return updates_ - s->used >= kKeepUpdates;
+  });
+  // The index at most a quarter full after the sweep, at least half empty before the next.
+  std::size_t capacity = 1024;
+  while (capacity < 4 * entries_.size()) capacity *= 2;
+  reindex(capacity);
 }
 
 }  // namespace dsgx::planner::detail

@@ -15,7 +15,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -57,8 +56,8 @@ struct SharedSegment {
   // order (a block's voxels consecutive), each once. Built once.
   std::vector<VoxelRef> samples;
   // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
-  // settled occupied voxel) with their generations then.
-  std::vector<std::pair<places::BlockIndex, std::uint64_t>> read;
+  // settled occupied voxel): their generation records and the generations then.
+  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> read;
   std::uint64_t checked = 0;  // update stamp of the last validation
   std::uint64_t used = 0;     // update number of the last use
 };
@@ -101,14 +100,28 @@ class SegmentCache {
                BlockInterestCache& blocks);
   // Forgets, every kKeepUpdates full updates, the entries not used for kKeepUpdates of them.
   void endUpdate();
-  void clear() { entries_.clear(); }
+  void clear();
 
   std::size_t size() const { return entries_.size(); }
   std::size_t checksThisUpdate() const { return checks_; }
   std::size_t builtThisUpdate() const { return built_; }
 
  private:
-  std::unordered_map<SegmentKey, std::shared_ptr<SharedSegment>, SegmentKeyHash> entries_;
+  // The entries, dense, and an open-addressing index of them by key (linear probing, a
+  // power-of-two size at most half full; kEmpty: a free slot): a look-up reads one array, an
+  // insertion allocates nothing but the segment, the sweep walks the dense array and rebuilds
+  // the index.
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  struct Slot {
+    SegmentKey key;
+    std::uint32_t entry = kEmpty;
+  };
+  // The slot of `key`: its entry's, or the free one where it would go.
+  std::size_t slotOf(const SegmentKey& key) const;
+  // Re-indexes the entries into `capacity` slots (a power of two).
+  void reindex(std::size_t capacity);
+  std::vector<std::shared_ptr<SharedSegment>> entries_;
+  std::vector<Slot> index_;
   std::uint64_t stamp_ = 0;    // every beginUpdate
   std::uint64_t updates_ = 0;  // full updates
   std::size_t checks_ = 0;     // blocking checks re-sampled this update
