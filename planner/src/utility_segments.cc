@@ -8,21 +8,43 @@
 namespace dsgx::planner::detail {
 namespace {
 
-// The squared distance from integer point o to the segment [0, d], in voxel units: exact
-// (integers) up to the final division.
-double squaredDistance(const Eigen::Vector3i& o, const Eigen::Vector3i& d) {
-  const auto dot = [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
-    return static_cast<std::int64_t>(a.x()) * b.x() + static_cast<std::int64_t>(a.y()) * b.y() +
-           static_cast<std::int64_t>(a.z()) * b.z();
-  };
-  const std::int64_t od = dot(o, d), dd = dot(d, d);
-  if (dd == 0 || od <= 0) return static_cast<double>(dot(o, o));
-  if (od >= dd) return static_cast<double>(dot(o - d, o - d));
-  // |o x d|^2 / |d|^2: the distance to the line, the foot lying inside the segment.
-  const Eigen::Vector3i c(o.y() * d.z() - o.z() * d.y(), o.z() * d.x() - o.x() * d.z(),
-                          o.x() * d.y() - o.y() * d.x());
-  return static_cast<double>(dot(c, c)) / static_cast<double>(dd);
+std::int64_t dot(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  return static_cast<std::int64_t>(a.x()) * b.x() + static_cast<std::int64_t>(a.y()) * b.y() +
+         static_cast<std::int64_t>(a.z()) * b.z();
 }
+
+// Whether integer point o lies within radius_v of the segment [0, d] (voxel units): its
+// squared distance -- dot(o, o) or dot(o - d, o - d) beyond the ends, else |o x d|^2 / |d|^2,
+// each an integer or an integer over dd in doubles -- compared with r2 = radius_v^2. Each
+// comparison is monotonic in its integer, so it is the integer against a threshold computed
+// once per segment: the same decisions as comparing the doubles, without a division per voxel.
+class TubeTest {
+ public:
+  TubeTest(const Eigen::Vector3i& d, double r2) : d_(d), dd_(dot(d, d)) {
+    end_max_ = static_cast<std::int64_t>(std::floor(r2));
+    if (dd_ > 0) {
+      const double dd = static_cast<double>(dd_);
+      line_max_ = static_cast<std::int64_t>(std::floor(r2 * dd));
+      while (static_cast<double>(line_max_ + 1) / dd <= r2) ++line_max_;
+      while (line_max_ >= 0 && static_cast<double>(line_max_) / dd > r2) --line_max_;
+    }
+  }
+  bool operator()(const Eigen::Vector3i& o) const {
+    const std::int64_t od = dot(o, d_);
+    if (dd_ == 0 || od <= 0) return dot(o, o) <= end_max_;
+    if (od >= dd_) return dot(o - d_, o - d_) <= end_max_;
+    // |o x d|^2 over |d|^2: the distance to the line, the foot lying inside the segment.
+    const Eigen::Vector3i c(o.y() * d_.z() - o.z() * d_.y(), o.z() * d_.x() - o.x() * d_.z(),
+                            o.x() * d_.y() - o.y() * d_.x());
+    return dot(c, c) <= line_max_;
+  }
+
+ private:
+  Eigen::Vector3i d_;
+  std::int64_t dd_;
+  std::int64_t end_max_ = -1;   // the largest k with double(k) <= r2
+  std::int64_t line_max_ = -1;  // the largest k with double(k) / double(dd) <= r2
+};
 
 // Voxel lo + o as (block, linear).
 VoxelRef refOf(const places::GlobalIndex& lo, const Eigen::Vector3i& o, const places::GridGeometry& g) {
@@ -116,14 +138,14 @@ void segmentTube(const Eigen::Vector3i& d, double radius_v,
         x0 = std::min(x0, v.x() - w);
         x1 = std::max(x1, v.x() + w);
       }
-  const double r2 = radius_v * radius_v;
+  const TubeTest inTube(d, radius_v * radius_v);
   tube.clear();
   Eigen::Vector3i o;
   std::size_t k = 0;
   for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
     for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k)
       for (o.x() = rows[k].first; o.x() <= rows[k].second; ++o.x())
-        if (squaredDistance(o, d) <= r2) tube.push_back(o);
+        if (inTube(o)) tube.push_back(o);
 }
 
 std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,

@@ -61,6 +61,49 @@ TEST(SegmentTemplate, TubeEqualsAScanOfTheBoundingBox) {
   }
 }
 
+// The tube's integer thresholds against the squared distance in doubles as the tube was
+// first defined (dot(o, o), dot(o - d, o - d), or |o x d|^2 / |d|^2 divided in doubles, then
+// compared with radius^2), at radii whose square is exactly such a distance (ties) and off them.
+TEST(SegmentTemplate, TubeAtTiesEqualsTheDivisionInDoubles) {
+  const auto dot = [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return static_cast<std::int64_t>(a.x()) * b.x() + static_cast<std::int64_t>(a.y()) * b.y() +
+           static_cast<std::int64_t>(a.z()) * b.z();
+  };
+  const auto divided = [&](const Eigen::Vector3i& o, const Eigen::Vector3i& d) {
+    const std::int64_t od = dot(o, d), dd = dot(d, d);
+    if (dd == 0 || od <= 0) return static_cast<double>(dot(o, o));
+    if (od >= dd) return static_cast<double>(dot(o - d, o - d));
+    const Eigen::Vector3i c(o.y() * d.z() - o.z() * d.y(), o.z() * d.x() - o.x() * d.z(),
+                            o.x() * d.y() - o.y() * d.x());
+    return static_cast<double>(dot(c, c)) / static_cast<double>(dd);
+  };
+  std::mt19937 rng(13);
+  int ties = 0;
+  for (int it = 0; it < 300; ++it) {
+    const Eigen::Vector3i d(static_cast<int>(rng() % 31) - 15, static_cast<int>(rng() % 31) - 15,
+                            static_cast<int>(rng() % 11) - 5);
+    // A radius through a voxel near the line (a tie), or 0.5 (the default's 0.05 m / 0.1 m).
+    const Eigen::Vector3i near(static_cast<int>(rng() % 5) - 2, static_cast<int>(rng() % 5) - 2,
+                               static_cast<int>(rng() % 3) - 1);
+    const double radius = it % 3 == 0 ? 0.5 : std::sqrt(divided((d / 2) + near, d));
+    const SegmentTemplate t = segmentTemplate(d, radius);
+    std::vector<Eigen::Vector3i> expected;
+    const int r = static_cast<int>(std::ceil(radius)) + 1;
+    const Eigen::Vector3i lo = d.cwiseMin(Eigen::Vector3i::Zero()).array() - r;
+    const Eigen::Vector3i hi = d.cwiseMax(Eigen::Vector3i::Zero()).array() + r;
+    Eigen::Vector3i o;
+    for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
+      for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y())
+        for (o.x() = lo.x(); o.x() <= hi.x(); ++o.x()) {
+          const double d2 = divided(o, d);
+          ties += d2 == radius * radius ? 1 : 0;
+          if (d2 <= radius * radius) expected.push_back(o);
+        }
+    ASSERT_EQ(t.tube, expected) << "d = " << d.transpose() << ", radius " << radius;
+  }
+  EXPECT_GT(ties, 100);  // the ties were met
+}
+
 // The centre line's samples (computed step to step without division) against the closed form:
 // the voxel floor((steps + 2 d i) / (2 steps)) of each of the steps + 1 samples, repeats
 // dropped, in every octant.
