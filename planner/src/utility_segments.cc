@@ -232,6 +232,10 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
     if (!stillHolds(s, blocks)) {
       ++checks_;
       s.read.clear();
+      std::size_t blocks_read = 0;
+      for (std::size_t k = 0; k < s.samples.size(); ++k)
+        blocks_read += k == 0 || !(s.samples[k].first == s.samples[k - 1].first) ? 1 : 0;
+      s.read.reserve(blocks_read);
       s.blocked = false;
       for (auto first = s.samples.begin(); first != s.samples.end() && !s.blocked;) {
         const places::BlockIndex block = first->first;

@@ -211,6 +211,50 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
 
 INSTANTIATE_TEST_SUITE_P(BlockSides, SegmentCacheTubes, ::testing::Values(8, 2));
 
+// The cache's index through growth and sweeps: thousands of keys, each asked for again in
+// the next update finds the same segment; one asked for every update stays; those not asked
+// for are forgotten within 2 kKeepUpdates updates, and asked for again are built anew with the
+// same voxels.
+TEST(SegmentCacheIndex, FindsKeptEntriesAndForgetsUnusedOnes) {
+  const places::GridGeometry geometry{0.1, 8};
+  places::Layer<places::OccupancyVoxel> layer(geometry);
+  BlockInterestCache blocks(VoxelInterest{});
+  SegmentCache cache;
+  const auto keyOf = [](int i) {
+    return segmentKey(places::GlobalIndex(i % 50, i / 50, 0), places::GlobalIndex(i % 50 + 3, i / 50 + 1, 1));
+  };
+  const auto update = [&](const auto& ask) {
+    blocks.beginUpdate(layer);
+    cache.beginUpdate(true);
+    ask();
+    cache.endUpdate();
+    blocks.endUpdate();
+  };
+  std::vector<std::shared_ptr<SharedSegment>> first;
+  update([&] {
+    for (int i = 0; i < 3000; ++i) first.push_back(cache.get(keyOf(i), 0.05, geometry, blocks));
+  });
+  EXPECT_EQ(cache.size(), 3000u);
+  update([&] {  // the same segments (by address), one per key
+    for (int i = 0; i < 3000; ++i) ASSERT_EQ(cache.get(keyOf(i), 0.05, geometry, blocks), first[i]);
+  });
+  const MaskList voxels = first[7]->voxels;
+  first.clear();
+  std::shared_ptr<SharedSegment> kept;
+  for (std::uint64_t u = 0; u < 2 * SegmentCache::kKeepUpdates; ++u)
+    update([&] { kept = cache.get(keyOf(5), 0.05, geometry, blocks); });
+  EXPECT_EQ(cache.size(), 1u);  // every other entry forgotten
+  std::shared_ptr<SharedSegment> again;
+  update([&] {
+    EXPECT_EQ(cache.get(keyOf(5), 0.05, geometry, blocks), kept);
+    again = cache.get(keyOf(7), 0.05, geometry, blocks);
+  });
+  ASSERT_TRUE(again->voxels);
+  EXPECT_NE(again->voxels, voxels);  // built anew
+  EXPECT_EQ(*again->voxels, *voxels);
+  EXPECT_EQ(again->key, keyOf(7));
+}
+
 // A sphere's voxels with their range of squared radii against the plain overload, and that
 // range against the scanned box's largest inside and smallest outside squared distance;
 // centres on voxel centres and faces, radii on a voxel centre's distance (ties) and off them.
@@ -251,12 +295,14 @@ TEST(SphereVoxels, RadiusRangeEqualsAScanOfTheBox) {
   }
 }
 
-// A random voxel list over a few blocks, sorted by block then index, each voxel once.
-std::vector<VoxelRef> randomVoxels(std::mt19937& rng, std::size_t voxels_per_block) {
+// A random voxel list over a few blocks, sorted by block then index, each voxel once; the
+// blocks' x is -1, 0 or 1 times `spread`.
+std::vector<VoxelRef> randomVoxels(std::mt19937& rng, std::size_t voxels_per_block, int spread = 1) {
   std::set<VoxelRef> voxels;
   const int n = 1 + static_cast<int>(rng() % 40);
   for (int k = 0; k < n; ++k)
-    voxels.emplace(places::BlockIndex(static_cast<int>(rng() % 3), static_cast<int>(rng() % 2), 0),
+    voxels.emplace(places::BlockIndex(static_cast<int>(rng() % 3) * spread - spread,
+                                      static_cast<int>(rng() % 2), 0),
                    static_cast<std::uint32_t>(rng() % voxels_per_block));
   return {voxels.begin(), voxels.end()};
 }
@@ -299,8 +345,11 @@ TEST_P(RegionVoxelsUnion, OredUnionEqualsThePlainUnion) {
   const std::size_t kPerBlock = GetParam();
   std::mt19937 rng(5);
   std::vector<MaskList> pool;
-  for (int k = 0; k < 12; ++k)
-    pool.push_back(std::make_shared<const BlockMasks>(masksOf(randomVoxels(rng, kPerBlock), kPerBlock)));
+  for (int k = 0; k < 12; ++k) {
+    const int spread = k % 4 == 3 ? (1 << 22) : 1;  // a few lists with far blocks too
+    pool.push_back(std::make_shared<const BlockMasks>(
+        masksOf(randomVoxels(rng, kPerBlock, spread), kPerBlock)));
+  }
   RegionVoxels region;
   std::vector<MaskList> current;
   std::map<places::BlockIndex, std::set<std::uint32_t>> previous;
