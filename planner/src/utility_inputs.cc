@@ -126,6 +126,9 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
             if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) near.push_back(l);
         }
     std::sort(near.begin(), near.end());  // by id, as the places are
+    in.segments.reserve(near.size());
+    in.partners.reserve(near.size());
+    in.key.reserve(in.key.size() + 3 * near.size());
     const places::GlobalIndex own = geometry.globalIndexOf(centre[k]);
     for (std::size_t l : near) addSegment(in, own, geometry.globalIndexOf(centre[l]), places[l]);
   }

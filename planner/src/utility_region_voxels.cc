@@ -99,7 +99,14 @@ void RegionVoxels::orTouched(const std::vector<MaskList>& next) {
     std::uint64_t* acc = acc_.data() + j * words_;
     for (std::size_t w = 0; w < words_; ++w) acc[w] |= mask[w];
   };
-  for (const MaskList& l : next) {
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    // The lists lie all over the heap: the next ones' masks are fetched while this one is ORed.
+    if (i + 2 < next.size()) __builtin_prefetch(next[i + 2].get());
+    if (i + 1 < next.size()) {
+      __builtin_prefetch(next[i + 1]->blocks.data());
+      __builtin_prefetch(next[i + 1]->bits.data());
+    }
+    const MaskList& l = next[i];
     // The blocks both increasing: the shorter sequence is walked, each of its blocks searched
     // in the other from the last hit on.
     const auto& blocks = l->blocks;
