@@ -19,15 +19,6 @@ struct Sphere {
   double radius_m = 0.0;
 };
 
-// Voxels whose centre lies within radius_m of the segment [a, b]; none when `blocked`
-// (utility_segments.h builds them).
-struct Segment {
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();  // m
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();  // m
-  double radius_m = 0.0;
-  bool blocked = false;
-};
-
 // Voxels whose centre lies in the box [lo - t, hi + t] but not in the closed box [lo, hi].
 struct Shell {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero();  // m

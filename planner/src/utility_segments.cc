@@ -214,14 +214,13 @@ void SegmentCache::clear() {
 void SegmentCache::refresh(SharedSegment& s, double radius_m,
                            const places::GridGeometry& geometry, BlockInterestCache& blocks) {
   s.used = updates_;
-  const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
-  if (s.samples.empty() || s.segment.radius_m != radius_m) {
+  if (s.samples.empty() || s.radius_m != radius_m) {
     const SegmentKey key = s.key;
     s = SharedSegment{};
     s.key = key;
     s.used = updates_;
-    s.segment = {geometry.centerOf(key.lo), geometry.centerOf(key.hi), radius_m, false};
-    segmentSamples(d, raw_samples_);
+    s.radius_m = radius_m;
+    segmentSamples((key.hi - key.lo).vec(), raw_samples_);
     raw_key_ = key;
     raw_valid_ = true;
     translate(raw_samples_, key.lo, geometry, s.samples);
@@ -249,9 +248,9 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
         first = last;
       }
     }
-    s.segment.blocked = s.blocked;
   }
   if (!s.blocked && !s.voxels) {
+    const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
     // The offsets of the samples: those of the segment built last when it is this one.
     if (!raw_valid_ || !(raw_key_ == s.key)) {
       segmentSamples(d, raw_samples_);

@@ -44,22 +44,24 @@ struct SegmentKeyHash {
 // The canonical key of the segment between voxels p and q.
 SegmentKey segmentKey(const places::GlobalIndex& p, const places::GlobalIndex& q);
 
-// One shared segment.
+// One shared segment, from the centre of `key.lo`'s voxel to the centre of `key.hi`'s. The
+// fields every refresh reads come first (a kept segment's re-validation touches little more
+// than one cache line of it).
 struct SharedSegment {
-  SegmentKey key;
-  Segment segment;  // centre of `lo`'s voxel to centre of `hi`'s
+  std::uint64_t checked = 0;  // update stamp of the last validation
+  std::uint64_t used = 0;     // update number of the last use
+  double radius_m = 0.0;      // the tube radius it was built for [m]
   bool blocked = false;
+  // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
+  // settled occupied voxel): their generation records and the generations then.
+  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> read;
   // The tube's voxels as block masks; built on first use. A region counts them (by address)
   // while unblocked.
   MaskList voxels;
   // The centre line's samples (every quarter voxel, from lo to hi) as voxels, in sampling
   // order (a block's voxels consecutive), each once. Built once.
   std::vector<VoxelRef> samples;
-  // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
-  // settled occupied voxel): their generation records and the generations then.
-  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> read;
-  std::uint64_t checked = 0;  // update stamp of the last validation
-  std::uint64_t used = 0;     // update number of the last use
+  SegmentKey key;
 };
 
 // The voxels of the segment from voxel 0 to voxel `d` (voxel units): the centre line's
