@@ -60,14 +60,17 @@ DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel mo
 
 DsgPlanner::~DsgPlanner() = default;
 
+bool DsgPlanner::isDropped(const dsg::SceneGraph& graph, const Candidate& c) const {
+  if (dropped_.empty()) return false;
+  const auto target = targetOf(graph, c);
+  return target && dropped_.count(memory_->canonicalId(*target)) > 0;
+}
+
 std::vector<DsgPlanner::Group> DsgPlanner::groupCandidates(
     const dsg::SceneGraph& graph, const std::vector<Candidate>& candidates) const {
   std::map<dsg::NodeId, Group> by_room;
   for (const Candidate& c : candidates) {
-    if (!dropped_.empty()) {
-      const auto target = targetOf(graph, c);
-      if (target && dropped_.count(memory_->canonicalId(*target))) continue;
-    }
+    if (isDropped(graph, c)) continue;
     const dsg::NodeId room = roomOfCandidate(graph, c.id);
     Group& g = by_room[room];
     g.room = room;
@@ -258,10 +261,7 @@ std::vector<DsgPlanner::Group> DsgPlanner::frontierGroups(
   if (config_.frontier_rank == "room") return groupCandidates(graph, frontier);
   Group all;  // room 0: no room's extent caps the viewpoints
   for (const Candidate& c : frontier) {
-    if (!dropped_.empty()) {
-      const auto target = targetOf(graph, c);
-      if (target && dropped_.count(memory_->canonicalId(*target))) continue;
-    }
+    if (isDropped(graph, c)) continue;
     all.utility += c.utility;
     all.candidates.push_back(c);
   }
@@ -460,8 +460,12 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     (!coarsePass() || c.utility > config_.coarse_epsilon_nats ? first : fine).push_back(c);
   if (coarsePass()) last_.coarse_candidates = first.size();
   std::vector<Group> groups = groupCandidates(graph, first);
-  // The time since the last decision goes to the previous goal's room, whichever pass holds it.
-  chargeRoomProgress(coarsePass() ? groupCandidates(graph, candidates) : groups, state);
+  // The time since the last decision goes to the previous goal's room, whichever pass holds it
+  // (every candidate's groups are built only when the stall rule reads them).
+  chargeRoomProgress(coarsePass() && config_.room_stall_window_s > 0.0
+                         ? groupCandidates(graph, candidates)
+                         : groups,
+                     state);
   std::vector<Group> stalled = takeStalledGroups(groups);
   last_.stalled_groups = stalled.size();
   if (decideAmong(std::move(groups), state, stop, coarsePass() ? "coarse: " : "", result))

@@ -230,6 +230,8 @@ class DsgPlanner : public Planner {
   };
   std::vector<Group> groupCandidates(const dsg::SceneGraph& graph,
                                      const std::vector<Candidate>& candidates) const;
+  // Whether the candidate's target (under its remembered id) was dropped for good.
+  bool isDropped(const dsg::SceneGraph& graph, const Candidate& c) const;
   const Group* chooseGroup(const std::vector<Group>& groups, const PlannerState& state);
   std::optional<ViewTarget> targetOf(const dsg::SceneGraph& graph, const Candidate& c) const;
   double roomExtentM(const dsg::SceneGraph& graph, dsg::NodeId room) const;
