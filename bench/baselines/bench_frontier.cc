@@ -10,7 +10,7 @@
 
 #include <chrono>
 
-#include "dsgx/baselines/frontier_voxels.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/scene_io.h"
 #include "dsgx/places/front_end.h"
@@ -18,6 +18,10 @@
 #include "dsgx/render/sensor.h"
 
 namespace dsgx::baselines {
+using places::FrontierConfig;
+using places::FrontierExtractor;
+using places::FrontierUpdateStats;
+using places::clusterFrontiers;
 namespace {
 
 constexpr int kWarmupFrames = 200;

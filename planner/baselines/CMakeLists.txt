@@ -4,7 +4,6 @@
 add_library(dsgx_baselines
   src/baseline_navigation.cc
   src/frontier_viewpoints.cc
-  src/frontier_voxels.cc
   src/mesh_frontier.cc
   src/mesh_frontier_planner.cc
   src/random_planner.cc

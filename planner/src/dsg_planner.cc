@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/planner/trajectory_terms.h"
 #include "dsgx/spectral/trajectory_utility.h"
 #include "dsg_planner_frontier.h"
@@ -56,7 +57,18 @@ DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel mo
                                                       config_.target_match_radius_fraction)),
       room_progress_(std::make_unique<detail::RoomProgress>(detail::RoomProgressRule{
           config_.room_stall_window_s, config_.room_stall_min_drop_fraction,
-          config_.room_stall_regrow_fraction})) {}
+          config_.room_stall_regrow_fraction})) {
+  if (config_.frontier_fallback && config_.frontier_source == "clusters") {
+    // The driving band of the clearance check; clusters as small as a frontier place's count.
+    places::FrontierConfig frontier;
+    frontier.min_height_m = config_.clearance.min_height_m;
+    frontier.max_height_m = config_.clearance.max_height_m;
+    frontier.min_cluster_voxels = config_.frontier_min_voxels;
+    frontier.max_cluster_voxels = config_.frontier_max_cluster_voxels;
+    frontier_extractor_ =
+        std::make_unique<places::FrontierExtractor>(frontier, timings, "planner.frontier");
+  }
+}
 
 DsgPlanner::~DsgPlanner() = default;
 
@@ -135,6 +147,11 @@ const DsgPlanner::Group* DsgPlanner::chooseGroup(const std::vector<Group>& group
 
 std::optional<ViewTarget> DsgPlanner::targetOf(const dsg::SceneGraph& graph,
                                                const Candidate& c) const {
+  if (const auto it = frontier_views_.find(c.id); it != frontier_views_.end()) {
+    ViewTarget view = it->second;  // a frontier cluster attached to the place c.id
+    view.utility = c.utility;
+    return view;
+  }
   const dsg::Node* node = graph.findNode(c.id);
   if (node == nullptr) return std::nullopt;
   if (const auto* place = node->as<dsg::PlaceNodeAttributes>())
@@ -274,8 +291,9 @@ detail::FrontierBand DsgPlanner::frontierBand(const PlannerState& state) const {
 }
 
 std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
-                                                      double ceiling) const {
+                                                      double ceiling) {
   core::ScopedTimer timer(timings_, "planner/frontier");
+  if (frontier_extractor_) return frontierClusterCandidates(state);
   // Only places with voxels of interest can hold frontier voxels (the evaluator counts every
   // unobserved voxel next to observed free space); those above the ceiling were candidates
   // already.
@@ -296,6 +314,45 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
   std::stable_sort(out.begin(), out.end(),
                    [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
   return out;
+}
+
+std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState& state) {
+  frontier_extractor_->update(*state.map, state.floor_z_m);
+  const places::GridGeometry& geometry = state.map->geometry();
+  const std::vector<places::FrontierCluster> clusters = places::clusterFrontiers(
+      frontier_extractor_->voxels(), geometry, config_.frontier_max_cluster_voxels,
+      config_.frontier_min_voxels);
+  // A cluster is looked at as a place would be: no smaller than a doorway place's sphere.
+  constexpr double kMinViewRadiusM = 0.3;
+  std::vector<Candidate> out;
+  const bool by_voxels = config_.frontier_rank == "voxels";
+  for (detail::FrontierClusterTarget& t : detail::attachFrontierClusters(
+           clusters, place_paths_, geometry, config_.frontier_attach_max_m, kMinViewRadiusM)) {
+    const EntityUtility* own = utility_.findEntity(t.place);
+    out.push_back({t.place, by_voxels ? static_cast<double>(t.voxels.size()) * std::log(2.0)
+                                      : (own ? own->own_utility : 0.0)});
+    frontier_views_[t.place] = t.view;
+    frontier_voxels_[t.place] = std::move(t.voxels);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
+  return out;
+}
+
+bool DsgPlanner::frontierGoalLeft(const PlannerState& state) const {
+  if (!frontier_extractor_) {
+    const dsg::Node* node = state.graph->findNode(current_goal_->target);
+    const auto* place = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
+    return place != nullptr &&
+           detail::countFrontierVoxels(*state.map, place->position, place->distance,
+                                       frontierBand(state)) >=
+               static_cast<std::size_t>(config_.frontier_min_voxels);
+  }
+  std::size_t left = 0;
+  for (const places::GlobalIndex& g : frontier_goal_voxels_)
+    if (places::isFrontierVoxel(*state.map, g, frontier_extractor_->config(), state.floor_z_m))
+      ++left;
+  return left >= static_cast<std::size_t>(config_.frontier_min_voxels);
 }
 
 bool DsgPlanner::decideAmong(std::vector<Group> groups, const PlannerState& state,
@@ -361,6 +418,7 @@ bool DsgPlanner::decideAmong(std::vector<Group> groups, const PlannerState& stat
       ++last_.navigation_attempts;
       const NavigationResult nav = navigator_.plan(state.robot.xy, s.viewpoint.pose.xy, maps);
       if (!nav.ok()) {
+        if (nav_failures_.empty()) first_nav_failure_ = nav.message;
         nav_failures_[toString(nav.status)] += 1;
         // Unreachable from here: this sample's sector will not be tried again for the target.
         countVisit(keyed[tour.order[k] - 1]);
@@ -444,12 +502,31 @@ std::size_t DsgPlanner::forgetDropped(const PlannerState& state) {
   return n;
 }
 
+bool DsgPlanner::decideFrontier(const std::vector<Candidate>& frontier, const std::string& label,
+                                const PlannerState& state, const TerminationCondition& stop,
+                                PlanResult& result) {
+  if (frontier.empty()) return false;
+  frontier_goal_ = true;
+  last_.navigation_attempts = 0;  // the fallback has its own attempts
+  const std::string prefix = fmt::format("{} ({} {}): ", label, frontier.size(),
+                                         frontier_extractor_ ? "clusters" : "places");
+  if (decideAmong(frontierGroups(*state.graph, frontier), state, stop, prefix, result)) {
+    const auto it = frontier_voxels_.find(result.goal.target);
+    if (it != frontier_voxels_.end()) frontier_goal_voxels_ = it->second;
+    return true;
+  }
+  frontier_goal_ = false;
+  return false;
+}
+
 PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondition& stop) {
   const double total_utility = last_.total_utility;
   last_ = {};
   last_.total_utility = total_utility;
   nav_failures_.clear();
   frontier_goal_ = false;
+  frontier_views_.clear();
+  frontier_voxels_.clear();
   PlanResult result;
   const dsg::SceneGraph& graph = *state.graph;
   const std::vector<Candidate> candidates = utility_.candidates();
@@ -470,20 +547,32 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
   last_.stalled_groups = stalled.size();
   if (decideAmong(std::move(groups), state, stop, coarsePass() ? "coarse: " : "", result))
     return result;
+  std::vector<Candidate> late_frontier;  // small clusters, after the residues
+  std::map<dsg::NodeId, ViewTarget> late_views;
+  std::map<dsg::NodeId, std::vector<places::GlobalIndex>> late_voxels;
   if (config_.frontier_fallback) {
-    // No goal among the candidates above ε (or the coarse threshold): a place where free space
-    // continues unobserved at the robot's height is a candidate still (dsg_planner_frontier.h).
-    const std::vector<Candidate> frontier = frontierCandidates(
+    // No goal among the candidates above ε (or the coarse threshold): where free space
+    // continues unobserved at the robot's height there is a candidate still.
+    std::vector<Candidate> frontier = frontierCandidates(
         state, coarsePass() ? config_.coarse_epsilon_nats : config_.utility.epsilon);
     last_.frontier_candidates = frontier.size();
-    if (!frontier.empty()) {
-      frontier_goal_ = true;
-      last_.navigation_attempts = 0;  // the fallback has its own attempts
-      const std::string prefix = fmt::format("frontier ({} places): ", frontier.size());
-      if (decideAmong(frontierGroups(graph, frontier), state, stop, prefix, result))
-        return result;
-      frontier_goal_ = false;
+    if (frontier_extractor_ && !fine.empty() && config_.frontier_late_max_voxels > 0) {
+      std::vector<Candidate> early;
+      for (const Candidate& c : frontier) {
+        std::vector<places::GlobalIndex>& voxels = frontier_voxels_[c.id];
+        if (static_cast<int>(voxels.size()) >= config_.frontier_late_max_voxels) {
+          early.push_back(c);
+          continue;
+        }
+        late_frontier.push_back(c);
+        late_views[c.id] = frontier_views_[c.id];
+        late_voxels[c.id] = std::move(voxels);
+      }
+      frontier = std::move(early);
     }
+    if (decideFrontier(frontier, "frontier", state, stop, result)) return result;
+    frontier_views_.clear();  // the places are themselves again for the passes below
+    frontier_voxels_.clear();
   }
   if (!fine.empty()) {
     // The coarse pass's second half: the residues between ε and the coarse threshold.
@@ -493,6 +582,13 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     for (Group& g : fine_stalled) stalled.push_back(std::move(g));
     const std::string prefix = fmt::format("fine ({} candidates): ", fine.size());
     if (decideAmong(std::move(fine_groups), state, stop, prefix, result)) return result;
+  }
+  if (!late_frontier.empty()) {
+    frontier_views_ = std::move(late_views);
+    frontier_voxels_ = std::move(late_voxels);
+    if (decideFrontier(late_frontier, "small frontier", state, stop, result)) return result;
+    frontier_views_.clear();
+    frontier_voxels_.clear();
   }
   if (!stalled.empty()) {
     // Only rooms whose utility stopped falling are left: their residue still counts.
@@ -511,7 +607,7 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
   } else {
     result.message = "no viewpoint of any candidate is reachable (navigation:";
     for (const auto& [status, count] : nav_failures_) result.message += fmt::format(" {} x{}", status, count);
-    result.message += ")";
+    result.message += fmt::format("; the first: {})", first_nav_failure_);
   }
   current_room_.reset();
   return result;
@@ -520,15 +616,8 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
 bool DsgPlanner::shouldReplan(const PlannerState& state) {
   if (!current_goal_) return false;
   core::ScopedTimer timer(timings_, "planner/should_replan");
-  if (frontier_goal_) {
-    // A frontier goal holds ≤ ε: it lasts while its place still borders unobserved space.
-    const dsg::Node* node = state.graph->findNode(current_goal_->target);
-    const auto* place = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
-    return place == nullptr ||
-           detail::countFrontierVoxels(*state.map, place->position, place->distance,
-                                       frontierBand(state)) <
-               static_cast<std::size_t>(config_.frontier_min_voxels);
-  }
+  // A frontier goal holds ≤ ε: it lasts while its cluster (or place) borders unobserved space.
+  if (frontier_goal_) return !frontierGoalLeft(state);
   // Only the goal's own region is brought up to date (the next plan() updates everything).
   const std::optional<double> own =
       utility_.currentOwnUtility(*state.graph, *state.map, current_goal_->target);

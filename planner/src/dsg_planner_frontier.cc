@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 
 namespace dsgx::planner::detail {
 
@@ -58,6 +60,30 @@ std::vector<FrontierPlace> frontierPlaces(const dsg::SceneGraph& graph,
     const std::size_t n = countFrontierVoxels(map, place->position, place->distance, band);
     if (n >= min_voxels) out.push_back({id, n});
   }
+  return out;
+}
+
+std::vector<FrontierClusterTarget> attachFrontierClusters(
+    const std::vector<places::FrontierCluster>& clusters, const PlaceGraphPaths& paths,
+    const places::GridGeometry& geometry, double max_gap_m, double min_radius_m) {
+  std::map<dsg::NodeId, FrontierClusterTarget> by_place;
+  for (const places::FrontierCluster& c : clusters) {
+    const std::optional<dsg::NodeId> place = paths.attachWithin(c.centroid.head<2>(), max_gap_m);
+    if (!place) continue;
+    auto it = by_place.find(*place);
+    if (it != by_place.end() && it->second.voxels.size() >= c.voxels.size()) continue;
+    double radius = 0.0;
+    for (const places::GlobalIndex& g : c.voxels)
+      radius = std::max(radius, (geometry.centerOf(g) - c.centroid).norm());
+    radius = std::max(min_radius_m, radius + 0.5 * geometry.voxel_size_m);
+    FrontierClusterTarget t;
+    t.place = *place;
+    t.view = ViewTarget::sphere(*place, c.centroid, radius);
+    t.voxels = c.voxels;
+    by_place[*place] = std::move(t);
+  }
+  std::vector<FrontierClusterTarget> out;
+  for (auto& [id, t] : by_place) out.push_back(std::move(t));
   return out;
 }
 

@@ -26,7 +26,10 @@
 #include <Eigen/Core>
 
 #include "dsgx/dsg/scene_graph.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/places/voxel_map.h"
+#include "dsgx/planner/place_paths.h"
+#include "dsgx/planner/viewpoints.h"
 
 namespace dsgx::planner::detail {
 
@@ -50,5 +53,21 @@ std::vector<FrontierPlace> frontierPlaces(const dsg::SceneGraph& graph,
                                           const places::VoxelMap& map,
                                           const std::vector<dsg::NodeId>& ids,
                                           const FrontierBand& band, std::size_t min_voxels);
+
+// A frontier cluster as a fallback target (DsgPlanner's frontier_source "clusters").
+struct FrontierClusterTarget {
+  dsg::NodeId place = 0;  // the place it attaches to: the candidate's node
+  ViewTarget view;        // id = place; the sphere about the cluster's voxel centres
+  std::vector<places::GlobalIndex> voxels;
+};
+
+// Each cluster attaches to paths.attachWithin(centroid, max_gap_m) (the place whose sphere
+// holds the centroid horizontally, else the one whose sphere is nearest); per place the largest
+// cluster is kept (ties: the first). The view sphere is centred on the centroid with the
+// largest distance of a voxel centre from it plus half a voxel as radius, at least
+// min_radius_m. Sorted by place id.
+std::vector<FrontierClusterTarget> attachFrontierClusters(
+    const std::vector<places::FrontierCluster>& clusters, const PlaceGraphPaths& paths,
+    const places::GridGeometry& geometry, double max_gap_m, double min_radius_m);
 
 }  // namespace dsgx::planner::detail

@@ -171,69 +171,35 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
   PlaceGraphPaths& places = *maps.places;
   const auto pa = places.attach(from), pb = places.attach(to);
   if (!pa || !pb) return failure(NavigationStatus::kNoPlacePath, "an end attaches to no place");
-  const auto corridor = places.aStar(*pa, *pb);
+  std::optional<PlacePath> corridor = places.aStar(*pa, *pb);
   if (!corridor) return failure(NavigationStatus::kNoPlacePath, "no path over the places graph");
-
   NavigationResult r;
-  r.corridor = corridor->nodes;
-  std::vector<const PathPlace*> spheres;
-  Eigen::Vector2d lo = from.cwiseMin(to), hi = from.cwiseMax(to);
-  for (dsg::NodeId id : corridor->nodes) {
-    const PathPlace* p = places.findPlace(id);
-    spheres.push_back(p);
-    const double reach = p->radius_m + config_.corridor_margin_m;
-    lo = lo.cwiseMin(p->xy - Eigen::Vector2d::Constant(reach));
-    hi = hi.cwiseMax(p->xy + Eigen::Vector2d::Constant(reach));
-  }
-  auto inCorridor = [&](const Eigen::Vector2d& xy) {
-    for (const PathPlace* p : spheres)
-      if ((p->xy - xy).norm() <= p->radius_m + config_.corridor_margin_m) return true;
-    return (xy - from).norm() <= config_.corridor_margin_m || (xy - to).norm() <= config_.corridor_margin_m;
-  };
-  auto valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && free(xy); };
-
-  // The places corridor itself, shortcut greedily: place edges are observed-free straight
-  // lines, so this is usually valid and much cheaper than sampling.
-  auto corridorPath = [&]() -> std::optional<std::vector<Eigen::Vector2d>> {
-    std::vector<Eigen::Vector2d> pts{from};
-    for (const PathPlace* p : spheres) pts.push_back(p->xy);
-    pts.push_back(to);
-    for (std::size_t i = 1; i < pts.size(); ++i)
-      if (!segmentFree(pts[i - 1], pts[i])) return std::nullopt;
-    std::vector<Eigen::Vector2d> out{pts.front()};
-    std::size_t i = 0;
-    while (i + 1 < pts.size()) {
-      std::size_t j = pts.size() - 1;
-      while (j > i + 1 && !segmentFree(pts[i], pts[j])) --j;
-      out.push_back(pts[j]);
-      i = j;
-    }
-    return out;
-  };
-  std::optional<std::vector<Eigen::Vector2d>> corridor_path;
   if (segmentFree(from, to)) {
+    r.corridor = corridor->nodes;
     r.waypoints = {from, to};
-  } else if ((corridor_path = corridorPath())) {
-    r.waypoints = std::move(*corridor_path);
+    r.message = "straight segment";
   } else {
-    core::ScopedTimer ompl_timer(timings_, "planner/navigate_ompl");
-    detail::OmplQuery q;
-    q.lo = lo;
-    q.hi = hi;
-    q.start = from;
-    q.goal = to;
-    q.valid = valid;
-    q.check_resolution_m = 0.5 * clear.voxelSizeM();
-    q.range_m = config_.planner_range_m;
-    q.max_iterations = static_cast<unsigned>(config_.planning_iterations);
-    q.time_limit_s = config_.planning_time_s;
-    q.simplify_steps = config_.simplify_steps;
-    q.seed = static_cast<std::uint32_t>(config_.seed);
-    auto path = detail::planOmpl2d(q);
-    if (!path)
-      return failure(NavigationStatus::kNoMotionPlan, "OMPL found no path in the corridor");
-    r.waypoints = std::move(*path);
-    r.used_sampling = true;
+    // Lazy edge checks: a corridor whose blocked place edges OMPL cannot get around is planned
+    // again without them (max_corridor_reroutes times).
+    PlaceGraphPaths::EdgeSet blocked;
+    for (int reroute = 0;; ++reroute) {
+      if (reroute > 0) corridor = places.aStar(*pa, *pb, blocked);
+      if (!corridor) {
+        r.message += fmt::format("; no other corridor without the {} blocked place edges",
+                                 blocked.size());
+        return r;
+      }
+      r = planInCorridor(from, to, *corridor, maps, free, segmentFree);
+      if (r.ok() || reroute >= config_.max_corridor_reroutes) break;
+      const std::size_t known = blocked.size();
+      for (std::size_t i = 0; i + 1 < corridor->nodes.size(); ++i) {
+        const dsg::NodeId a = corridor->nodes[i], b = corridor->nodes[i + 1];
+        if (!segmentFree(places.findPlace(a)->xy, places.findPlace(b)->xy))
+          blocked.insert({std::min(a, b), std::max(a, b)});
+      }
+      if (blocked.size() == known) break;  // the corridor's edges are clear: nothing to avoid
+    }
+    if (!r.ok()) return r;
   }
   if (config_.check_places_layer && !onPlacesLayer(r.waypoints, places)) {
     NavigationResult f = failure(NavigationStatus::kNotTraversable, "the path leaves the places layer");
@@ -241,8 +207,79 @@ NavigationResult Navigator::planOnMap(const Eigen::Vector2d& from, const Eigen::
     return f;
   }
   r.status = NavigationStatus::kOk;
-  r.message = r.used_sampling ? "corridor + RRT-Connect"
-                 : r.waypoints.size() == 2 ? "straight segment" : "places corridor";
+  return r;
+}
+
+NavigationResult Navigator::planInCorridor(
+    const Eigen::Vector2d& from, const Eigen::Vector2d& to, const PlacePath& corridor,
+    const NavigationMaps& maps, const std::function<bool(const Eigen::Vector2d&)>& free,
+    const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& segmentFree) const {
+  const PlaceGraphPaths& places = *maps.places;
+  NavigationResult r;
+  r.corridor = corridor.nodes;
+  std::vector<const PathPlace*> spheres;
+  Eigen::Vector2d lo = from.cwiseMin(to), hi = from.cwiseMax(to);
+  for (dsg::NodeId id : corridor.nodes) {
+    const PathPlace* p = places.findPlace(id);
+    spheres.push_back(p);
+    const double reach = p->radius_m + config_.corridor_margin_m;
+    lo = lo.cwiseMin(p->xy - Eigen::Vector2d::Constant(reach));
+    hi = hi.cwiseMax(p->xy + Eigen::Vector2d::Constant(reach));
+  }
+  // The places corridor itself, shortcut greedily: place edges are observed-free straight
+  // lines, so this is usually valid and much cheaper than sampling.
+  std::vector<Eigen::Vector2d> pts{from};
+  for (const PathPlace* p : spheres) pts.push_back(p->xy);
+  pts.push_back(to);
+  bool polyline_free = true;
+  for (std::size_t i = 1; i < pts.size() && polyline_free; ++i)
+    polyline_free = segmentFree(pts[i - 1], pts[i]);
+  if (polyline_free) {
+    r.waypoints = {pts.front()};
+    std::size_t i = 0;
+    while (i + 1 < pts.size()) {
+      std::size_t j = pts.size() - 1;
+      while (j > i + 1 && !segmentFree(pts[i], pts[j])) --j;
+      r.waypoints.push_back(pts[j]);
+      i = j;
+    }
+    r.status = NavigationStatus::kOk;
+    r.message = "places corridor";
+    return r;
+  }
+  auto inCorridor = [&](const Eigen::Vector2d& xy) {
+    for (const PathPlace* p : spheres)
+      if ((p->xy - xy).norm() <= p->radius_m + config_.corridor_margin_m) return true;
+    return (xy - from).norm() <= config_.corridor_margin_m || (xy - to).norm() <= config_.corridor_margin_m;
+  };
+  core::ScopedTimer ompl_timer(timings_, "planner/navigate_ompl");
+  detail::OmplQuery q;
+  q.lo = lo;
+  q.hi = hi;
+  q.start = from;
+  q.goal = to;
+  q.valid = [&](const Eigen::Vector2d& xy) { return inCorridor(xy) && free(xy); };
+  q.check_resolution_m = 0.5 * maps.clearance->voxelSizeM();
+  q.range_m = config_.planner_range_m;
+  q.max_iterations = static_cast<unsigned>(config_.planning_iterations);
+  q.time_limit_s = config_.planning_time_s;
+  q.simplify_steps = config_.simplify_steps;
+  q.seed = static_cast<std::uint32_t>(config_.seed);
+  auto path = detail::planOmpl2d(q);
+  if (!path) {
+    NavigationResult f = failure(
+        NavigationStatus::kNoMotionPlan,
+        fmt::format("OMPL found no path in the corridor of {} places from ({:.2f}, {:.2f}), "
+                    "{:.2f} m clear, to ({:.2f}, {:.2f})",
+                    spheres.size(), from.x(), from.y(),
+                    maps.clearance->observedClearance(from, maps.floor_z_m), to.x(), to.y()));
+    f.corridor = r.corridor;
+    return f;
+  }
+  r.waypoints = std::move(*path);
+  r.used_sampling = true;
+  r.status = NavigationStatus::kOk;
+  r.message = "corridor + RRT-Connect";
   return r;
 }
 

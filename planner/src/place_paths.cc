@@ -183,10 +183,15 @@ void PlaceGraphPaths::forEachNear(const Eigen::Vector2d& xy, double reach_m, F&&
 }
 
 std::optional<dsg::NodeId> PlaceGraphPaths::attach(const Eigen::Vector2d& xy) const {
-  // Inside a sphere: d <= radius <= max radius; near: d - radius <= max_attach_distance_m.
+  return attachWithin(xy, config_.max_attach_distance_m);
+}
+
+std::optional<dsg::NodeId> PlaceGraphPaths::attachWithin(const Eigen::Vector2d& xy,
+                                                         double max_gap_m) const {
+  // Inside a sphere: d <= radius <= max radius; near: d - radius <= max_gap_m.
   int inside = -1, near = -1;
   double inside_d = kInf, near_gap = kInf;
-  forEachNear(xy, max_radius_m_ + config_.max_attach_distance_m, [&](int slot) {
+  forEachNear(xy, max_radius_m_ + max_gap_m, [&](int slot) {
     const PathPlace& p = slots_[static_cast<std::size_t>(slot)].place;
     const double d = (p.xy - xy).norm();
     if (d <= p.radius_m && (d < inside_d || (d == inside_d && slot < inside))) {
@@ -200,8 +205,7 @@ std::optional<dsg::NodeId> PlaceGraphPaths::attach(const Eigen::Vector2d& xy) co
     }
   });
   if (inside >= 0) return slots_[static_cast<std::size_t>(inside)].place.id;
-  if (near >= 0 && near_gap <= config_.max_attach_distance_m)
-    return slots_[static_cast<std::size_t>(near)].place.id;
+  if (near >= 0 && near_gap <= max_gap_m) return slots_[static_cast<std::size_t>(near)].place.id;
   return std::nullopt;
 }
 
@@ -319,7 +323,8 @@ std::optional<PlacePath> PlaceGraphPaths::path(dsg::NodeId from, dsg::NodeId to)
   return walk(t, *b);
 }
 
-std::optional<PlacePath> PlaceGraphPaths::aStar(dsg::NodeId from, dsg::NodeId to) const {
+std::optional<PlacePath> PlaceGraphPaths::aStar(dsg::NodeId from, dsg::NodeId to,
+                                                const EdgeSet& blocked) const {
   const auto a = slotOf(from), b = slotOf(to);
   if (!a || !b) return std::nullopt;
   const Eigen::Vector2d goal = slots_[static_cast<std::size_t>(*b)].place.xy;
@@ -338,9 +343,14 @@ std::optional<PlacePath> PlaceGraphPaths::aStar(dsg::NodeId from, dsg::NodeId to
     closed[static_cast<std::size_t>(u)] = true;
     if (u == *b) return walk(t, *b);
     const double du = t.dist[static_cast<std::size_t>(u)];
+    const dsg::NodeId id_u = slots_[static_cast<std::size_t>(u)].place.id;
     for (const auto& [v, len] : adjacency_[static_cast<std::size_t>(u)]) {
       const double nd = du + len;
       if (nd < t.dist[static_cast<std::size_t>(v)]) {
+        if (!blocked.empty()) {
+          const dsg::NodeId id_v = slots_[static_cast<std::size_t>(v)].place.id;
+          if (blocked.count({std::min(id_u, id_v), std::max(id_u, id_v)})) continue;
+        }
         t.dist[static_cast<std::size_t>(v)] = nd;
         t.parent[static_cast<std::size_t>(v)] = u;
         queue.emplace(nd + h(v), v);

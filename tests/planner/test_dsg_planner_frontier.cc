@@ -3,8 +3,12 @@
 // side wall beyond which nothing is observed, and unobserved space above the corridor's free
 // slab. The count is checked against a scan of the analytic sets (not of the map): a voxel
 // is a frontier voxel when it is neither free nor wall, a sideways neighbour is free, its
-// centre is in the sphere and in the height band.
+// centre is in the sphere and in the height band. Also: the map's frontier clusters attached
+// to their nearest place (frontier_source "clusters").
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "dsg_planner_frontier.h"
 #include "dsgx/dsg/dsgx_layout.h"
@@ -55,6 +59,16 @@ std::size_t reference(const Eigen::Vector3d& centre, double radius_m, const Fron
   return n;
 }
 
+dsg::NodeId addPlace(dsg::SceneGraph& graph, std::uint64_t index, const Eigen::Vector3d& p,
+                     double r) {
+  dsg::PlaceNodeAttributes a;
+  a.position = p;
+  a.distance = r;
+  const dsg::NodeId id = dsg::NodeSymbol(dsg::layout::kPlacePrefix, index);
+  graph.addNode(dsg::layout::kPlaceLayer, id, a);
+  return id;
+}
+
 TEST(DrivingFrontier, CountsTheDoorwayAndNotTheSpaceAboveTheFreeSlab) {
   const places::VoxelMap map = corridorMap();
   const FrontierBand band{0.0, 0.3, 1.2};
@@ -86,17 +100,9 @@ TEST(DrivingFrontier, CountsTheDoorwayAndNotTheSpaceAboveTheFreeSlab) {
 TEST(DrivingFrontier, FrontierPlacesKeepsThePlacesAtTheMinimumSortedById) {
   const places::VoxelMap map = corridorMap();
   dsg::SceneGraph graph;
-  auto addPlace = [&graph](std::uint64_t index, const Eigen::Vector3d& p, double r) {
-    dsg::PlaceNodeAttributes a;
-    a.position = p;
-    a.distance = r;
-    const dsg::NodeId id = dsg::NodeSymbol(dsg::layout::kPlacePrefix, index);
-    graph.addNode(dsg::layout::kPlaceLayer, id, a);
-    return id;
-  };
-  const dsg::NodeId middle = addPlace(1, {3.0, 0.75, 0.65}, 0.6);
-  const dsg::NodeId door = addPlace(2, {1.45, 0.15, 0.65}, 0.4);
-  const dsg::NodeId end = addPlace(3, {3.85, 0.75, 0.65}, 0.5);  // the end wall x = 40 is observed
+  const dsg::NodeId middle = addPlace(graph, 1, {3.0, 0.75, 0.65}, 0.6);
+  const dsg::NodeId door = addPlace(graph, 2, {1.45, 0.15, 0.65}, 0.4);
+  const dsg::NodeId end = addPlace(graph, 3, {3.85, 0.75, 0.65}, 0.5);  // the end wall x = 40 is observed
   const FrontierBand band{0.0, 0.3, 1.2};
   const std::size_t n = countFrontierVoxels(map, {1.45, 0.15, 0.65}, 0.4, band);
   const auto found = frontierPlaces(graph, map, {end, door, middle}, band, 5);
@@ -105,6 +111,59 @@ TEST(DrivingFrontier, FrontierPlacesKeepsThePlacesAtTheMinimumSortedById) {
   EXPECT_EQ(found[0].voxels, n);
   EXPECT_TRUE(frontierPlaces(graph, map, {door}, band, n + 1).empty());
   EXPECT_TRUE(frontierPlaces(graph, map, {middle, end}, band, 1).empty());
+}
+
+// The map's voxel frontier in the driving band is the corridor's free row beside the doorway
+// (x in [10, 19), y = 0, centres 0.35-1.15 m high: 9 x 9 voxels); its one cluster attaches to
+// the doorway place, whose sphere holds its centroid, and is looked at as the sphere about its
+// voxels. A place farther than the attach distance takes no cluster.
+TEST(DrivingFrontier, ClustersAttachToTheNearestPlaceLargestFirst) {
+  const places::VoxelMap map = corridorMap();
+  places::FrontierConfig config;
+  config.min_height_m = 0.3;
+  config.max_height_m = 1.2;
+  const std::vector<GlobalIndex> voxels = places::extractAllFrontiers(map, config, 0.0);
+  ASSERT_EQ(voxels.size(), 81u);
+  for (const GlobalIndex& g : voxels) {
+    EXPECT_EQ(g.y, 0);
+    EXPECT_TRUE(g.x >= 10 && g.x < 19 && g.z >= 3 && g.z < 12) << g.x << " " << g.z;
+  }
+  dsg::SceneGraph graph;
+  const dsg::NodeId middle = addPlace(graph, 1, {3.0, 0.75, 0.65}, 0.6);
+  PlaceGraphPaths paths{PlaceGraphConfig{}};
+  paths.update(graph);
+  const places::GridGeometry& geometry = map.geometry();
+  const auto whole = places::clusterFrontiers(voxels, geometry, 200, 5);
+  ASSERT_EQ(whole.size(), 1u);
+  // Only the middle place: its sphere is 1.55 - 0.6 = 0.95 m from the centroid (1.45, 0.05).
+  auto targets = attachFrontierClusters(whole, paths, geometry, 2.0, 0.3);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].place, middle);
+  EXPECT_TRUE(attachFrontierClusters(whole, paths, geometry, 0.9, 0.3).empty());
+  // With the doorway place, the cluster is the doorway's: its centre, and the corner voxels
+  // (0.4 m from it both ways) plus half a voxel as radius.
+  const dsg::NodeId door = addPlace(graph, 2, {1.45, 0.15, 0.65}, 0.4);
+  paths.update(graph);
+  targets = attachFrontierClusters(whole, paths, geometry, 2.0, 0.3);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].place, door);
+  EXPECT_EQ(targets[0].view.id, door);
+  EXPECT_EQ(targets[0].voxels, whole[0].voxels);
+  EXPECT_NEAR((targets[0].view.centre - Eigen::Vector3d(1.45, 0.05, 0.75)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(targets[0].view.radius_m, std::sqrt(0.32) + 0.05, 1e-9);
+  // Split in pieces of at most 30 voxels: every piece attaches to the doorway, the largest is
+  // kept, and a small cluster still gets the minimum view radius.
+  const auto pieces = places::clusterFrontiers(voxels, geometry, 30, 1);
+  ASSERT_GT(pieces.size(), 1u);
+  std::size_t largest = 0;
+  for (const auto& p : pieces) largest = std::max(largest, p.voxels.size());
+  targets = attachFrontierClusters(pieces, paths, geometry, 2.0, 0.3);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].voxels.size(), largest);
+  const places::FrontierCluster one = places::makeCluster({voxels[0]}, geometry);
+  targets = attachFrontierClusters({one}, paths, geometry, 2.0, 0.3);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_DOUBLE_EQ(targets[0].view.radius_m, 0.3);
 }
 
 }  // namespace

@@ -70,8 +70,9 @@ TEST(Exploration, FindsTheStudiosRoomsAndObjects) {
   EXPECT_NE(run.result.stop_reason, "unreachable");
   EXPECT_GT(run.result.decisions.size(), 10u);
   EXPECT_GE(run.metrics.rooms.matched, 2u)
-      << run.metrics.rooms.matched << " of " << run.metrics.rooms.gt_count << " rooms; stop "
-      << run.result.stop_reason;
+      << run.metrics.rooms.matched << " of " << run.metrics.rooms.gt_count << " rooms ("
+      << run.metrics.rooms.count << " in the DSG); stop " << run.result.stop_reason << " after "
+      << run.trajectory.back().t_s << " s";
   EXPECT_GT(run.metrics.objects.coverage, 0.5);
   EXPECT_GT(run.metrics.objects.precision, 0.8);
 }

@@ -337,6 +337,40 @@ TEST_F(NavFixture, UnreachableIsAStatus) {
   EXPECT_TRUE(r.waypoints.empty());
 }
 
+// A stale place edge across the partition (as if the graph had linked the two sides before the
+// partition was observed): A* takes it, the corridor along it has no way around the partition
+// for RRT-Connect, and the navigator plans again without the edge whose line is blocked.
+TEST_F(NavFixture, BlockedPlaceEdgeIsLeftOutAndTheCorridorPlannedAgain) {
+  auto placeAt = [this](const Eigen::Vector2d& xy) {
+    for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer))
+      if ((graph.getNode(id).attributes().position.head<2>() - xy).norm() < 1e-9) return id;
+    ADD_FAILURE() << "no place at " << xy.transpose();
+    return dsg::NodeId{0};
+  };
+  const dsg::NodeId west = placeAt({2.0, 1.0}), east = placeAt({4.0, 1.0});
+  testing::addPlaceEdge(graph, west, east, 0.5);
+  paths.update(graph);
+  const Eigen::Vector2d from(1.0, 1.0), to(5.0, 1.0);
+  NavigationConfig once;
+  once.max_corridor_reroutes = 0;
+  const NavigationResult stale = Navigator(once).plan(from, to, maps);
+  EXPECT_EQ(stale.status, NavigationStatus::kNoMotionPlan) << stale.message;
+  EXPECT_NE(stale.message.find("OMPL found no path"), std::string::npos) << stale.message;
+  const NavigationResult r = Navigator(NavigationConfig{}).plan(from, to, maps);
+  ASSERT_TRUE(r.ok()) << r.message;
+  for (std::size_t i = 0; i + 1 < r.corridor.size(); ++i)
+    EXPECT_FALSE((r.corridor[i] == west && r.corridor[i + 1] == east) ||
+                 (r.corridor[i] == east && r.corridor[i + 1] == west));
+  for (std::size_t i = 0; i + 1 < r.waypoints.size(); ++i)
+    for (int k = 0; k <= 50; ++k)
+      EXPECT_GE(horizontalClearance(r.waypoints[i] + (r.waypoints[i + 1] - r.waypoints[i]) * (k / 50.0), true),
+                0.20 - 0.1);
+  // Around the partition's top (y = 2.8 + the robot's radius), not through it.
+  double top = 0.0;
+  for (const Eigen::Vector2d& w : r.waypoints) top = std::max(top, w.y());
+  EXPECT_GT(top, 2.8);
+}
+
 TEST_F(NavFixture, WholePathIsCheckedAgainstThePlacesLayer) {
   // Two places far apart joined by one edge: the straight segment is free in the ESDF but
   // crosses space no place covers.

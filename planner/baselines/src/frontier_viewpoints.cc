@@ -91,7 +91,7 @@ std::vector<GlobalIndex> subsample(const std::vector<GlobalIndex>& v, int n) {
   return out;
 }
 
-std::optional<ClusterViewpoint> bestViewpoint(const FrontierCluster& cluster,
+std::optional<ClusterViewpoint> bestViewpoint(const places::FrontierCluster& cluster,
                                               const places::VoxelMap& map,
                                               BaselineNavigation& navigation,
                                               const planner::ViewpointConfig& camera,

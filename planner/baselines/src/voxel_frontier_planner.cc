@@ -12,7 +12,7 @@ namespace {
 
 VoxelFrontierConfig validated(const VoxelFrontierConfig& config) {
   config::validateConfig(config, "voxel_frontier");
-  validateFrontierConfig(config.frontier, "voxel_frontier.frontier");
+  places::validateFrontierConfig(config.frontier, "voxel_frontier.frontier");
   return config;
 }
 
@@ -39,10 +39,10 @@ std::vector<FrontierCandidate> VoxelFrontierPlanner::candidates(
     }
   }
   last_.frontier_voxels = voxels.size();
-  std::vector<FrontierCluster> clusters;
+  std::vector<places::FrontierCluster> clusters;
   {
     core::ScopedTimer timer(timings_, "baselines/frontier_cluster");
-    clusters = clusterFrontiers(voxels, state.map->geometry(), config_.frontier.max_cluster_voxels,
+    clusters = places::clusterFrontiers(voxels, state.map->geometry(), config_.frontier.max_cluster_voxels,
                                 config_.frontier.min_cluster_voxels);
   }
   last_.clusters = clusters.size();
@@ -59,7 +59,7 @@ std::vector<FrontierCandidate> VoxelFrontierPlanner::candidates(
   core::ScopedTimer timer(timings_, "baselines/frontier_viewpoints");
   for (const std::size_t i : order) {
     if (stop && stop()) break;
-    const FrontierCluster& c = clusters[i];
+    const places::FrontierCluster& c = clusters[i];
     auto view = bestViewpoint(c, *state.map, navigation_, navigation_.setup().camera, config_.views,
                               state.floor_z_m, state.decision_index);
     if (!view) continue;

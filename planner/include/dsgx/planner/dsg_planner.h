@@ -32,11 +32,13 @@
 //     in it is tried only after the other rooms and the fallback of step 6 (its residue is
 //     what no reachable viewpoint removes), until its utility regrows.
 //  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
-//     places on the driving-height frontier (free space continuing unobserved at the robot's
-//     body height inside the place's sphere, dsg_planner_frontier.h) go through steps 3-5 as
-//     candidates whatever their utility, in one group ranked by their frontier voxels
-//     (frontier_rank "voxels"; "room": through step 2 by their own utility); such a goal is
-//     replanned once its place no longer borders unobserved space. Only when none is left is
+//     driving-height frontier (free space continuing unobserved at the robot's body height)
+//     gives candidates whatever their utility: by default (frontier_source "places") the
+//     places with frontier inside their sphere (dsg_planner_frontier.h); with "clusters" the
+//     map's frontier voxels clustered, each cluster attached to its nearest place and looked
+//     at as the sphere about its voxels. They go through steps 3-5 in one group ranked by their
+//     frontier voxels (frontier_rank "voxels"; "room": through step 2 by their own utility);
+//     such a goal is replanned once its cluster (or place) no longer borders unobserved space. Only when none is left is
 //     the answer no_candidates: a doorway place into a room never seen holds 20-30 nats,
 //     under ε, and a run stopped there.
 //  Coarse pass (coarse_epsilon_nats, dsgx's addition): steps 2-5 run first over the candidates
@@ -56,6 +58,7 @@
 
 #include "dsgx/core/config.h"
 #include "dsgx/core/timing.h"
+#include "dsgx/places/index.h"
 #include "dsgx/planner/navigator.h"
 #include "dsgx/planner/place_paths.h"
 #include "dsgx/planner/planner.h"
@@ -64,6 +67,10 @@
 #include "dsgx/planner/utility.h"
 #include "dsgx/planner/viewpoints.h"
 #include "dsgx/spectral/hallucination.h"
+
+namespace dsgx::places {
+class FrontierExtractor;  // places/frontier_voxels.h
+}  // namespace dsgx::places
 
 namespace dsgx::planner {
 
@@ -108,6 +115,29 @@ struct DsgPlannerConfig {
   // took 165 of 257 decisions, mostly in the merged corridor room, and 22 rooms were matched;
   // with "voxels" 25 (README).
   std::string frontier_rank = "voxels";
+  // What the fallback calls the frontier. "places": the places with at least
+  // frontier_min_voxels driving-height frontier voxels inside their sphere, each looked at as
+  // its sphere (dsg_planner_frontier.h). "clusters": the driving-height voxel frontier of the
+  // whole map (places/frontier_voxels.h: observed free voxels beside unobserved ones, at the
+  // clearance band's heights), 26-connected clusters split at frontier_max_cluster_voxels and
+  // dropped under frontier_min_voxels; each cluster attaches to the place whose sphere is
+  // nearest it (within frontier_attach_max_m, horizontally), the largest per place, and is
+  // looked at as the sphere about its voxels. A place's sphere reaches only as far as its
+  // clearance, so frontier between and beyond the spheres (a corridor's side openings, a room
+  // seen from its door) is no frontier place: office_600, quick, 1800 s, seed 0, the "places"
+  // fallback was down to openings of 5-10 voxels after 1300 s with 29 of 32 rooms explored
+  // while the voxel-frontier baseline still had 19 141 frontier voxels in 200 clusters.
+  // "clusters" is opt-in (session 12, quick, 3 seeds, README): apartment_2bed's objects rose
+  // from 0.705 to 0.764, but the office's fell from 0.74 to 0.68 (rooms 25.3 -> 25.0 matched)
+  // and the studio test's segmentation matched one room fewer.
+  std::string frontier_source = "places";
+  int frontier_max_cluster_voxels = 200;
+  double frontier_attach_max_m = 2.0;
+  // frontier_source "clusters" with the coarse pass: clusters of fewer voxels than this wait
+  // until the residues between ε and coarse_epsilon_nats had their turn (0: no wait). Without
+  // it, the office's many small unobservable clusters (under tables, behind furniture) kept
+  // the fallback busy and the residues, where most objects are completed, never came.
+  int frontier_late_max_voxels = 40;
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
@@ -167,6 +197,19 @@ struct DsgPlannerConfig {
     v.field("frontier_rank", frontier_rank,
             "the fallback's places: one group by frontier voxels, or by room and own utility",
             OneOf{{"voxels", "room"}});
+    v.field("frontier_source", frontier_source,
+            "the fallback's frontier: places with frontier in their sphere, or voxel clusters "
+            "attached to their nearest place",
+            OneOf{{"places", "clusters"}});
+    v.field("frontier_max_cluster_voxels", frontier_max_cluster_voxels,
+            "frontier clusters above this size are split (frontier_source clusters)",
+            Range{2, 1000000});
+    v.field("frontier_late_max_voxels", frontier_late_max_voxels,
+            "frontier clusters under this size wait for the residues (clusters, coarse pass)",
+            Range{0, 1000000});
+    v.field("frontier_attach_max_m", frontier_attach_max_m,
+            "farthest a frontier cluster attaches outside every place's sphere [m]",
+            Range{0.0, 100.0});
     v.field("room_stall_window_s", room_stall_window_s,
             "time in a room between stall checks, 0 = off [s]", Range{0.0, 1e6});
     v.field("room_stall_min_drop_fraction", room_stall_min_drop_fraction,
@@ -186,7 +229,7 @@ struct DsgPlannerConfig {
 // What the last decision saw (for logs, summary.json and tests).
 struct DecisionInfo {
   std::size_t candidates = 0;
-  std::size_t frontier_candidates = 0;  // frontier places of the fallback (0 when not run)
+  std::size_t frontier_candidates = 0;  // frontier places or clusters of the fallback (0: not run)
   std::size_t coarse_candidates = 0;    // candidates above coarse_epsilon_nats (coarse pass on)
   std::size_t stalled_groups = 0;       // candidate groups in stalled rooms
   std::size_t groups = 0;
@@ -248,7 +291,17 @@ class DsgPlanner : public Planner {
                    PlanResult& result);
   // The fallback's candidates: frontier places whose utility is at or under `ceiling` (ε, or
   // the coarse threshold in the coarse pass), by decreasing utility.
-  std::vector<Candidate> frontierCandidates(const PlannerState& state, double ceiling) const;
+  // frontier_source "clusters": one candidate per place with an attached cluster, whatever
+  // the place's utility; its view target and voxels go to frontier_views_ / frontier_voxels_.
+  std::vector<Candidate> frontierCandidates(const PlannerState& state, double ceiling);
+  std::vector<Candidate> frontierClusterCandidates(const PlannerState& state);
+  // The fallback's decision among `frontier` (one group, frontier_rank), the message headed
+  // "<label> (N places|clusters): "; false when no goal was reachable.
+  bool decideFrontier(const std::vector<Candidate>& frontier, const std::string& label,
+                      const PlannerState& state, const TerminationCondition& stop,
+                      PlanResult& result);
+  // Whether the current frontier goal still borders enough unobserved space.
+  bool frontierGoalLeft(const PlannerState& state) const;
   // One decision over the current utility (the passes, the fallback, the stalled rooms).
   PlanResult decide(const PlannerState& state, const TerminationCondition& stop);
   // Whether a no_candidates answer may forget the dropped targets and decide again
@@ -289,8 +342,15 @@ class DsgPlanner : public Planner {
   std::optional<Viewpoint> current_goal_;
   std::optional<ViewTarget> current_keyed_;  // the goal's target under its remembered id
   bool frontier_goal_ = false;  // the current goal came from the frontier fallback
+  // frontier_source "clusters": the map's frontier, and this decision's cluster per place
+  // (the view target that replaces the place's sphere, and the cluster's voxels).
+  std::unique_ptr<places::FrontierExtractor> frontier_extractor_;
+  std::map<dsg::NodeId, ViewTarget> frontier_views_;
+  std::map<dsg::NodeId, std::vector<places::GlobalIndex>> frontier_voxels_;
+  std::vector<places::GlobalIndex> frontier_goal_voxels_;  // the current goal's cluster
   DecisionInfo last_;
   std::map<std::string, int> nav_failures_;  // of the current decision, by status
+  std::string first_nav_failure_;            // the message of its first failure
 };
 
 }  // namespace dsgx::planner

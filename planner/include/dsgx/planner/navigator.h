@@ -11,7 +11,9 @@
 //    and OMPL's path simplifier shortens it. When the straight segment is valid it is used as is
 //    (no sampling). The whole path is then checked for traversability over the places layer:
 //    every point, at path_check_step_m, lies inside some place's sphere widened by
-//    places_tolerance_m (the check the thesis left as future work).
+//    places_tolerance_m (the check the thesis left as future work). When OMPL fails, the
+//    corridor's place edges whose straight line is not free are left out and A* is asked for
+//    another corridor (max_corridor_reroutes; lazy edge checks as in Lazy PRM).
 //  ground_truth: plan on the scene's true navigable footprint (as the thesis's simulator did):
 //    the 8-connected shortest path of mesh::footprintPath, with collinear cells merged.
 //
@@ -64,6 +66,12 @@ struct NavigationConfig {
   // with a straight escape to the nearest clear point within this radius that never takes
   // the robot closer to an observed obstacle than it is; 0 turns the escape off [m].
   double start_escape_radius_m = 0.6;
+  // Map mode: when OMPL finds no way through a corridor, its place edges whose straight line
+  // is not free for the robot (the ESDF learnt of an obstacle after the places graph linked
+  // them) are left out and A* gives another corridor, up to this many times (lazy edge
+  // checks). apartment_3bed, quick, seed 1: four decisions in a row whose four legs all
+  // failed `no_motion_plan` from one spot ended the run at 236 s; 0: off.
+  int max_corridor_reroutes = 3;
   std::uint64_t seed = 1;
 
   template <class V>
@@ -93,6 +101,8 @@ struct NavigationConfig {
     v.field("start_escape_radius_m", start_escape_radius_m,
             "escape to a clear point this near when the start is not clear (0: off) [m]",
             Range{0.0, 3.0});
+    v.field("max_corridor_reroutes", max_corridor_reroutes,
+            "corridors planned again without their blocked place edges (0: off)", Range{0, 100});
     v.field("seed", seed, "seed of OMPL's sampler and simplifier", Range{0, 4.2e9});
   }
 };
@@ -147,6 +157,13 @@ class Navigator {
  private:
   NavigationResult planOnMap(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                              const NavigationMaps& maps) const;
+  // Map mode, one corridor: its polyline shortcut greedily when every leg is free, else
+  // RRT-Connect inside its spheres widened by corridor_margin_m (kNoMotionPlan on failure).
+  NavigationResult planInCorridor(
+      const Eigen::Vector2d& from, const Eigen::Vector2d& to, const PlacePath& corridor,
+      const NavigationMaps& maps, const std::function<bool(const Eigen::Vector2d&)>& free,
+      const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& segmentFree)
+      const;
   // Map mode: the nearest clear point within start_escape_radius_m of `from` reachable by a
   // straight line that never comes closer to an observed obstacle than `from` is.
   std::optional<Eigen::Vector2d> findEscape(const Eigen::Vector2d& from, const NavigationMaps& maps,

@@ -25,6 +25,8 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -84,6 +86,8 @@ class PlaceGraphPaths {
 
   // The place a floor point attaches to (see the header comment), or nullopt.
   std::optional<dsg::NodeId> attach(const Eigen::Vector2d& xy) const;
+  // The same with another farthest distance outside every sphere [m].
+  std::optional<dsg::NodeId> attachWithin(const Eigen::Vector2d& xy, double max_gap_m) const;
   // True when the point lies inside some place's sphere, horizontally (observed free space).
   bool inFreeSpace(const Eigen::Vector2d& xy, dsg::NodeId exclude = 0) const;
   // Smallest horizontal |xy - centre| - radius over the places [m] (<= 0 inside a sphere);
@@ -100,8 +104,11 @@ class PlaceGraphPaths {
   std::optional<double> distance(dsg::NodeId from, dsg::NodeId to);
   // The path from the cached tree of `from`.
   std::optional<PlacePath> path(dsg::NodeId from, dsg::NodeId to);
-  // A* with the straight-line heuristic, no cache (one-off queries and reference).
-  std::optional<PlacePath> aStar(dsg::NodeId from, dsg::NodeId to) const;
+  // A* with the straight-line heuristic, no cache (one-off queries and reference); the edges
+  // in `blocked` (either order) are not used.
+  using EdgeSet = std::set<std::pair<dsg::NodeId, dsg::NodeId>>;
+  std::optional<PlacePath> aStar(dsg::NodeId from, dsg::NodeId to,
+                                 const EdgeSet& blocked = {}) const;
 
   // Length of the floor path a -> attach(a) -> ... -> attach(b) -> b [m] and its first and last
   // headings [rad] (for legCost); nullopt when either end does not attach or no path joins them.

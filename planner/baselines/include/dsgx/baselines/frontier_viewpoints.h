@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "dsgx/baselines/baseline_navigation.h"
-#include "dsgx/baselines/frontier_voxels.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/core/config.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/planner/viewpoints.h"
@@ -80,7 +80,7 @@ struct ClusterViewpoint {
 // Candidates on the rings around the cluster, deterministic for (seed, decision, cluster's first
 // voxel); the best by `visible` (ties: the first sampled), or nullopt when none is acceptable
 // and sees min_visible_voxels.
-std::optional<ClusterViewpoint> bestViewpoint(const FrontierCluster& cluster,
+std::optional<ClusterViewpoint> bestViewpoint(const places::FrontierCluster& cluster,
                                               const places::VoxelMap& map,
                                               BaselineNavigation& navigation,
                                               const planner::ViewpointConfig& camera,

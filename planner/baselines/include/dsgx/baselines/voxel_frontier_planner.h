@@ -21,7 +21,7 @@
 
 #include "dsgx/baselines/baseline_navigation.h"
 #include "dsgx/baselines/frontier_viewpoints.h"
-#include "dsgx/baselines/frontier_voxels.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/core/config.h"
 #include "dsgx/core/timing.h"
 #include "dsgx/planner/planner.h"
@@ -37,7 +37,7 @@ struct VoxelFrontierConfig {
   // shouldReplan: re-decide when fewer than this fraction of the goal's seen voxels are still
   // frontiers (observed on the way).
   double replan_remaining_fraction = 0.25;
-  FrontierConfig frontier;
+  places::FrontierConfig frontier;
   FrontierViewConfig views;
 
   template <class V>
@@ -71,7 +71,7 @@ struct FrontierCandidate {
 
 // What the last decision saw.
 struct FrontierDecisionInfo {
-  FrontierUpdateStats extraction;
+  places::FrontierUpdateStats extraction;
   std::size_t frontier_voxels = 0;  // after dropping ignored voxels
   std::size_t clusters = 0;
   std::size_t candidates = 0;       // clusters with a viewpoint
@@ -104,7 +104,7 @@ class VoxelFrontierPlanner : public planner::Planner {
 
   const VoxelFrontierConfig& config() const { return config_; }
   const FrontierDecisionInfo& lastDecision() const { return last_; }
-  const FrontierExtractor& extractor() const { return extractor_; }
+  const places::FrontierExtractor& extractor() const { return extractor_; }
 
  private:
   std::vector<std::size_t> tspOrder(const planner::PlannerState& state,
@@ -113,7 +113,7 @@ class VoxelFrontierPlanner : public planner::Planner {
   VoxelFrontierConfig config_;
   core::Timings* timings_;
   BaselineNavigation navigation_;
-  FrontierExtractor extractor_;
+  places::FrontierExtractor extractor_;
   std::map<places::GlobalIndex, int> visits_;  // goals aimed at each frontier voxel
   std::optional<FrontierCandidate> current_;
   FrontierDecisionInfo last_;

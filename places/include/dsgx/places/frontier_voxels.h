@@ -1,7 +1,9 @@
 #pragma once
 // Voxel frontiers (Yamauchi's frontiers in 3D, as FUEL computes them): observed-free voxels of
 // the occupancy layer next to unobserved ones, at heights the camera can see, clustered with
-// 26-connectivity, with large clusters split along their principal axis.
+// 26-connectivity, with large clusters split along their principal axis. Used by the
+// voxel-frontier baseline (planner/baselines/) and by the DSG planner's frontier fallback
+// (DsgPlannerConfig::frontier_source "clusters", in the robot's driving band).
 //
 // Definitions.
 //  - free: the occupancy voxel is observed with log-odds < free_max_log_odds.
@@ -31,7 +33,7 @@
 #include "dsgx/places/index.h"
 #include "dsgx/places/voxel_map.h"
 
-namespace dsgx::baselines {
+namespace dsgx::places {
 
 struct FrontierConfig {
   double min_height_m = 0.2;           // lowest frontier voxel centre above the floor [m]
@@ -79,7 +81,7 @@ struct FrontierUpdateStats {
 
 class FrontierExtractor {
  public:
-  // Throws InputError ("<prefix>.<key>") on a bad config. Timer "baselines/frontier_extract".
+  // Throws InputError ("<prefix>.<key>") on a bad config. Timer "places/frontier_extract".
   explicit FrontierExtractor(FrontierConfig config, core::Timings* timings = nullptr,
                              const std::string& prefix = "frontier");
 
@@ -127,4 +129,4 @@ std::vector<FrontierCluster> clusterFrontiers(const std::vector<places::GlobalIn
 std::vector<FrontierCluster> splitCluster(const FrontierCluster& cluster,
                                           const places::GridGeometry& geometry, int max_voxels);
 
-}  // namespace dsgx::baselines
+}  // namespace dsgx::places

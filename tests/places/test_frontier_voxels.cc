@@ -10,14 +10,13 @@
 #include <cmath>
 #include <set>
 
-#include "../places/synthetic_frames.h"
-#include "dsgx/baselines/frontier_voxels.h"
+#include "synthetic_frames.h"
+#include "dsgx/places/frontier_voxels.h"
 #include "dsgx/render/camera.h"
 
-namespace dsgx::baselines {
+namespace dsgx::places {
 namespace {
 
-using places::GlobalIndex;
 
 constexpr double kCamX = 4.0, kCamY = 2.0, kCamZ = 1.25;
 
@@ -180,4 +179,4 @@ TEST(FrontierClusters, LargeClustersSplitAlongTheirPrincipalAxis) {
 }
 
 }  // namespace
-}  // namespace dsgx::baselines
+}  // namespace dsgx::places

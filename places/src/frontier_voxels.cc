@@ -1,4 +1,4 @@
-#include "dsgx/baselines/frontier_voxels.h"
+#include "dsgx/places/frontier_voxels.h"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +11,8 @@
 
 #include "dsgx/core/error.h"
 
-namespace dsgx::baselines {
+namespace dsgx::places {
 
-using places::BlockIndex;
-using places::GlobalIndex;
 
 namespace {
 
@@ -106,7 +104,7 @@ void FrontierExtractor::extractBlock(const places::VoxelMap& map, const BlockInd
 }
 
 FrontierUpdateStats FrontierExtractor::update(const places::VoxelMap& map, double floor_z_m) {
-  core::ScopedTimer timer(timings_, "baselines/frontier_extract");
+  core::ScopedTimer timer(timings_, "places/frontier_extract");
   FrontierUpdateStats stats;
   const auto& occ_blocks = map.occupancy().blocks();
   stats.blocks_total = occ_blocks.size();
@@ -233,4 +231,4 @@ std::vector<FrontierCluster> clusterFrontiers(const std::vector<GlobalIndex>& vo
   return out;
 }
 
-}  // namespace dsgx::baselines
+}  // namespace dsgx::places
