@@ -141,7 +141,7 @@ bool BlockInterestCache::anySettledOccupied(const BlockIndex& b, std::span<const
                                             GenerationRef& generation) {
   const Local& l = local(b);
   GenerationRef& record = generations_[b];
-  if (!record) record = std::make_shared<Generation>(Generation{b, 0, 0});
+  if (!record) record = std::make_shared<Generation>(Generation{b, 0, 0, l.generation});
   record->value = l.generation;
   record->stamp = stamp_;
   generation = record;
@@ -159,6 +159,16 @@ std::uint64_t BlockInterestCache::generationNow(Generation& g) const {
   return g.value;
 }
 
+void BlockInterestCache::listChanged() {
+  changed_.clear();
+  for (auto& [block, record] : generations_) {
+    record->value = generationOf(block);
+    record->stamp = stamp_;
+    if (record->value != record->full_value) changed_.push_back(block);
+    record->full_value = record->value;
+  }
+}
+
 void BlockInterestCache::endUpdate() {
   for (auto it = entries_.begin(); it != entries_.end();)
     it = it->second.checked == stamp_ ? std::next(it) : entries_.erase(it);
@@ -173,6 +183,7 @@ void BlockInterestCache::clear() {
   entries_.clear();
   locals_.clear();
   generations_.clear();
+  changed_.clear();
 }
 
 }  // namespace dsgx::planner::detail

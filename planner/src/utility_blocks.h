@@ -54,6 +54,7 @@ class BlockInterestCache {
     places::BlockIndex block;
     std::uint64_t value = 0;  // generationOf(block) at update `stamp`
     std::uint64_t stamp = 0;
+    std::uint64_t full_value = 0;  // the generation at the last listChanged() (or at creation)
   };
   using GenerationRef = std::shared_ptr<Generation>;
   // The same for voxels of block `b`, also giving b's generation record (its value current).
@@ -63,6 +64,12 @@ class BlockInterestCache {
   std::uint64_t generationNow(Generation& g) const;
   // The block's Block::generation in the layer of this update (a constant when absent).
   std::uint64_t generationOf(const places::BlockIndex& b) const;
+  // At a full update's start (after beginUpdate): re-reads every record's generation and lists
+  // the blocks whose generation differs from the last call's (records created since: from
+  // their creation's). A segment's blocking depends only on blocks it holds records of, so a
+  // segment none of whose blocks is listed is unchanged since the last full update.
+  void listChanged();
+  const std::vector<places::BlockIndex>& changed() const { return changed_; }
   // Forgets the entries not used since beginUpdate (bounds memory to the regions' blocks).
   void endUpdate();
   void clear();
@@ -88,6 +95,7 @@ class BlockInterestCache {
   // Records handed out; those no segment holds any more are dropped every kRecordSweep updates.
   static constexpr std::uint64_t kRecordSweep = 16;
   std::unordered_map<places::BlockIndex, GenerationRef, places::BlockIndexHash> generations_;
+  std::vector<places::BlockIndex> changed_;  // listChanged()'s
 };
 
 }  // namespace dsgx::planner::detail

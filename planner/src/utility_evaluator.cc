@@ -34,6 +34,10 @@ struct UtilityEvaluator::RegionCache {
   std::vector<dsg::NodeId> partners;  // the other place of each segment (increasing)
   // The masks each segment was counted with (null: blocked), in the same order.
   std::vector<const detail::BlockMasks*> counted;
+  // The blocks [box_lo, box_hi] holding every segment's ends, so every voxel on their centre
+  // lines (a line's voxels lie in the box of its end voxels); empty without segments.
+  places::BlockIndex box_lo, box_hi;
+  bool boxed = false;
   detail::RegionVoxels voxels;
   detail::RegionEntropy result;
 };
@@ -42,12 +46,41 @@ namespace {
 
 using Cache = UtilityEvaluator::RegionCache;
 
+// The block box of the segments' ends (RegionCache::box_lo).
+void boxSegments(Cache& cache, const std::vector<detail::SegmentKey>& keys,
+                 const places::GridGeometry& geometry) {
+  cache.boxed = !keys.empty();
+  if (!cache.boxed) return;
+  cache.box_lo = cache.box_hi = geometry.blockOf(keys.front().lo);
+  for (const detail::SegmentKey& k : keys)
+    for (const places::GlobalIndex& v : {k.lo, k.hi}) {
+      const places::BlockIndex b = geometry.blockOf(v);
+      cache.box_lo = {std::min(cache.box_lo.x, b.x), std::min(cache.box_lo.y, b.y),
+                      std::min(cache.box_lo.z, b.z)};
+      cache.box_hi = {std::max(cache.box_hi.x, b.x), std::max(cache.box_hi.y, b.y),
+                      std::max(cache.box_hi.z, b.z)};
+    }
+}
+
+// Whether a block of `changed` lies in the region's segment box: only then can a check of its
+// segments (each reads blocks of its own line only) come out otherwise than at the last update.
+bool boxTouched(const Cache& cache, const std::vector<places::BlockIndex>& changed) {
+  if (!cache.boxed) return false;
+  return std::any_of(changed.begin(), changed.end(), [&](const places::BlockIndex& b) {
+    return b.x >= cache.box_lo.x && b.x <= cache.box_hi.x && b.y >= cache.box_lo.y &&
+           b.y <= cache.box_hi.y && b.z >= cache.box_lo.z && b.z <= cache.box_hi.z;
+  });
+}
+
 // Brings the region's primitives to the input's (segments from the shared cache, checked
 // there once per update) and its voxels to their union; returns whether a voxel entered or
-// left the region.
+// left the region. `changed` (a full update's; null for a poll): the blocks whose generation
+// changed since the last full update; a region of the same key none of whose segments' blocks
+// is among them is as it was (its segments are not visited).
 bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
                   const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
-                  detail::SegmentCache& segments) {
+                  detail::SegmentCache& segments,
+                  const std::vector<places::BlockIndex>* changed) {
   const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
   const std::size_t voxels_per_block = n * n * n;
   const bool same = cache.built && cache.key == in.key;
@@ -55,13 +88,14 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
     // The same primitives: only a segment's blocking can have changed (a partner may have
     // a new id at the same voxel: the ids follow).
     if (cache.partners != in.partners) cache.partners = in.partners;
-    bool changed = false;
+    if (changed != nullptr && !boxTouched(cache, *changed)) return false;
+    bool moved = false;
     for (std::size_t k = 0; k < cache.segments.size(); ++k) {
       detail::SharedSegment& s = *cache.segments[k];
       segments.refresh(s, tube_radius_m, geometry, blocks);
-      changed = changed || (s.blocked ? nullptr : s.voxels.get()) != cache.counted[k];
+      moved = moved || (s.blocked ? nullptr : s.voxels.get()) != cache.counted[k];
     }
-    if (!changed) return false;
+    if (!moved) return false;
   } else {
     // Segments kept from the last build, matched by the other place's id (both lists are
     // in increasing id order: one merge, no look-up) and taken when its key is unchanged.
@@ -83,6 +117,10 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
       cache.segments.push_back(std::move(found));
     }
     cache.partners = in.partners;
+    // Segments left behind stay findable for kKeepUpdates (a place that comes back).
+    for (const auto& s : kept)
+      if (s) segments.keep(*s);
+    boxSegments(cache, in.segments, geometry);
     // Spheres and shells that did not change keep their voxel lists (and so their counts):
     std::vector<Cache::Primitive> old = std::move(cache.primitives);
     cache.primitives.clear();
@@ -256,6 +294,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   UtilityUpdateStats stats;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
   blocks_->beginUpdate(layer);
+  blocks_->listChanged();
   segments_->beginUpdate(true);
   for (const detail::RegionInput& in : inputs) {
     auto it = regions_.find(in.id);
@@ -263,7 +302,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
         it != regions_.end() ? it->second : std::make_shared<RegionCache>();
     ++stats.regions;
     const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
-                                      *blocks_, *segments_);
+                                      *blocks_, *segments_, &blocks_->changed());
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
@@ -308,7 +347,7 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   blocks_->beginUpdate(layer);
   segments_->beginUpdate(false);
   syncGeometry(*cache, *input, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
-               *segments_);
+               *segments_, nullptr);
   evaluate(*cache, *blocks_, interest);
   const double entropy = cache->result.entropy;
   if (layout::isPlace(id)) return config_.w_geometric_places * entropy;

@@ -268,7 +268,7 @@ void SegmentCache::endUpdate() {
   // updates after its last use.
   if (updates_ % kKeepUpdates != 0) return;
   std::erase_if(entries_, [this](const std::shared_ptr<SharedSegment>& s) {
-    return updates_ - s->used >= kKeepUpdates;
+    return s.use_count() == 1 && updates_ - s->used >= kKeepUpdates;
   });
   // The index at most a quarter full after the sweep, at least half empty before the next.
   std::size_t capacity = 1024;

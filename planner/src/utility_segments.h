@@ -100,7 +100,11 @@ class SegmentCache {
   // (after BlockInterestCache::beginUpdate); builds its voxel list when unblocked.
   void refresh(SharedSegment& s, double radius_m, const places::GridGeometry& geometry,
                BlockInterestCache& blocks);
-  // Forgets, every kKeepUpdates full updates, the entries not used for kKeepUpdates of them.
+  // Marks a segment used this update without refreshing it (a region let it go).
+  void keep(SharedSegment& s) const { s.used = updates_; }
+  // Forgets, every kKeepUpdates full updates, the entries no region holds that were not used
+  // for kKeepUpdates of them (a region of unchanged key holds its segments without visiting
+  // them every update).
   void endUpdate();
   void clear();
 
