@@ -139,16 +139,33 @@ bool BlockInterestCache::anySettledOccupied(std::span<const VoxelRef> voxels) {
 
 bool BlockInterestCache::anySettledOccupied(const BlockIndex& b, std::span<const VoxelRef> voxels,
                                             GenerationRef& generation) {
-  const Local& l = local(b);
   GenerationRef& record = generations_[b];
-  if (!record) record = std::make_shared<Generation>(Generation{b, 0, 0, l.generation});
-  record->value = l.generation;
-  record->stamp = stamp_;
+  if (!record) {
+    record = std::make_shared<Generation>();
+    record->block = b;
+    record->value = record->full_value = generationOf(b);
+    record->stamp = stamp_;
+  }
+  generationNow(*record);
+  refreshOccupied(*record);
   generation = record;
-  if (l.flags.empty()) return false;
+  if (record->occupied.empty()) return false;
   for (const VoxelRef& v : voxels)
-    if (l.flags[v.second] & kOccupied) return true;
+    if ((record->occupied[v.second / 64] >> (v.second % 64)) & 1) return true;
   return false;
+}
+
+void BlockInterestCache::refreshOccupied(Generation& g) const {
+  if (g.has_occupied && g.occupied_for == g.value) return;
+  g.has_occupied = true;
+  g.occupied_for = g.value;
+  g.occupied.clear();
+  const auto* block = layer_->findBlock(g.block);
+  if (!block) return;
+  const std::size_t count = block->voxels().size();
+  g.occupied.assign(maskWords(count), 0);
+  for (std::size_t i = 0; i < count; ++i)
+    if (flagsOf(block->voxel(i), interest_) & kOccupied) g.occupied[i / 64] |= std::uint64_t{1} << (i % 64);
 }
 
 std::uint64_t BlockInterestCache::generationNow(Generation& g) const {

@@ -55,6 +55,12 @@ class BlockInterestCache {
     std::uint64_t value = 0;  // generationOf(block) at update `stamp`
     std::uint64_t stamp = 0;
     std::uint64_t full_value = 0;  // the generation at the last listChanged() (or at creation)
+    // The block's settled occupied voxels (p >= occupied_min) as a mask (maskWords words;
+    // empty: the block is not allocated), for generation `occupied_for` (the blocking checks
+    // read it: one look-up per block, no per-voxel flags).
+    std::vector<std::uint64_t> occupied;
+    std::uint64_t occupied_for = 0;
+    bool has_occupied = false;
   };
   using GenerationRef = std::shared_ptr<Generation>;
   // The same for voxels of block `b`, also giving b's generation record (its value current).
@@ -84,6 +90,8 @@ class BlockInterestCache {
     std::uint64_t used = 0;
   };
   const Local& local(const places::BlockIndex& b);
+  // Brings the record's occupied mask to its current generation.
+  void refreshOccupied(Generation& g) const;
 
   VoxelInterest interest_;
   const OccupancyLayer* layer_ = nullptr;

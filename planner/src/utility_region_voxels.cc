@@ -89,8 +89,55 @@ void RegionVoxels::touchedBlocks(const std::vector<const BlockMasks*>& changed, 
     for (const BlockMasks* l : changed)
       touched_.insert(touched_.end(), l->blocks.begin(), l->blocks.end());
   }
-  std::sort(touched_.begin(), touched_.end());
-  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+  sortTouched();
+}
+
+void RegionVoxels::sortTouched() {
+  box_valid_ = false;
+  if (touched_.empty()) return;
+  places::BlockIndex lo = touched_.front(), hi = touched_.front();
+  for (const places::BlockIndex& b : touched_) {
+    lo = {std::min(lo.x, b.x), std::min(lo.y, b.y), std::min(lo.z, b.z)};
+    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
+  }
+  // Extents as 64-bit (far blocks would overflow int), the box at most 4 cells per block.
+  const std::int64_t nx = std::int64_t{hi.x} - lo.x + 1, ny = std::int64_t{hi.y} - lo.y + 1,
+                     nz = std::int64_t{hi.z} - lo.z + 1;
+  const std::int64_t limit = std::max<std::int64_t>(64, 4 * static_cast<std::int64_t>(touched_.size()));
+  if (nx > limit || ny > limit || nz > limit || nx * ny > limit || nx * ny * nz > limit) {
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    return;
+  }
+  box_lo_ = lo;
+  box_ny_ = static_cast<int>(ny);
+  box_nz_ = static_cast<int>(nz);
+  box_cells_ = static_cast<std::size_t>(nx * ny * nz);
+  box_valid_ = true;
+  box_.assign(box_cells_, kNone);
+  for (const places::BlockIndex& b : touched_) box_[boxCell(b)] = 0;  // marked
+  touched_.clear();
+  for (std::size_t c = 0; c < box_cells_; ++c) {
+    if (box_[c] == kNone) continue;
+    box_[c] = static_cast<std::uint32_t>(touched_.size());
+    const auto z = static_cast<int>(c % static_cast<std::size_t>(box_nz_));
+    const auto y = static_cast<int>(c / static_cast<std::size_t>(box_nz_) % static_cast<std::size_t>(box_ny_));
+    const auto x = static_cast<int>(c / (static_cast<std::size_t>(box_nz_) * static_cast<std::size_t>(box_ny_)));
+    touched_.emplace_back(box_lo_.x + x, box_lo_.y + y, box_lo_.z + z);
+  }
+}
+
+std::size_t RegionVoxels::boxCell(const places::BlockIndex& b) const {
+  const std::int64_t x = std::int64_t{b.x} - box_lo_.x, y = std::int64_t{b.y} - box_lo_.y,
+                     z = std::int64_t{b.z} - box_lo_.z;
+  if (x < 0 || y < 0 || z < 0 || y >= box_ny_ || z >= box_nz_) return box_cells_;
+  const auto c = static_cast<std::size_t>((x * box_ny_ + y) * box_nz_ + z);
+  return c < box_cells_ ? c : box_cells_;
+}
+
+std::uint32_t RegionVoxels::touchedSlot(const places::BlockIndex& b) const {
+  const std::size_t c = boxCell(b);
+  return c < box_cells_ ? box_[c] : kNone;
 }
 
 void RegionVoxels::orTouched(const std::vector<MaskList>& next) {
@@ -107,6 +154,11 @@ void RegionVoxels::orTouched(const std::vector<MaskList>& next) {
       __builtin_prefetch(next[i + 1]->bits.data());
     }
     const MaskList& l = next[i];
+    if (box_valid_) {
+      for (std::size_t k = 0; k < l->blocks.size(); ++k)
+        if (const std::uint32_t j = touchedSlot(l->blocks[k]); j != kNone) orInto(j, l->mask(k));
+      continue;
+    }
     // The blocks both increasing: the shorter sequence is walked, each of its blocks searched
     // in the other from the last hit on.
     const auto& blocks = l->blocks;

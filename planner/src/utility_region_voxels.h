@@ -64,6 +64,13 @@ class RegionVoxels {
   // The blocks to re-OR: those of `changed` lists (or, with `all`, of every list and part).
   void touchedBlocks(const std::vector<const BlockMasks*>& changed, bool all,
                      const std::vector<MaskList>& next);
+  // Sorts touched_ and drops repeats: through box_ when the blocks' bounding box is small
+  // (a region's blocks are close together), else by sorting.
+  void sortTouched();
+  // The cell of block `b` in box_ (box_cells_ outside it).
+  std::size_t boxCell(const places::BlockIndex& b) const;
+  // The touched_ index of block `b` through box_, or kNone.
+  std::uint32_t touchedSlot(const places::BlockIndex& b) const;
   // ORs every list of `next` into acc_, per block of touched_.
   void orTouched(const std::vector<MaskList>& next);
   // Replaces the parts of touched_ by acc_'s masks (keeping a part whose mask is the same);
@@ -76,6 +83,15 @@ class RegionVoxels {
   std::vector<std::uint64_t> bits_;  // words_ per part, in parts_' order
   // Scratch of assign() (kept: no allocation once grown).
   std::vector<places::BlockIndex> touched_;
+  // The bounding box of touched_ as a dense grid, x slowest, z fastest (so that increasing
+  // cells are increasing blocks): each cell the touched_ index of its block or kNone. Valid
+  // while box_valid_.
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  places::BlockIndex box_lo_;
+  int box_ny_ = 0, box_nz_ = 0;
+  std::size_t box_cells_ = 0;
+  bool box_valid_ = false;
+  std::vector<std::uint32_t> box_;
   std::vector<std::uint64_t> acc_;
   std::vector<Part> next_parts_;
   std::vector<std::uint64_t> next_bits_;

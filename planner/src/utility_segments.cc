@@ -181,10 +181,10 @@ std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double r
   Slot& slot = index_[slotOf(key)];
   if (slot.entry == kEmpty) {
     slot = {key, static_cast<std::uint32_t>(entries_.size())};
-    entries_.push_back(std::make_shared<SharedSegment>());
-    entries_.back()->key = key;
+    entries_.push_back({key, std::make_shared<SharedSegment>()});
+    entries_.back().segment->key = key;
   }
-  std::shared_ptr<SharedSegment> s = entries_[slot.entry];
+  std::shared_ptr<SharedSegment> s = entries_[slot.entry].segment;
   refresh(*s, radius_m, geometry, blocks);
   return s;
 }
@@ -203,7 +203,7 @@ std::size_t SegmentCache::slotOf(const SegmentKey& key) const {
 void SegmentCache::reindex(std::size_t capacity) {
   index_.assign(capacity, Slot{});
   for (std::size_t e = 0; e < entries_.size(); ++e)
-    index_[slotOf(entries_[e]->key)] = {entries_[e]->key, static_cast<std::uint32_t>(e)};
+    index_[slotOf(entries_[e].key)] = {entries_[e].key, static_cast<std::uint32_t>(e)};
 }
 
 void SegmentCache::clear() {
@@ -267,8 +267,8 @@ void SegmentCache::endUpdate() {
   // A sweep every kKeepUpdates updates: an entry lives kKeepUpdates to 2 kKeepUpdates - 1
   // updates after its last use.
   if (updates_ % kKeepUpdates != 0) return;
-  std::erase_if(entries_, [this](const std::shared_ptr<SharedSegment>& s) {
-    return s.use_count() == 1 && updates_ - s->used >= kKeepUpdates;
+  std::erase_if(entries_, [this](const Entry& e) {
+    return e.segment.use_count() == 1 && updates_ - e.segment->used >= kKeepUpdates;
   });
   // The index at most a quarter full after the sweep, at least half empty before the next.
   std::size_t capacity = 1024;

@@ -126,7 +126,12 @@ class SegmentCache {
   std::size_t slotOf(const SegmentKey& key) const;
   // Re-indexes the entries into `capacity` slots (a power of two).
   void reindex(std::size_t capacity);
-  std::vector<std::shared_ptr<SharedSegment>> entries_;
+  // An entry's key beside its segment: re-indexing reads the dense array alone.
+  struct Entry {
+    SegmentKey key;
+    std::shared_ptr<SharedSegment> segment;
+  };
+  std::vector<Entry> entries_;
   std::vector<Slot> index_;
   std::uint64_t stamp_ = 0;    // every beginUpdate
   std::uint64_t updates_ = 0;  // full updates

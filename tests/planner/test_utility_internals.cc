@@ -239,13 +239,15 @@ TEST(SegmentCacheIndex, FindsKeptEntriesAndForgetsUnusedOnes) {
     for (int i = 0; i < 3000; ++i) ASSERT_EQ(cache.get(keyOf(i), 0.05, geometry, blocks), first[i]);
   });
   const MaskList voxels = first[7]->voxels;
+  const std::shared_ptr<SharedSegment> held = first[9];  // as a region holds its segments
   first.clear();
   std::shared_ptr<SharedSegment> kept;
   for (std::uint64_t u = 0; u < 2 * SegmentCache::kKeepUpdates; ++u)
     update([&] { kept = cache.get(keyOf(5), 0.05, geometry, blocks); });
-  EXPECT_EQ(cache.size(), 1u);  // every other entry forgotten
+  EXPECT_EQ(cache.size(), 2u);  // every other entry forgotten; the held one unused but kept
   std::shared_ptr<SharedSegment> again;
   update([&] {
+    EXPECT_EQ(cache.get(keyOf(9), 0.05, geometry, blocks), held);
     EXPECT_EQ(cache.get(keyOf(5), 0.05, geometry, blocks), kept);
     again = cache.get(keyOf(7), 0.05, geometry, blocks);
   });
@@ -302,7 +304,7 @@ std::vector<VoxelRef> randomVoxels(std::mt19937& rng, std::size_t voxels_per_blo
   const int n = 1 + static_cast<int>(rng() % 40);
   for (int k = 0; k < n; ++k)
     voxels.emplace(places::BlockIndex(static_cast<int>(rng() % 3) * spread - spread,
-                                      static_cast<int>(rng() % 2), 0),
+                                      static_cast<int>(rng() % 2), static_cast<int>(rng() % 2)),
                    static_cast<std::uint32_t>(rng() % voxels_per_block));
   return {voxels.begin(), voxels.end()};
 }
