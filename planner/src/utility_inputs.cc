@@ -1,6 +1,8 @@
 #include "utility_inputs.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <unordered_map>
 
@@ -89,25 +91,38 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const places::GridGeometry& geometry) {
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> radius;
+  std::vector<places::GlobalIndex> voxel;  // of each centre
   for (dsg::NodeId id : places) {
     const auto& attrs = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
     centre.push_back(attrs.position);
     radius.push_back(attrs.distance + config.sphere_margin_m);
+    voxel.push_back(geometry.globalIndexOf(attrs.position));
   }
   const double max_len = config.edge_max_length_m;
   const double max2 = max_len * max_len;
   // Spatial hash with cells of edge_max_length_m: a place's partners lie in the 27 cells
-  // around its own.
-  std::unordered_map<places::GlobalIndex, std::vector<std::size_t>, places::GlobalIndexHash> cells;
+  // around its own. The places sorted by cell (then index); each cell a range of them.
   const auto cellOf = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d c = (p / max_len).array().floor();
     return places::GlobalIndex(static_cast<int>(c.x()), static_cast<int>(c.y()),
                                static_cast<int>(c.z()));
   };
-  if (max_len > 0.0)
-    for (std::size_t k = 0; k < places.size(); ++k) cells[cellOf(centre[k])].push_back(k);
+  std::vector<std::pair<places::GlobalIndex, std::size_t>> by_cell;
+  std::unordered_map<places::GlobalIndex, std::pair<std::size_t, std::size_t>, places::GlobalIndexHash> cells;
+  if (max_len > 0.0) {
+    by_cell.reserve(places.size());
+    for (std::size_t k = 0; k < places.size(); ++k) by_cell.emplace_back(cellOf(centre[k]), k);
+    std::sort(by_cell.begin(), by_cell.end());
+    for (std::size_t i = 0; i < by_cell.size();) {
+      std::size_t j = i;
+      while (j < by_cell.size() && by_cell[j].first == by_cell[i].first) ++j;
+      cells[by_cell[i].first] = {i, j};
+      i = j;
+    }
+  }
   std::vector<RegionInput> out(places.size());
-  std::vector<std::size_t> near;
+  // The partners of one place as bits by index (read in increasing index: the id order).
+  std::vector<std::uint64_t> near((places.size() + 63) / 64, 0);
   for (std::size_t k = 0; k < places.size(); ++k) {
     RegionInput& in = out[k];
     in.id = places[k];
@@ -115,22 +130,31 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
     append(in.key, centre[k]);
     in.key.push_back(radius[k]);
     if (max_len <= 0.0) continue;
-    near.clear();
     const places::GlobalIndex c = cellOf(centre[k]);
+    std::size_t first = near.size(), last = 0, count = 0;  // the words set
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
           if (it == cells.end()) continue;
-          for (std::size_t l : it->second)
-            if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) near.push_back(l);
+          for (std::size_t i = it->second.first; i < it->second.second; ++i) {
+            const std::size_t l = by_cell[i].second;
+            if (l == k || (centre[l] - centre[k]).squaredNorm() > max2) continue;
+            near[l / 64] |= std::uint64_t{1} << (l % 64);
+            first = std::min(first, l / 64);
+            last = std::max(last, l / 64);
+            ++count;
+          }
         }
-    std::sort(near.begin(), near.end());  // by id, as the places are
-    in.segments.reserve(near.size());
-    in.partners.reserve(near.size());
-    in.key.reserve(in.key.size() + 3 * near.size());
-    const places::GlobalIndex own = geometry.globalIndexOf(centre[k]);
-    for (std::size_t l : near) addSegment(in, own, geometry.globalIndexOf(centre[l]), places[l]);
+    in.segments.reserve(count);
+    in.partners.reserve(count);
+    in.key.reserve(in.key.size() + 3 * count);
+    for (std::size_t w = first; w <= last && count > 0; ++w) {
+      for (std::uint64_t bits = near[w]; bits != 0; bits &= bits - 1)
+        addSegment(in, voxel[k], voxel[64 * w + static_cast<std::size_t>(std::countr_zero(bits))],
+                   places[64 * w + static_cast<std::size_t>(std::countr_zero(bits))]);
+      near[w] = 0;
+    }
   }
   return out;
 }

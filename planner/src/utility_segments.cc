@@ -1,6 +1,7 @@
 #include "utility_segments.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -46,33 +47,36 @@ class TubeTest {
   std::int64_t line_max_ = -1;  // the largest k with double(k) / double(dd) <= r2
 };
 
-// Voxel lo + o as (block, linear).
-VoxelRef refOf(const places::GlobalIndex& lo, const Eigen::Vector3i& o, const places::GridGeometry& g) {
-  const int n = g.voxels_per_side;
-  const places::GlobalIndex v(lo.x + o.x(), lo.y + o.y(), lo.z + o.z());
-  const places::BlockIndex b = g.blockOf(v);
-  const places::VoxelIndex local(v.x - b.x * n, v.y - b.y * n, v.z - b.z * n);
-  return {b, static_cast<std::uint32_t>(g.linear(local))};
-}
+// Voxel lo + o as (block, linear) (GridGeometry::blockOf and linear), by shifts and masks
+// when the block side is a power of two (an arithmetic shift is a floor division).
+class VoxelAddress {
+ public:
+  VoxelAddress(const places::GlobalIndex& lo, const places::GridGeometry& g)
+      : lo_(lo), n_(g.voxels_per_side),
+        shift_(std::has_single_bit(static_cast<unsigned>(n_)) ? std::countr_zero(static_cast<unsigned>(n_)) : -1) {}
+  VoxelRef operator()(const Eigen::Vector3i& o) const {
+    const int x = lo_.x + o.x(), y = lo_.y + o.y(), z = lo_.z + o.z();
+    const int bx = block(x), by = block(y), bz = block(z);
+    const auto lx = static_cast<std::uint32_t>(x - bx * n_), ly = static_cast<std::uint32_t>(y - by * n_),
+               lz = static_cast<std::uint32_t>(z - bz * n_);
+    const auto n = static_cast<std::uint32_t>(n_);
+    return {places::BlockIndex(bx, by, bz), lx + n * (ly + n * lz)};
+  }
+
+ private:
+  int block(int v) const { return shift_ >= 0 ? v >> shift_ : places::detail::floorDiv(v, n_); }
+  places::GlobalIndex lo_;
+  int n_;
+  int shift_;  // log2 of the side, or -1
+};
 
 // The voxels of `t` translated by `lo`, as (block, linear), in `t`'s order, into `out`.
 void translate(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
                const places::GridGeometry& g, std::vector<VoxelRef>& out) {
+  const VoxelAddress address(lo, g);
   out.clear();
   out.reserve(t.size());
-  for (const Eigen::Vector3i& o : t) out.push_back(refOf(lo, o, g));
-}
-
-// The voxels of tube `t` translated by `lo`, as block masks.
-BlockMasks translateMasks(const std::vector<Eigen::Vector3i>& t, const places::GlobalIndex& lo,
-                          const places::GridGeometry& g, MaskBuilder& builder) {
-  const auto n = static_cast<std::size_t>(g.voxels_per_side);
-  builder.begin(n * n * n);
-  for (const Eigen::Vector3i& o : t) {
-    const VoxelRef r = refOf(lo, o, g);
-    builder.add(r.first, r.second);
-  }
-  return builder.finish();
+  for (const Eigen::Vector3i& o : t) out.push_back(address(o));
 }
 
 bool stillHolds(const SharedSegment& s, const BlockInterestCache& blocks) {
@@ -116,9 +120,13 @@ std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
   return samples;
 }
 
-void segmentTube(const Eigen::Vector3i& d, double radius_v,
-                 const std::vector<Eigen::Vector3i>& samples,
-                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube) {
+namespace {
+
+// Calls visit(o) for each voxel o of the tube, in z, y, x order (segmentTube).
+template <typename Visit>
+void forEachTubeVoxel(const Eigen::Vector3i& d, double radius_v,
+                      const std::vector<Eigen::Vector3i>& samples,
+                      std::vector<std::pair<int, int>>& rows, Visit&& visit) {
   // A point of the segment is within 1/8 voxel of a sample, and a sample within 1/2 voxel
   // (per axis) of its sample voxel, so a voxel of the tube is within w = radius_v + 5/8 voxels
   // (per axis) of a sample voxel. Per row (y, z) of the bounding box, those candidates form
@@ -139,13 +147,36 @@ void segmentTube(const Eigen::Vector3i& d, double radius_v,
         x1 = std::max(x1, v.x() + w);
       }
   const TubeTest inTube(d, radius_v * radius_v);
-  tube.clear();
   Eigen::Vector3i o;
   std::size_t k = 0;
   for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
     for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k)
       for (o.x() = rows[k].first; o.x() <= rows[k].second; ++o.x())
-        if (inTube(o)) tube.push_back(o);
+        if (inTube(o)) visit(o);
+}
+
+// The tube of the segment from `lo` by `d` as block masks, straight from the test (no list).
+BlockMasks tubeMasks(const places::GlobalIndex& lo, const Eigen::Vector3i& d, double radius_v,
+                     const std::vector<Eigen::Vector3i>& samples,
+                     std::vector<std::pair<int, int>>& rows, const places::GridGeometry& g,
+                     MaskBuilder& builder) {
+  const auto n = static_cast<std::size_t>(g.voxels_per_side);
+  const VoxelAddress address(lo, g);
+  builder.begin(n * n * n);
+  forEachTubeVoxel(d, radius_v, samples, rows, [&](const Eigen::Vector3i& o) {
+    const VoxelRef r = address(o);
+    builder.add(r.first, r.second);
+  });
+  return builder.finish();
+}
+
+}  // namespace
+
+void segmentTube(const Eigen::Vector3i& d, double radius_v,
+                 const std::vector<Eigen::Vector3i>& samples,
+                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube) {
+  tube.clear();
+  forEachTubeVoxel(d, radius_v, samples, rows, [&](const Eigen::Vector3i& o) { tube.push_back(o); });
 }
 
 std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
@@ -257,9 +288,8 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
       raw_key_ = s.key;
       raw_valid_ = true;
     }
-    segmentTube(d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, raw_tube_);
-    s.voxels = std::make_shared<const BlockMasks>(
-        translateMasks(raw_tube_, s.key.lo, geometry, tube_masks_));
+    s.voxels = std::make_shared<const BlockMasks>(tubeMasks(
+        s.key.lo, d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, geometry, tube_masks_));
   }
 }
 

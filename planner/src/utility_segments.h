@@ -140,7 +140,6 @@ class SegmentCache {
   // Scratch of segment building (reused: no allocation per segment). `raw_samples_` holds
   // the offsets of the segment built last (`raw_key_`), for its tube.
   std::vector<Eigen::Vector3i> raw_samples_;
-  std::vector<Eigen::Vector3i> raw_tube_;
   std::vector<std::pair<int, int>> rows_;
   MaskBuilder tube_masks_;
   SegmentKey raw_key_{};

@@ -151,7 +151,7 @@ TEST(SegmentTemplate, ReusedBuffersEqualFreshResults) {
 // A segment's voxels from the cache (its tube translated to (block, linear), sorted) against
 // the tube's voxels found by a scan around the segment in global coordinates and sorted; two
 // a segment translated elsewhere has its voxels translated. Blocks of 8 voxels: a tube crosses
-// several; of 2: many.
+// several; of 2: many; of 3: many, by division.
 class SegmentCacheTubes : public ::testing::TestWithParam<int> {};
 
 TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
@@ -209,7 +209,8 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BlockSides, SegmentCacheTubes, ::testing::Values(8, 2));
+// 3: a side that is no power of two (divisions, not shifts, find the blocks).
+INSTANTIATE_TEST_SUITE_P(BlockSides, SegmentCacheTubes, ::testing::Values(8, 2, 3));
 
 // The cache's index through growth and sweeps: thousands of keys, each asked for again in
 // the next update finds the same segment; one asked for every update stays; those not asked
