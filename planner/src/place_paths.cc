@@ -43,8 +43,9 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
     s.place = {id, attrs->position.head<2>(), attrs->position.z(), attrs->distance};
     s.alive = true;
   }
-  // Traversable edges.
-  std::map<std::pair<int, int>, double> edges;
+  // Traversable edges, sorted by slot pair (each pair once: slots are one per place).
+  std::vector<std::pair<std::pair<int, int>, double>> edges;
+  edges.reserve(edge_length_.size() + 64);
   for (const dsg::EdgeKey& key : graph.intraLayerEdges(dsg::layout::kPlaceLayer)) {
     const auto a = slotOf(key.lo), b = slotOf(key.hi);
     if (!a || !b) continue;
@@ -54,8 +55,10 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
     const double clearance = e.attributes.weighted ? e.attributes.weight
                                                    : std::min(sa.place.radius_m, sb.place.radius_m);
     if (clearance < config_.robot_radius_m) continue;
-    edges[{std::min(*a, *b), std::max(*a, *b)}] = (sa.place.xy - sb.place.xy).norm();
+    edges.push_back({{std::min(*a, *b), std::max(*a, *b)}, (sa.place.xy - sb.place.xy).norm()});
   }
+  std::sort(edges.begin(), edges.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
   // Diff against the previous edge set and drop the trees the changes affect.
   std::vector<std::tuple<int, int, double, double>> changes;  // (a, b, old, new)
   auto ia = edge_length_.begin();
@@ -98,7 +101,8 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
     }
   }
   edge_length_ = std::move(edges);
-  adjacency_.assign(slots_.size(), {});
+  adjacency_.resize(slots_.size());
+  for (auto& a : adjacency_) a.clear();  // capacities kept
   for (const auto& [k, len] : edge_length_) {
     adjacency_[static_cast<std::size_t>(k.first)].emplace_back(k.second, len);
     adjacency_[static_cast<std::size_t>(k.second)].emplace_back(k.first, len);

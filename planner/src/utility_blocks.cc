@@ -146,12 +146,16 @@ bool BlockInterestCache::anySettledOccupied(const BlockIndex& b, std::span<const
     record->value = record->full_value = generationOf(b);
     record->stamp = stamp_;
   }
-  generationNow(*record);
-  refreshOccupied(*record);
   generation = record;
-  if (record->occupied.empty()) return false;
+  return anySettledOccupied(*record, voxels);
+}
+
+bool BlockInterestCache::anySettledOccupied(Generation& record, std::span<const VoxelRef> voxels) {
+  generationNow(record);
+  refreshOccupied(record);
+  if (record.occupied.empty()) return false;
   for (const VoxelRef& v : voxels)
-    if ((record->occupied[v.second / 64] >> (v.second % 64)) & 1) return true;
+    if ((record.occupied[v.second / 64] >> (v.second % 64)) & 1) return true;
   return false;
 }
 

@@ -66,6 +66,8 @@ class BlockInterestCache {
   // The same for voxels of block `b`, also giving b's generation record (its value current).
   bool anySettledOccupied(const places::BlockIndex& b, std::span<const VoxelRef> voxels,
                           GenerationRef& generation);
+  // The same through the block's record (a segment's re-check holds it: no look-up).
+  bool anySettledOccupied(Generation& record, std::span<const VoxelRef> voxels);
   // The record's block's generation in the layer of this update.
   std::uint64_t generationNow(Generation& g) const;
   // The block's Block::generation in the layer of this update (a constant when absent).

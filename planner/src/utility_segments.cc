@@ -261,6 +261,9 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
     s.checked = stamp_;
     if (!stillHolds(s, blocks)) {
       ++checks_;
+      // The records of the last check are those of the line's first blocks: taken again
+      // without a look-up.
+      held_.swap(s.read);
       s.read.clear();
       std::size_t blocks_read = 0;
       for (std::size_t k = 0; k < s.samples.size(); ++k)
@@ -271,13 +274,20 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
         const places::BlockIndex block = first->first;
         auto last = first;
         while (last != s.samples.end() && last->first == block) ++last;
+        const std::span<const VoxelRef> voxels(first, last);
+        const std::size_t i = s.read.size();
         BlockInterestCache::GenerationRef generation;
-        s.blocked = blocks.anySettledOccupied(block, std::span<const VoxelRef>(first, last),
-                                              generation);
+        if (i < held_.size() && held_[i].first->block == block) {
+          generation = std::move(held_[i].first);
+          s.blocked = blocks.anySettledOccupied(*generation, voxels);
+        } else {
+          s.blocked = blocks.anySettledOccupied(block, voxels, generation);
+        }
         const std::uint64_t value = generation->value;
         s.read.emplace_back(std::move(generation), value);
         first = last;
       }
+      held_.clear();
     }
   }
   if (!s.blocked && !s.voxels) {

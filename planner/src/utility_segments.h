@@ -142,6 +142,8 @@ class SegmentCache {
   std::vector<Eigen::Vector3i> raw_samples_;
   std::vector<std::pair<int, int>> rows_;
   MaskBuilder tube_masks_;
+  // The records a re-check takes over from the segment's last check (scratch).
+  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> held_;
   SegmentKey raw_key_{};
   bool raw_valid_ = false;
 };

@@ -151,7 +151,8 @@ class PlaceGraphPaths {
   std::vector<Slot> slots_;
   std::unordered_map<dsg::NodeId, int> slot_of_;
   std::vector<std::vector<std::pair<int, double>>> adjacency_;  // traversable edges by slot
-  std::map<std::pair<int, int>, double> edge_length_;           // traversable edges, lo < hi
+  // Traversable edges (lo < hi), sorted by slot pair.
+  std::vector<std::pair<std::pair<int, int>, double>> edge_length_;
   std::unordered_map<int, Tree> trees_;
   // Point-query grid: alive slots per cell (increasing), the cells' index bounds and the
   // largest place radius [m].
