@@ -122,6 +122,37 @@ std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d) {
 
 namespace {
 
+// Per row (y, z), the run of x whose points lie within radius_v + 1/4 of the segment's
+// infinite line (a quadratic in x), widened by a voxel each side: every voxel of the tube
+// (within radius_v of the segment, so of the line) is in it, with a margin far beyond the
+// rounding of the doubles; the exact test still decides each voxel.
+class LineRows {
+ public:
+  LineRows(const Eigen::Vector3i& d, double radius_v)
+      : d_(d.cast<double>()), dd_(d_.squaredNorm()), r2_((radius_v + 0.25) * (radius_v + 0.25)) {}
+  // [x0, x1] cut to the run (x0 > x1: none).
+  std::pair<int, int> run(int y, int z, int x0, int x1) const {
+    if (dd_ == 0.0 || (d_.y() == 0.0 && d_.z() == 0.0)) return {x0, x1};  // the line along x
+    // |p|^2 - (p.d)^2 / dd <= r2 for p = (x, y, z): a x^2 + b x + c <= 0, a > 0.
+    const double s = y * d_.y() + z * d_.z();
+    const double a = (d_.y() * d_.y() + d_.z() * d_.z()) / dd_;
+    const double b = -2.0 * d_.x() * s / dd_;
+    const double c = static_cast<double>(y) * y + static_cast<double>(z) * z - s * s / dd_ - r2_;
+    const double disc = b * b - 4.0 * a * c;
+    if (disc < 0.0) return {1, 0};
+    const double root = std::sqrt(disc);
+    const double lo = std::floor((-b - root) / (2.0 * a)) - 1.0;
+    const double hi = std::ceil((-b + root) / (2.0 * a)) + 1.0;
+    return {std::max(x0, static_cast<int>(std::max(lo, static_cast<double>(x0)))),
+            std::min(x1, static_cast<int>(std::min(hi, static_cast<double>(x1))))};
+  }
+
+ private:
+  Eigen::Vector3d d_;
+  double dd_;
+  double r2_;
+};
+
 // Calls visit(o) for each voxel o of the tube, in z, y, x order (segmentTube).
 template <typename Visit>
 void forEachTubeVoxel(const Eigen::Vector3i& d, double radius_v,
@@ -147,12 +178,16 @@ void forEachTubeVoxel(const Eigen::Vector3i& d, double radius_v,
         x1 = std::max(x1, v.x() + w);
       }
   const TubeTest inTube(d, radius_v * radius_v);
+  const LineRows line(d, radius_v);
   Eigen::Vector3i o;
   std::size_t k = 0;
   for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
-    for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k)
-      for (o.x() = rows[k].first; o.x() <= rows[k].second; ++o.x())
+    for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k) {
+      if (rows[k].first > rows[k].second) continue;
+      const auto [x0, x1] = line.run(o.y(), o.z(), rows[k].first, rows[k].second);
+      for (o.x() = x0; o.x() <= x1; ++o.x())
         if (inTube(o)) visit(o);
+    }
 }
 
 // The tube of the segment from `lo` by `d` as block masks, straight from the test (no list).
