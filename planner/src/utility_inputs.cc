@@ -58,6 +58,31 @@ void addSegment(RegionInput& in, const places::GlobalIndex& own, const places::G
                                static_cast<double>(other.z)});
 }
 
+// Spatial hash with cells of edge_max_length_m (none when it is not positive): a place's
+// partners lie in the 27 cells around its own. The places sorted by cell (then index); each
+// cell a range of them.
+struct PlaceCells {
+  PlaceCells(const std::vector<Eigen::Vector3d>& centre, double max_len) : max_len_(max_len) {
+    if (max_len <= 0.0) return;
+    by_cell.reserve(centre.size());
+    for (std::size_t k = 0; k < centre.size(); ++k) by_cell.emplace_back(cellOf(centre[k]), k);
+    std::sort(by_cell.begin(), by_cell.end());
+    for (std::size_t i = 0; i < by_cell.size();) {
+      std::size_t j = i;
+      while (j < by_cell.size() && by_cell[j].first == by_cell[i].first) ++j;
+      cells[by_cell[i].first] = {i, j};
+      i = j;
+    }
+  }
+  places::GlobalIndex cellOf(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d c = (p / max_len_).array().floor();
+    return {static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())};
+  }
+  double max_len_;
+  std::vector<std::pair<places::GlobalIndex, std::size_t>> by_cell;
+  std::unordered_map<places::GlobalIndex, std::pair<std::size_t, std::size_t>, places::GlobalIndexHash> cells;
+};
+
 }  // namespace
 
 std::vector<dsg::NodeId> placeIds(const dsg::SceneGraph& graph) {
@@ -100,26 +125,10 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
   }
   const double max_len = config.edge_max_length_m;
   const double max2 = max_len * max_len;
-  // Spatial hash with cells of edge_max_length_m: a place's partners lie in the 27 cells
-  // around its own. The places sorted by cell (then index); each cell a range of them.
-  const auto cellOf = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d c = (p / max_len).array().floor();
-    return places::GlobalIndex(static_cast<int>(c.x()), static_cast<int>(c.y()),
-                               static_cast<int>(c.z()));
-  };
-  std::vector<std::pair<places::GlobalIndex, std::size_t>> by_cell;
-  std::unordered_map<places::GlobalIndex, std::pair<std::size_t, std::size_t>, places::GlobalIndexHash> cells;
-  if (max_len > 0.0) {
-    by_cell.reserve(places.size());
-    for (std::size_t k = 0; k < places.size(); ++k) by_cell.emplace_back(cellOf(centre[k]), k);
-    std::sort(by_cell.begin(), by_cell.end());
-    for (std::size_t i = 0; i < by_cell.size();) {
-      std::size_t j = i;
-      while (j < by_cell.size() && by_cell[j].first == by_cell[i].first) ++j;
-      cells[by_cell[i].first] = {i, j};
-      i = j;
-    }
-  }
+  const PlaceCells grid(centre, max_len);
+  const auto& by_cell = grid.by_cell;
+  const auto& cells = grid.cells;
+  const auto cellOf = [&](const Eigen::Vector3d& p) { return grid.cellOf(p); };
   std::vector<RegionInput> out(places.size());
   // The partners of one place as bits by index (read in increasing index: the id order).
   std::vector<std::uint64_t> near((places.size() + 63) / 64, 0);
