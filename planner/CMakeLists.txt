@@ -30,6 +30,7 @@ set(DSGX_PLANNER_NAVIGATION_SOURCES
   src/traversability.cc
   src/tsp.cc
   src/viewpoints.cc
+  src/visibility.cc
 )
 add_library(dsgx_planner
   ${DSGX_PLANNER_CORE_SOURCES}
@@ -43,5 +44,5 @@ target_link_libraries(dsgx_planner PUBLIC dsgx::core dsgx::dsg dsgx::places dsgx
 # Boost's -dev libraries, which libompl.so already links itself: link libompl alone.
 find_library(DSGX_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 target_include_directories(dsgx_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(dsgx_planner PRIVATE ${DSGX_OMPL_LIBRARY})
+target_link_libraries(dsgx_planner PRIVATE ${DSGX_OMPL_LIBRARY} dsgx::render)
 dsgx_target_warnings(dsgx_planner)

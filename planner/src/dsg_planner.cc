@@ -147,8 +147,8 @@ const DsgPlanner::Group* DsgPlanner::chooseGroup(const std::vector<Group>& group
 
 std::optional<ViewTarget> DsgPlanner::targetOf(const dsg::SceneGraph& graph,
                                                const Candidate& c) const {
-  if (const auto it = frontier_views_.find(c.id); it != frontier_views_.end()) {
-    ViewTarget view = it->second;  // a frontier cluster attached to the place c.id
+  if (const auto it = frontier_clusters_.find(c.id); it != frontier_clusters_.end()) {
+    ViewTarget view = it->second.view;  // a frontier cluster attached to the place c.id
     view.utility = c.utility;
     return view;
   }
@@ -196,10 +196,7 @@ std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph&
       dropped_.insert(key);
       continue;
     }
-    std::optional<ViewpointSample> s =
-        visited_.count(key)
-            ? sampler_->nextSector(*target, state.robot.xy, state.floor_z_m, cap)
-            : sampler_->sample(*target, state.robot.xy, state.floor_z_m, cap);
+    std::optional<ViewpointSample> s = sampleTarget(*target, c.id, state, cap, visited_.count(key) > 0);
     visited_.erase(key);  // the next sector is taken once per visit
     if (!s) {
       dropped_.insert(key);  // every sector used or blacklisted
@@ -210,6 +207,20 @@ std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph&
     keyed.push_back(*target);
   }
   return out;
+}
+
+std::optional<ViewpointSample> DsgPlanner::sampleTarget(const ViewTarget& target,
+                                                        dsg::NodeId node, const PlannerState& state,
+                                                        double cap, bool revisit) {
+  const auto cluster = frontier_clusters_.find(node);
+  if (cluster != frontier_clusters_.end() && config_.frontier_min_visible_voxels > 0) {
+    const detail::ClusterSight sight{config_.frontier_min_visible_voxels,
+                                     config_.frontier_max_scored_voxels};
+    return detail::observableViewpoint(*sampler_, target, cluster->second.voxels, *state.map,
+                                       state.robot.xy, state.floor_z_m, cap, revisit, sight);
+  }
+  return revisit ? sampler_->nextSector(target, state.robot.xy, state.floor_z_m, cap)
+                 : sampler_->sample(target, state.robot.xy, state.floor_z_m, cap);
 }
 
 void DsgPlanner::countVisit(const ViewTarget& keyed) {
@@ -331,8 +342,7 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
     const EntityUtility* own = utility_.findEntity(t.place);
     out.push_back({t.place, by_voxels ? static_cast<double>(t.voxels.size()) * std::log(2.0)
                                       : (own ? own->own_utility : 0.0)});
-    frontier_views_[t.place] = t.view;
-    frontier_voxels_[t.place] = std::move(t.voxels);
+    frontier_clusters_[t.place] = {t.view, std::move(t.voxels)};
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
@@ -511,8 +521,8 @@ bool DsgPlanner::decideFrontier(const std::vector<Candidate>& frontier, const st
   const std::string prefix = fmt::format("{} ({} {}): ", label, frontier.size(),
                                          frontier_extractor_ ? "clusters" : "places");
   if (decideAmong(frontierGroups(*state.graph, frontier), state, stop, prefix, result)) {
-    const auto it = frontier_voxels_.find(result.goal.target);
-    if (it != frontier_voxels_.end()) frontier_goal_voxels_ = it->second;
+    const auto it = frontier_clusters_.find(result.goal.target);
+    if (it != frontier_clusters_.end()) frontier_goal_voxels_ = it->second.voxels;
     return true;
   }
   frontier_goal_ = false;
@@ -525,8 +535,7 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
   last_.total_utility = total_utility;
   nav_failures_.clear();
   frontier_goal_ = false;
-  frontier_views_.clear();
-  frontier_voxels_.clear();
+  frontier_clusters_.clear();
   PlanResult result;
   const dsg::SceneGraph& graph = *state.graph;
   const std::vector<Candidate> candidates = utility_.candidates();
@@ -548,8 +557,7 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
   if (decideAmong(std::move(groups), state, stop, coarsePass() ? "coarse: " : "", result))
     return result;
   std::vector<Candidate> late_frontier;  // small clusters, after the residues
-  std::map<dsg::NodeId, ViewTarget> late_views;
-  std::map<dsg::NodeId, std::vector<places::GlobalIndex>> late_voxels;
+  std::map<dsg::NodeId, ClusterView> late_clusters;
   if (config_.frontier_fallback) {
     // No goal among the candidates above ε (or the coarse threshold): where free space
     // continues unobserved at the robot's height there is a candidate still.
@@ -559,20 +567,18 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     if (frontier_extractor_ && !fine.empty() && config_.frontier_late_max_voxels > 0) {
       std::vector<Candidate> early;
       for (const Candidate& c : frontier) {
-        std::vector<places::GlobalIndex>& voxels = frontier_voxels_[c.id];
-        if (static_cast<int>(voxels.size()) >= config_.frontier_late_max_voxels) {
+        const auto it = frontier_clusters_.find(c.id);
+        if (static_cast<int>(it->second.voxels.size()) >= config_.frontier_late_max_voxels) {
           early.push_back(c);
           continue;
         }
         late_frontier.push_back(c);
-        late_views[c.id] = frontier_views_[c.id];
-        late_voxels[c.id] = std::move(voxels);
+        late_clusters.insert(frontier_clusters_.extract(it));
       }
       frontier = std::move(early);
     }
     if (decideFrontier(frontier, "frontier", state, stop, result)) return result;
-    frontier_views_.clear();  // the places are themselves again for the passes below
-    frontier_voxels_.clear();
+    frontier_clusters_.clear();  // the places are themselves again for the passes below
   }
   if (!fine.empty()) {
     // The coarse pass's second half: the residues between ε and the coarse threshold.
@@ -584,11 +590,9 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     if (decideAmong(std::move(fine_groups), state, stop, prefix, result)) return result;
   }
   if (!late_frontier.empty()) {
-    frontier_views_ = std::move(late_views);
-    frontier_voxels_ = std::move(late_voxels);
+    frontier_clusters_ = std::move(late_clusters);
     if (decideFrontier(late_frontier, "small frontier", state, stop, result)) return result;
-    frontier_views_.clear();
-    frontier_voxels_.clear();
+    frontier_clusters_.clear();
   }
   if (!stalled.empty()) {
     // Only rooms whose utility stopped falling are left: their residue still counts.

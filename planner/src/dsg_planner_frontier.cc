@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include "dsgx/planner/visibility.h"
+
 namespace dsgx::planner::detail {
 
 namespace {
@@ -85,6 +87,24 @@ std::vector<FrontierClusterTarget> attachFrontierClusters(
   std::vector<FrontierClusterTarget> out;
   for (auto& [id, t] : by_place) out.push_back(std::move(t));
   return out;
+}
+
+std::optional<ViewpointSample> observableViewpoint(
+    ViewpointSampler& sampler, const ViewTarget& target,
+    const std::vector<places::GlobalIndex>& voxels, const places::VoxelMap& map,
+    const Eigen::Vector2d& robot_xy, double floor_z_m, double max_distance_m, bool revisit,
+    const ClusterSight& sight) {
+  const std::vector<places::GlobalIndex> scored = subsample(voxels, sight.max_scored_voxels);
+  const std::size_t needed = static_cast<std::size_t>(sight.min_visible_voxels);
+  std::optional<ViewpointSample> s =
+      revisit ? sampler.nextSector(target, robot_xy, floor_z_m, max_distance_m)
+              : sampler.sample(target, robot_xy, floor_z_m, max_distance_m);
+  while (s && needed > 0) {
+    const CameraModel camera(sampler.config(), s->viewpoint.pose, floor_z_m, s->camera_pitch_rad);
+    if (visibleVoxels(map, camera, scored).size() >= needed) break;
+    s = sampler.nextSector(target, robot_xy, floor_z_m, max_distance_m);
+  }
+  return s;
 }
 
 }  // namespace dsgx::planner::detail

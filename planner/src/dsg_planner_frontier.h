@@ -21,6 +21,7 @@
 // observed ones that no camera in the room sees (README, exploration) and that no robot drives
 // into.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -69,5 +70,23 @@ struct FrontierClusterTarget {
 std::vector<FrontierClusterTarget> attachFrontierClusters(
     const std::vector<places::FrontierCluster>& clusters, const PlaceGraphPaths& paths,
     const places::GridGeometry& geometry, double max_gap_m, double min_radius_m);
+
+// Which viewpoints of a frontier cluster count (frontier_source "clusters").
+struct ClusterSight {
+  int min_visible_voxels = 4;   // scored voxels the viewpoint's camera must see (0: any viewpoint)
+  int max_scored_voxels = 150;  // the cluster's voxels are subsampled evenly to this many
+};
+
+// The first viewpoint the sampler gives `target` (the sector nearest the robot first; with
+// `revisit` the last sector is passed over first, as ViewpointSampler::nextSector) whose camera
+// (at the viewpoint's pitch, else the fixed one) sees at least sight.min_visible_voxels of the
+// cluster's scored voxels (visibility.h: frustum, and a ray no occupied voxel blocks). A sector
+// whose viewpoint sees fewer is marked visited. Nullopt when no sector is left: frontier that
+// no viewpoint clears (behind furniture, under a table, in a gap between obstacles).
+std::optional<ViewpointSample> observableViewpoint(
+    ViewpointSampler& sampler, const ViewTarget& target,
+    const std::vector<places::GlobalIndex>& voxels, const places::VoxelMap& map,
+    const Eigen::Vector2d& robot_xy, double floor_z_m, double max_distance_m, bool revisit,
+    const ClusterSight& sight);
 
 }  // namespace dsgx::planner::detail

@@ -15,3 +15,4 @@ dsgx_add_test(test_planner_room_progress SOURCES test_room_progress.cc LIBS dsgx
 target_include_directories(test_planner_room_progress PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 dsgx_add_test(test_planner_backtrack SOURCES test_backtrack.cc LIBS dsgx::planner)
 target_include_directories(test_planner_backtrack PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+dsgx_add_test(test_planner_visibility SOURCES test_visibility.cc LIBS dsgx::planner)

@@ -4,14 +4,18 @@
 // slab. The count is checked against a scan of the analytic sets (not of the map): a voxel
 // is a frontier voxel when it is neither free nor wall, a sideways neighbour is free, its
 // centre is in the sphere and in the height band. Also: the map's frontier clusters attached
-// to their nearest place (frontier_source "clusters").
+// to their nearest place (frontier_source "clusters"), and a cluster's viewpoint accepted only
+// where its camera sees the cluster.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "dsg_planner_frontier.h"
 #include "dsgx/dsg/dsgx_layout.h"
+#include "dsgx/planner/visibility.h"
 
 namespace dsgx::planner::detail {
 namespace {
@@ -164,6 +168,94 @@ TEST(DrivingFrontier, ClustersAttachToTheNearestPlaceLargestFirst) {
   targets = attachFrontierClusters({one}, paths, geometry, 2.0, 0.3);
   ASSERT_EQ(targets.size(), 1u);
   EXPECT_DOUBLE_EQ(targets[0].view.radius_m, 0.3);
+}
+
+// A 6 x 6 m room of observed free space (0.1 m voxels, 1.5 m high) and a cluster of 5 x 5
+// voxels in the plane y = 3.05 m, x 2.85-3.25 m, 0.55-0.95 m high, its centroid (3.05, 3.05,
+// 0.75). `obstacle` adds occupied voxels up to 2 m: "wall", the row y = 25 (2.5-2.6 m) across
+// the room; "shell", a box around the cluster (x 26 and 34, y 28 and 32).
+places::VoxelMap roomMap(const std::string& obstacle) {
+  places::VoxelMap map;
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 60; ++y)
+      for (int x = 0; x < 60; ++x) {
+        const bool in_shell_box = x >= 26 && x <= 34 && y >= 28 && y <= 32;
+        const bool on_shell = in_shell_box && (x == 26 || x == 34 || y == 28 || y == 32);
+        const bool occupied = (obstacle == "wall" && y == 25) || (obstacle == "shell" && on_shell);
+        if (!occupied && z >= 15) continue;
+        places::OccupancyVoxel& v = map.occupancy().allocateVoxel(GlobalIndex(x, y, z));
+        v.observed = true;
+        v.log_odds = occupied ? 0.85f : -0.4f;
+      }
+  return map;
+}
+
+std::vector<GlobalIndex> roomCluster() {
+  std::vector<GlobalIndex> out;
+  for (int z = 5; z < 10; ++z)
+    for (int x = 28; x < 33; ++x) out.emplace_back(x, 30, z);
+  return out;
+}
+
+// Samples the cluster's target from a robot at (3.05, 0.5), below the cluster: the nearest
+// sector is the one towards -y. One place covers the room (the sampler's free space).
+struct RoomSight {
+  explicit RoomSight(const std::string& obstacle) : map(roomMap(obstacle)) {
+    addPlace(graph, 1, {3.0, 3.0, 0.75}, 2.9);
+    paths.update(graph);
+  }
+  std::optional<ViewpointSample> sample(int min_visible) {
+    return observableViewpoint(sampler, target, roomCluster(), map, {3.05, 0.5}, 0.0,
+                               std::numeric_limits<double>::infinity(), false,
+                               ClusterSight{min_visible, 150});
+  }
+  std::size_t seen(const ViewpointSample& s) const {
+    const CameraModel camera(sampler.config(), s.viewpoint.pose, 0.0, s.camera_pitch_rad);
+    return visibleVoxels(map, camera, roomCluster()).size();
+  }
+  std::size_t sectorsUsed() const {
+    const SectorState* st = sampler.findSectors(target.id);
+    return st ? st->visited.size() + st->blacklisted.size() : 0;
+  }
+  places::VoxelMap map;
+  dsg::SceneGraph graph;
+  PlaceGraphPaths paths{PlaceGraphConfig{}};
+  ViewpointSampler sampler{ViewpointConfig{}, &paths};
+  ViewTarget target = ViewTarget::sphere(dsg::NodeSymbol(dsg::layout::kPlacePrefix, 9),
+                                         {3.05, 3.05, 0.75}, 0.35);
+};
+
+TEST(DrivingFrontier, AClusterInTheOpenIsSeenFromTheNearestSector) {
+  RoomSight room("");
+  const auto s = room.sample(4);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(room.seen(*s), 25u);  // the whole sphere is in view and nothing occludes
+  EXPECT_LT(s->viewpoint.pose.xy.y(), 3.05);  // on the robot's side
+  EXPECT_EQ(room.sectorsUsed(), 0u);
+}
+
+TEST(DrivingFrontier, AClusterBehindAWallIsSeenOnlyFromItsSide) {
+  RoomSight room("wall");
+  const auto s = room.sample(4);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_GE(room.seen(*s), 4u);
+  EXPECT_GT(s->viewpoint.pose.xy.y(), 2.5);  // not behind the wall (y 2.5-2.6 m)
+  EXPECT_GE(room.sectorsUsed(), 1u);  // the nearest sectors' viewpoints lie behind it
+  // With no least count the nearest sector's viewpoint, behind the wall, is taken.
+  RoomSight any("wall");
+  const auto first = any.sample(0);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_LT(first->viewpoint.pose.xy.y(), 2.5);
+  EXPECT_EQ(any.seen(*first), 0u);
+}
+
+TEST(DrivingFrontier, AClusterInsideAShellHasNoViewpoint) {
+  RoomSight room("shell");
+  EXPECT_FALSE(room.sample(4).has_value());
+  EXPECT_EQ(room.sectorsUsed(), static_cast<std::size_t>(ViewpointConfig{}.num_sectors));
+  // Asking for one voxel fewer than a viewpoint sees still rejects: nothing is seen.
+  RoomSight one("shell");
+  EXPECT_FALSE(one.sample(1).has_value());
 }
 
 }  // namespace

@@ -138,6 +138,15 @@ struct DsgPlannerConfig {
   // it, the office's many small unobservable clusters (under tables, behind furniture) kept
   // the fallback busy and the residues, where most objects are completed, never came.
   int frontier_late_max_voxels = 40;
+  // frontier_source "clusters": a cluster's viewpoint counts only when its camera sees at
+  // least frontier_min_visible_voxels of the cluster's voxels (evenly subsampled to
+  // frontier_max_scored_voxels; frustum and a ray through the map, visibility.h), as the
+  // voxel-frontier baseline scores its viewpoints; a cluster no sector's viewpoint sees is
+  // dropped like a target without sectors (until a retry forgets the dropped targets). 0: any
+  // viewpoint. Without it the office's clusters run spent its budget on frontier no pose
+  // clears (174 frontier decisions, no fine pass; session 12).
+  int frontier_min_visible_voxels = 4;
+  int frontier_max_scored_voxels = 150;
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
@@ -207,6 +216,11 @@ struct DsgPlannerConfig {
     v.field("frontier_late_max_voxels", frontier_late_max_voxels,
             "frontier clusters under this size wait for the residues (clusters, coarse pass)",
             Range{0, 1000000});
+    v.field("frontier_min_visible_voxels", frontier_min_visible_voxels,
+            "a frontier cluster's voxels its viewpoint must see, 0 = any (clusters)",
+            Range{0, 100000});
+    v.field("frontier_max_scored_voxels", frontier_max_scored_voxels,
+            "a frontier cluster's voxels scored per viewpoint (clusters)", Range{1, 100000});
     v.field("frontier_attach_max_m", frontier_attach_max_m,
             "farthest a frontier cluster attaches outside every place's sphere [m]",
             Range{0.0, 100.0});
@@ -282,6 +296,11 @@ class DsgPlanner : public Planner {
   std::vector<ViewpointSample> sampleViewpoints(const dsg::SceneGraph& graph, const Group& group,
                                                 const PlannerState& state,
                                                 std::vector<ViewTarget>& keyed);
+  // A viewpoint of `target` (candidate node `node`) in the nearest usable sector, past the last
+  // one with `revisit`; a frontier cluster's only where its camera sees the cluster
+  // (frontier_min_visible_voxels). Nullopt: no sector left.
+  std::optional<ViewpointSample> sampleTarget(const ViewTarget& target, dsg::NodeId node,
+                                              const PlannerState& state, double cap, bool revisit);
   // Counts a visit (reached or given up on) of the target remembered as keyed.id.
   void countVisit(const ViewTarget& keyed);
   // Chooses a goal among `groups` (room, viewpoints, TSP, path) into `result`; false when none
@@ -292,7 +311,7 @@ class DsgPlanner : public Planner {
   // The fallback's candidates: frontier places whose utility is at or under `ceiling` (ε, or
   // the coarse threshold in the coarse pass), by decreasing utility.
   // frontier_source "clusters": one candidate per place with an attached cluster, whatever
-  // the place's utility; its view target and voxels go to frontier_views_ / frontier_voxels_.
+  // the place's utility; its view target and voxels go to frontier_clusters_.
   std::vector<Candidate> frontierCandidates(const PlannerState& state, double ceiling);
   std::vector<Candidate> frontierClusterCandidates(const PlannerState& state);
   // The fallback's decision among `frontier` (one group, frontier_rank), the message headed
@@ -344,9 +363,12 @@ class DsgPlanner : public Planner {
   bool frontier_goal_ = false;  // the current goal came from the frontier fallback
   // frontier_source "clusters": the map's frontier, and this decision's cluster per place
   // (the view target that replaces the place's sphere, and the cluster's voxels).
+  struct ClusterView {
+    ViewTarget view;
+    std::vector<places::GlobalIndex> voxels;
+  };
   std::unique_ptr<places::FrontierExtractor> frontier_extractor_;
-  std::map<dsg::NodeId, ViewTarget> frontier_views_;
-  std::map<dsg::NodeId, std::vector<places::GlobalIndex>> frontier_voxels_;
+  std::map<dsg::NodeId, ClusterView> frontier_clusters_;
   std::vector<places::GlobalIndex> frontier_goal_voxels_;  // the current goal's cluster
   DecisionInfo last_;
   std::map<std::string, int> nav_failures_;  // of the current decision, by status

@@ -5,12 +5,7 @@
 // (BaselineNavigation::acceptable), facing the centroid; each is scored by how many of the
 // cluster's frontier voxels it sees and the best one is the cluster's viewpoint.
 //
-// Seeing a voxel (countVisible): its centre lies in the camera frustum — the camera at
-// camera_height_m above the floor, yawed to the centroid, pitched down by camera_pitch_rad, with
-// the ViewpointConfig's horizontal and vertical FoV and [min_range_m, max_range_m] — and the
-// straight ray from the camera to it crosses no occupied voxel (observed, log-odds >= 0;
-// Amanatides-Woo traversal through the voxel map; unobserved voxels do not occlude, as the
-// frontier itself borders them).
+// Seeing a voxel: dsgx/planner/visibility.h (the camera frustum and a ray through the map).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -22,6 +17,7 @@
 #include "dsgx/core/config.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/planner/viewpoints.h"
+#include "dsgx/planner/visibility.h"
 
 namespace dsgx::baselines {
 
@@ -46,29 +42,10 @@ struct FrontierViewConfig {
   }
 };
 
-// The frustum of the camera on a robot at `pose` (ViewpointConfig's FoV, range, height, pitch).
-class CameraModel {
- public:
-  CameraModel(const planner::ViewpointConfig& camera, const planner::Pose2& pose, double floor_z_m);
-  const Eigen::Vector3d& position() const { return position_; }
-  bool inFrustum(const Eigen::Vector3d& p) const;
-
- private:
-  planner::ViewpointConfig camera_;
-  Eigen::Vector3d position_;
-  Eigen::Matrix3d R_sw_;  // world -> camera (x right, y down, z forward)
-  double tan_h_ = 0.0, tan_v_ = 0.0;
-};
-
-// True when the segment from `from` to `to` crosses no occupied voxel other than the voxels
-// containing its ends.
-bool lineOfSight(const places::VoxelMap& map, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
-
-// How many of `voxels` (centres) the camera at `pose` sees, and which.
-std::vector<places::GlobalIndex> visibleVoxels(const places::VoxelMap& map,
-                                               const planner::ViewpointConfig& camera,
-                                               const planner::Pose2& pose, double floor_z_m,
-                                               const std::vector<places::GlobalIndex>& voxels);
+using planner::CameraModel;
+using planner::lineOfSight;
+using planner::subsample;
+using planner::visibleVoxels;
 
 struct ClusterViewpoint {
   planner::Pose2 pose;
@@ -86,8 +63,5 @@ std::optional<ClusterViewpoint> bestViewpoint(const places::FrontierCluster& clu
                                               const planner::ViewpointConfig& camera,
                                               const FrontierViewConfig& config, double floor_z_m,
                                               std::uint64_t salt);
-
-// Evenly spaced subsample of at most `n` elements (all when fewer).
-std::vector<places::GlobalIndex> subsample(const std::vector<places::GlobalIndex>& v, int n);
 
 }  // namespace dsgx::baselines
