@@ -216,8 +216,12 @@ std::optional<ViewpointSample> DsgPlanner::sampleTarget(const ViewTarget& target
   if (cluster != frontier_clusters_.end() && config_.frontier_min_visible_voxels > 0) {
     const detail::ClusterSight sight{config_.frontier_min_visible_voxels,
                                      config_.frontier_max_scored_voxels};
+    std::optional<Eigen::Vector2d> place_xy;
+    if (const auto* place = place_paths_.findPlace(node); place && config_.frontier_view_from_place)
+      place_xy = place->xy;
     return detail::observableViewpoint(*sampler_, target, cluster->second.voxels, *state.map,
-                                       state.robot.xy, state.floor_z_m, cap, revisit, sight);
+                                       state.robot.xy, state.floor_z_m, cap, revisit, sight,
+                                       place_xy);
   }
   return revisit ? sampler_->nextSector(target, state.robot.xy, state.floor_z_m, cap)
                  : sampler_->sample(target, state.robot.xy, state.floor_z_m, cap);

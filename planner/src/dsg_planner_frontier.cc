@@ -93,7 +93,7 @@ std::optional<ViewpointSample> observableViewpoint(
     ViewpointSampler& sampler, const ViewTarget& target,
     const std::vector<places::GlobalIndex>& voxels, const places::VoxelMap& map,
     const Eigen::Vector2d& robot_xy, double floor_z_m, double max_distance_m, bool revisit,
-    const ClusterSight& sight) {
+    const ClusterSight& sight, const std::optional<Eigen::Vector2d>& place_xy) {
   const std::vector<places::GlobalIndex> scored = subsample(voxels, sight.max_scored_voxels);
   const std::size_t needed = static_cast<std::size_t>(sight.min_visible_voxels);
   std::optional<ViewpointSample> s =
@@ -101,10 +101,19 @@ std::optional<ViewpointSample> observableViewpoint(
               : sampler.sample(target, robot_xy, floor_z_m, max_distance_m);
   while (s && needed > 0) {
     const CameraModel camera(sampler.config(), s->viewpoint.pose, floor_z_m, s->camera_pitch_rad);
-    if (visibleVoxels(map, camera, scored).size() >= needed) break;
+    if (visibleVoxels(map, camera, scored).size() >= needed) return s;
     s = sampler.nextSector(target, robot_xy, floor_z_m, max_distance_m);
   }
-  return s;
+  if (s || !place_xy || needed == 0) return s;
+  const Eigen::Vector2d to = target.centre.head<2>() - *place_xy;
+  ViewpointSample at;
+  at.viewpoint.pose = {*place_xy, std::atan2(to.y(), to.x())};
+  at.viewpoint.target = target.id;
+  at.viewpoint.utility = target.utility;
+  at.sector = -1;  // no sector: the place itself
+  const CameraModel camera(sampler.config(), at.viewpoint.pose, floor_z_m);
+  if (visibleVoxels(map, camera, scored).size() >= needed) return at;
+  return std::nullopt;
 }
 
 }  // namespace dsgx::planner::detail

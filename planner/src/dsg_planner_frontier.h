@@ -81,12 +81,16 @@ struct ClusterSight {
 // `revisit` the last sector is passed over first, as ViewpointSampler::nextSector) whose camera
 // (at the viewpoint's pitch, else the fixed one) sees at least sight.min_visible_voxels of the
 // cluster's scored voxels (visibility.h: frustum, and a ray no occupied voxel blocks). A sector
-// whose viewpoint sees fewer is marked visited. Nullopt when no sector is left: frontier that
-// no viewpoint clears (behind furniture, under a table, in a gap between obstacles).
+// whose viewpoint sees fewer is marked visited. When no sector is left, `place_xy` (the
+// attached place's centre, observed free space with the place's clearance), facing the
+// target's centre at the fixed pitch, if its camera sees the cluster: a room seen only
+// obliquely through its door is frontier no sector outside it sees, but the doorway place
+// does. Nullopt otherwise: frontier that no viewpoint clears (behind furniture, under a
+// table, in a gap between obstacles).
 std::optional<ViewpointSample> observableViewpoint(
     ViewpointSampler& sampler, const ViewTarget& target,
     const std::vector<places::GlobalIndex>& voxels, const places::VoxelMap& map,
     const Eigen::Vector2d& robot_xy, double floor_z_m, double max_distance_m, bool revisit,
-    const ClusterSight& sight);
+    const ClusterSight& sight, const std::optional<Eigen::Vector2d>& place_xy = std::nullopt);
 
 }  // namespace dsgx::planner::detail

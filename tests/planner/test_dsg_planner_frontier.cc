@@ -173,7 +173,9 @@ TEST(DrivingFrontier, ClustersAttachToTheNearestPlaceLargestFirst) {
 // A 6 x 6 m room of observed free space (0.1 m voxels, 1.5 m high) and a cluster of 5 x 5
 // voxels in the plane y = 3.05 m, x 2.85-3.25 m, 0.55-0.95 m high, its centroid (3.05, 3.05,
 // 0.75). `obstacle` adds occupied voxels up to 2 m: "wall", the row y = 25 (2.5-2.6 m) across
-// the room; "shell", a box around the cluster (x 26 and 34, y 28 and 32).
+// the room; "shell", a box around the cluster (x 26 and 34, y 28 and 32); "box", a room
+// about it (x 23 and 38, y 24 and 37, 0.55-0.75 m from the centroid) with a door in its wall
+// y = 24 at x 28-32.
 places::VoxelMap roomMap(const std::string& obstacle) {
   places::VoxelMap map;
   for (int z = 0; z < 20; ++z)
@@ -181,7 +183,11 @@ places::VoxelMap roomMap(const std::string& obstacle) {
       for (int x = 0; x < 60; ++x) {
         const bool in_shell_box = x >= 26 && x <= 34 && y >= 28 && y <= 32;
         const bool on_shell = in_shell_box && (x == 26 || x == 34 || y == 28 || y == 32);
-        const bool occupied = (obstacle == "wall" && y == 25) || (obstacle == "shell" && on_shell);
+        const bool in_box = x >= 23 && x <= 38 && y >= 24 && y <= 37;
+        const bool on_box = in_box && (x == 23 || x == 38 || y == 24 || y == 37) &&
+                            !(y == 24 && x >= 28 && x < 33);
+        const bool occupied = (obstacle == "wall" && y == 25) ||
+                              (obstacle == "shell" && on_shell) || (obstacle == "box" && on_box);
         if (!occupied && z >= 15) continue;
         places::OccupancyVoxel& v = map.occupancy().allocateVoxel(GlobalIndex(x, y, z));
         v.observed = true;
@@ -200,14 +206,23 @@ std::vector<GlobalIndex> roomCluster() {
 // Samples the cluster's target from a robot at (3.05, 0.5), below the cluster: the nearest
 // sector is the one towards -y. One place covers the room (the sampler's free space).
 struct RoomSight {
-  explicit RoomSight(const std::string& obstacle) : map(roomMap(obstacle)) {
-    addPlace(graph, 1, {3.0, 3.0, 0.75}, 2.9);
+  // `free_space`: one place's sphere about (3.0, 3.0), or with "behind" only y 3.8-5.4 m (a
+  // place beyond the box's far wall) and the attached place in the box's doorway.
+  explicit RoomSight(const std::string& obstacle, const std::string& free_space = "room")
+      : map(roomMap(obstacle)) {
+    if (free_space == "behind") {
+      addPlace(graph, 1, {3.05, 4.6, 0.75}, 0.8);
+      addPlace(graph, 9, {3.05, 2.6, 0.75}, 0.3);  // the target's own place: not free space
+    } else {
+      addPlace(graph, 1, {3.0, 3.0, 0.75}, 2.9);
+    }
     paths.update(graph);
   }
-  std::optional<ViewpointSample> sample(int min_visible) {
+  std::optional<ViewpointSample> sample(int min_visible,
+                                        std::optional<Eigen::Vector2d> place_xy = std::nullopt) {
     return observableViewpoint(sampler, target, roomCluster(), map, {3.05, 0.5}, 0.0,
                                std::numeric_limits<double>::infinity(), false,
-                               ClusterSight{min_visible, 150});
+                               ClusterSight{min_visible, 150}, place_xy);
   }
   std::size_t seen(const ViewpointSample& s) const {
     const CameraModel camera(sampler.config(), s.viewpoint.pose, 0.0, s.camera_pitch_rad);
@@ -256,6 +271,28 @@ TEST(DrivingFrontier, AClusterInsideAShellHasNoViewpoint) {
   // Asking for one voxel fewer than a viewpoint sees still rejects: nothing is seen.
   RoomSight one("shell");
   EXPECT_FALSE(one.sample(1).has_value());
+}
+
+// A room behind its wall: every sector's viewpoint in free space lies beyond the far wall, so
+// none sees the cluster; the attached place in the doorway, facing the cluster, sees the
+// voxels within its vertical field of view (0.45 m ahead: the rows 0.15-0.45 m below the camera
+// are under it) and is the viewpoint. Without it, or asking more than it sees, nothing.
+TEST(DrivingFrontier, AClusterNoSectorSeesIsLookedAtFromItsPlace) {
+  const Eigen::Vector2d door(3.05, 2.6);
+  RoomSight room("box", "behind");
+  const auto s = room.sample(4, door);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->sector, -1);
+  EXPECT_TRUE(s->viewpoint.pose.xy.isApprox(door));
+  EXPECT_NEAR(s->viewpoint.pose.yaw_rad, M_PI / 2, 1e-9);
+  EXPECT_EQ(room.sectorsUsed(), static_cast<std::size_t>(ViewpointConfig{}.num_sectors));
+  const std::size_t seen = room.seen(*s);
+  EXPECT_GE(seen, 4u);
+  EXPECT_LT(seen, 25u);
+  RoomSight without("box", "behind");
+  EXPECT_FALSE(without.sample(4).has_value());
+  RoomSight more("box", "behind");
+  EXPECT_FALSE(more.sample(static_cast<int>(seen) + 1, door).has_value());
 }
 
 }  // namespace

@@ -36,7 +36,9 @@
 //     gives candidates whatever their utility: by default (frontier_source "places") the
 //     places with frontier inside their sphere (dsg_planner_frontier.h); with "clusters" the
 //     map's frontier voxels clustered, each cluster attached to its nearest place and looked
-//     at as the sphere about its voxels. They go through steps 3-5 in one group ranked by their
+//     at as the sphere about its voxels, from a viewpoint whose camera sees at least
+//     frontier_min_visible_voxels of them (a cluster no sector's viewpoint sees is dropped;
+//     visibility.h). They go through steps 3-5 in one group ranked by their
 //     frontier voxels (frontier_rank "voxels"; "room": through step 2 by their own utility);
 //     such a goal is replanned once its cluster (or place) no longer borders unobserved space. Only when none is left is
 //     the answer no_candidates: a doorway place into a room never seen holds 20-30 nats,
@@ -147,6 +149,10 @@ struct DsgPlannerConfig {
   // clears (174 frontier decisions, no fine pass; session 12).
   int frontier_min_visible_voxels = 4;
   int frontier_max_scored_voxels = 150;
+  // frontier_source "clusters": when no sector's viewpoint sees a cluster, the attached
+  // place's centre facing it is tried before the cluster is dropped (a doorway place into a
+  // room seen only obliquely from the corridor; dsg_planner_frontier.h).
+  bool frontier_view_from_place = true;
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
@@ -217,13 +223,14 @@ struct DsgPlannerConfig {
             "frontier clusters under this size wait for the residues (clusters, coarse pass)",
             Range{0, 1000000});
     v.field("frontier_min_visible_voxels", frontier_min_visible_voxels,
-            "a frontier cluster's voxels its viewpoint must see, 0 = any (clusters)",
-            Range{0, 100000});
+            "cluster voxels its viewpoint must see, 0 = any (clusters)", Range{0, 100000});
     v.field("frontier_max_scored_voxels", frontier_max_scored_voxels,
             "a frontier cluster's voxels scored per viewpoint (clusters)", Range{1, 100000});
     v.field("frontier_attach_max_m", frontier_attach_max_m,
             "farthest a frontier cluster attaches outside every place's sphere [m]",
             Range{0.0, 100.0});
+    v.field("frontier_view_from_place", frontier_view_from_place,
+            "a frontier cluster no sector sees is looked at from its place (clusters)");
     v.field("room_stall_window_s", room_stall_window_s,
             "time in a room between stall checks, 0 = off [s]", Range{0.0, 1e6});
     v.field("room_stall_min_drop_fraction", room_stall_min_drop_fraction,
