@@ -131,7 +131,9 @@ struct DsgPlannerConfig {
   // while the voxel-frontier baseline still had 19 141 frontier voxels in 200 clusters.
   // "clusters" is opt-in (session 12, quick, 3 seeds, README): apartment_2bed's objects rose
   // from 0.705 to 0.764, but the office's fell from 0.74 to 0.68 (rooms 25.3 -> 25.0 matched)
-  // and the studio test's segmentation matched one room fewer.
+  // and the studio test's segmentation matched one room fewer. Session 13, with the viewpoint
+  // test and the place's own view below: apartment_2bed objects 0.739, the office 26 / 23 / 26
+  // rooms (target 27) and objects 0.739, so still opt-in (README).
   std::string frontier_source = "places";
   int frontier_max_cluster_voxels = 200;
   double frontier_attach_max_m = 2.0;
