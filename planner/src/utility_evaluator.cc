@@ -40,6 +40,7 @@ struct UtilityEvaluator::RegionCache {
   bool boxed = false;
   detail::RegionVoxels voxels;
   detail::RegionEntropy result;
+  std::uint64_t seen = 0;  // the full update that last had the region among its inputs
 };
 
 namespace {
@@ -223,7 +224,8 @@ UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoo
       blocks_(std::make_unique<detail::BlockInterestCache>(
           detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
                                 config.unobserved_at_frontier_only})),
-      segments_(std::make_unique<detail::SegmentCache>()) {
+      segments_(std::make_unique<detail::SegmentCache>()),
+      inputs_(std::make_unique<std::vector<detail::RegionInput>>()) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
@@ -285,21 +287,24 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   core::ScopedTimer inputs_timer(timings, "planner/utility_inputs");
   const std::vector<dsg::NodeId> places = detail::placeIds(graph);
   const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
-  std::vector<detail::RegionInput> inputs =
-      detail::placeRegions(graph, places, config_, layer.geometry());
+  // The inputs' vectors are kept from the last update (no allocation per place and update).
+  std::vector<detail::RegionInput>& inputs = *inputs_;
+  detail::placeRegions(graph, places, config_, layer.geometry(), inputs);
   for (dsg::NodeId id : objects) inputs.push_back(detail::objectRegion(graph.getNode(id), config_));
   inputs_timer.stop();
 
   core::ScopedTimer regions_timer(timings, "planner/utility_regions");
   UtilityUpdateStats stats;
-  std::map<dsg::NodeId, std::shared_ptr<RegionCache>> kept;
+  ++updates_;
   blocks_->beginUpdate(layer);
   blocks_->listChanged();
   segments_->beginUpdate(true);
+  // The regions stay in regions_ (no map rebuilt per update); those no input names are
+  // dropped after the caches' sweeps (as the regions they held were before).
   for (const detail::RegionInput& in : inputs) {
-    auto it = regions_.find(in.id);
-    std::shared_ptr<RegionCache> cache =
-        it != regions_.end() ? it->second : std::make_shared<RegionCache>();
+    std::shared_ptr<RegionCache>& cache = regions_[in.id];
+    if (!cache) cache = std::make_shared<RegionCache>();
+    cache->seen = updates_;
     ++stats.regions;
     const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
                                       *blocks_, *segments_, &blocks_->changed());
@@ -307,15 +312,14 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
     stats.voxels_visited += visited;
-    kept[in.id] = std::move(cache);
   }
   blocks_->endUpdate();
   segments_->endUpdate();
+  std::erase_if(regions_, [this](const auto& r) { return r.second->seen != updates_; });
   stats.segments = segments_->size();
   stats.segment_checks = segments_->checksThisUpdate();
   stats.segments_built = segments_->builtThisUpdate();
   stats.blocks_recomputed = blocks_->blocksRecomputed();
-  regions_ = std::move(kept);
   regions_timer.stop();
   core::ScopedTimer aggregate_timer(timings, "planner/utility_aggregate");
   aggregate(graph, places, objects);

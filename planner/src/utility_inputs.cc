@@ -58,6 +58,16 @@ void addSegment(RegionInput& in, const places::GlobalIndex& own, const places::G
                                static_cast<double>(other.z)});
 }
 
+// Empties the input; its vectors keep their capacity.
+void clearKeepingCapacity(RegionInput& in) {
+  in.id = 0;
+  in.region.spheres.clear();
+  in.region.shells.clear();
+  in.segments.clear();
+  in.partners.clear();
+  in.key.clear();
+}
+
 // Spatial hash with cells of edge_max_length_m (none when it is not positive): a place's
 // partners lie in the 27 cells around its own. The places sorted by cell (then index); each
 // cell a range of them.
@@ -114,6 +124,14 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& places,
                                       const UtilityConfig& config,
                                       const places::GridGeometry& geometry) {
+  std::vector<RegionInput> out;
+  placeRegions(graph, places, config, geometry, out);
+  return out;
+}
+
+void placeRegions(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
+                  const UtilityConfig& config, const places::GridGeometry& geometry,
+                  std::vector<RegionInput>& out) {
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> radius;
   std::vector<places::GlobalIndex> voxel;  // of each centre
@@ -129,11 +147,12 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
   const auto& by_cell = grid.by_cell;
   const auto& cells = grid.cells;
   const auto cellOf = [&](const Eigen::Vector3d& p) { return grid.cellOf(p); };
-  std::vector<RegionInput> out(places.size());
+  out.resize(places.size());
   // The partners of one place as bits by index (read in increasing index: the id order).
   std::vector<std::uint64_t> near((places.size() + 63) / 64, 0);
   for (std::size_t k = 0; k < places.size(); ++k) {
     RegionInput& in = out[k];
+    clearKeepingCapacity(in);
     in.id = places[k];
     if (radius[k] >= 0.0) in.region.spheres.push_back({centre[k], radius[k]});
     append(in.key, centre[k]);
@@ -165,7 +184,6 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
       near[w] = 0;
     }
   }
-  return out;
 }
 
 std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,

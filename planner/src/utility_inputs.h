@@ -38,6 +38,11 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
                                       const std::vector<dsg::NodeId>& places,
                                       const UtilityConfig& config,
                                       const places::GridGeometry& geometry);
+// The same into `out` (resized to the places; its entries' vectors are reused, so that an
+// update allocates only where a place has more partners than its slot held before).
+void placeRegions(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
+                  const UtilityConfig& config, const places::GridGeometry& geometry,
+                  std::vector<RegionInput>& out);
 // The same for the one place `id` of `places` (a scan of the others for its segments: what
 // placeRegions gives it, without building every place's region); nullopt when `id` is not in
 // `places`.

@@ -280,35 +280,33 @@ void SegmentCache::clear() {
 void SegmentCache::refresh(SharedSegment& s, double radius_m,
                            const places::GridGeometry& geometry, BlockInterestCache& blocks) {
   s.used = updates_;
-  if (s.samples.empty() || s.radius_m != radius_m) {
+  if (!s.built || s.radius_m != radius_m) {
     const SegmentKey key = s.key;
     s = SharedSegment{};
     s.key = key;
     s.used = updates_;
     s.radius_m = radius_m;
-    segmentSamples((key.hi - key.lo).vec(), raw_samples_);
-    raw_key_ = key;
-    raw_valid_ = true;
-    translate(raw_samples_, key.lo, geometry, s.samples);
+    s.built = true;
     ++built_;
   }
   if (s.checked != stamp_) {
     s.checked = stamp_;
     if (!stillHolds(s, blocks)) {
       ++checks_;
+      sample(s.key, geometry);
       // The records of the last check are those of the line's first blocks: taken again
       // without a look-up.
       held_.swap(s.read);
       s.read.clear();
       std::size_t blocks_read = 0;
-      for (std::size_t k = 0; k < s.samples.size(); ++k)
-        blocks_read += k == 0 || !(s.samples[k].first == s.samples[k - 1].first) ? 1 : 0;
+      for (std::size_t k = 0; k < samples_.size(); ++k)
+        blocks_read += k == 0 || !(samples_[k].first == samples_[k - 1].first) ? 1 : 0;
       s.read.reserve(blocks_read);
       s.blocked = false;
-      for (auto first = s.samples.begin(); first != s.samples.end() && !s.blocked;) {
+      for (auto first = samples_.cbegin(); first != samples_.cend() && !s.blocked;) {
         const places::BlockIndex block = first->first;
         auto last = first;
-        while (last != s.samples.end() && last->first == block) ++last;
+        while (last != samples_.cend() && last->first == block) ++last;
         const std::span<const VoxelRef> voxels(first, last);
         const std::size_t i = s.read.size();
         BlockInterestCache::GenerationRef generation;
@@ -327,15 +325,22 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
   }
   if (!s.blocked && !s.voxels) {
     const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
-    // The offsets of the samples: those of the segment built last when it is this one.
-    if (!raw_valid_ || !(raw_key_ == s.key)) {
-      segmentSamples(d, raw_samples_);
-      raw_key_ = s.key;
-      raw_valid_ = true;
-    }
+    sampleOffsets(s.key);
     s.voxels = std::make_shared<const BlockMasks>(tubeMasks(
         s.key.lo, d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, geometry, tube_masks_));
   }
+}
+
+void SegmentCache::sampleOffsets(const SegmentKey& key) {
+  if (raw_valid_ && raw_key_ == key) return;
+  segmentSamples((key.hi - key.lo).vec(), raw_samples_);
+  raw_key_ = key;
+  raw_valid_ = true;
+}
+
+void SegmentCache::sample(const SegmentKey& key, const places::GridGeometry& geometry) {
+  sampleOffsets(key);
+  translate(raw_samples_, key.lo, geometry, samples_);
 }
 
 void SegmentCache::endUpdate() {

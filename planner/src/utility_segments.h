@@ -58,9 +58,10 @@ struct SharedSegment {
   // The tube's voxels as block masks; built on first use. A region counts them (by address)
   // while unblocked.
   MaskList voxels;
-  // The centre line's samples (every quarter voxel, from lo to hi) as voxels, in sampling
-  // order (a block's voxels consecutive), each once. Built once.
-  std::vector<VoxelRef> samples;
+  // The centre line's samples (every quarter voxel, from lo to hi, a block's voxels
+  // consecutive) are not stored: a check computes them from the key (a few hundred bytes a
+  // segment less to allocate, write and sweep; checks are as frequent as new segments).
+  bool built = false;  // radius_m and the key's samples set
   SegmentKey key;
 };
 
@@ -124,6 +125,10 @@ class SegmentCache {
   };
   // The slot of `key`: its entry's, or the free one where it would go.
   std::size_t slotOf(const SegmentKey& key) const;
+  // raw_samples_ for `key` (kept when it is the key sampled last).
+  void sampleOffsets(const SegmentKey& key);
+  // samples_ (and raw_samples_) for `key`.
+  void sample(const SegmentKey& key, const places::GridGeometry& geometry);
   // Re-indexes the entries into `capacity` slots (a power of two).
   void reindex(std::size_t capacity);
   // An entry's key beside its segment: re-indexing reads the dense array alone.
@@ -137,9 +142,11 @@ class SegmentCache {
   std::uint64_t updates_ = 0;  // full updates
   std::size_t checks_ = 0;     // blocking checks re-sampled this update
   std::size_t built_ = 0;      // segments new this update
-  // Scratch of segment building (reused: no allocation per segment). `raw_samples_` holds
-  // the offsets of the segment built last (`raw_key_`), for its tube.
+  // Scratch of segment building and checking (reused: no allocation per segment).
+  // `raw_samples_` holds the offsets of the segment sampled last (`raw_key_`), `samples_`
+  // its voxels.
   std::vector<Eigen::Vector3i> raw_samples_;
+  std::vector<VoxelRef> samples_;  // raw_samples_ translated by the key's lo
   std::vector<std::pair<int, int>> rows_;
   MaskBuilder tube_masks_;
   // The records a re-check takes over from the segment's last check (scratch).

@@ -127,6 +127,7 @@ struct UtilityUpdateStats {
 namespace detail {
 class BlockInterestCache;  // utility_blocks.h
 class SegmentCache;        // utility_segments.h
+struct RegionInput;        // utility_inputs.h
 }
 
 class UtilityEvaluator {
@@ -198,8 +199,11 @@ class UtilityEvaluator {
   ClassWeights weights_;
   std::map<dsg::NodeId, EntityUtility> entities_;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
+  std::uint64_t updates_ = 0;  // full updates (RegionCache::seen)
   std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
   std::unique_ptr<detail::SegmentCache> segments_;      // per place pair
+  // The last update's region inputs, reused as buffers by the next.
+  std::unique_ptr<std::vector<detail::RegionInput>> inputs_;
   double total_ = 0.0;
 };
 
