@@ -94,7 +94,7 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
     for (std::size_t k = 0; k < cache.segments.size(); ++k) {
       detail::SharedSegment& s = *cache.segments[k];
       segments.refresh(s, tube_radius_m, geometry, blocks);
-      moved = moved || (s.blocked ? nullptr : s.voxels.get()) != cache.counted[k];
+      moved = moved || (s.blocked ? nullptr : &s.tube) != cache.counted[k];
     }
     if (!moved) return false;
   } else {
@@ -179,8 +179,8 @@ bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radiu
   for (const Cache::Primitive& p : cache.primitives) lists.push_back(p.voxels);
   cache.counted.clear();
   for (const auto& s : cache.segments) {
-    cache.counted.push_back(s->blocked ? nullptr : s->voxels.get());
-    if (!s->blocked) lists.push_back(s->voxels);
+    cache.counted.push_back(s->blocked ? nullptr : &s->tube);
+    if (!s->blocked) lists.push_back(detail::tubeOf(s));
   }
   return cache.voxels.assign(std::move(lists), detail::maskWords(voxels_per_block));
 }

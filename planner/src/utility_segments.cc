@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 namespace dsgx::planner::detail {
 namespace {
@@ -280,14 +281,12 @@ void SegmentCache::clear() {
 void SegmentCache::refresh(SharedSegment& s, double radius_m,
                            const places::GridGeometry& geometry, BlockInterestCache& blocks) {
   s.used = updates_;
-  if (!s.built || s.radius_m != radius_m) {
-    const SegmentKey key = s.key;
-    s = SharedSegment{};
-    s.key = key;
-    s.used = updates_;
+  if (!s.built) {
     s.radius_m = radius_m;
     s.built = true;
     ++built_;
+  } else if (s.radius_m != radius_m) {
+    throw std::logic_error("utility: a potential-edge segment asked for at another tube radius");
   }
   if (s.checked != stamp_) {
     s.checked = stamp_;
@@ -323,11 +322,12 @@ void SegmentCache::refresh(SharedSegment& s, double radius_m,
       held_.clear();
     }
   }
-  if (!s.blocked && !s.voxels) {
+  if (!s.blocked && !s.has_tube) {
     const Eigen::Vector3i d = (s.key.hi - s.key.lo).vec();
     sampleOffsets(s.key);
-    s.voxels = std::make_shared<const BlockMasks>(tubeMasks(
-        s.key.lo, d, radius_m / geometry.voxel_size_m, raw_samples_, rows_, geometry, tube_masks_));
+    s.tube = tubeMasks(s.key.lo, d, radius_m / geometry.voxel_size_m, raw_samples_, rows_,
+                       geometry, tube_masks_);
+    s.has_tube = true;
   }
 }
 

@@ -55,15 +55,23 @@ struct SharedSegment {
   // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
   // settled occupied voxel): their generation records and the generations then.
   std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> read;
-  // The tube's voxels as block masks; built on first use. A region counts them (by address)
-  // while unblocked.
-  MaskList voxels;
+  // The tube's voxels as block masks, inside the segment (no allocation of their own, next
+  // to the fields a region's re-OR reads); built on first use while unblocked. A region
+  // counts them by address (tubeOf) while unblocked.
+  BlockMasks tube;
+  bool has_tube = false;
   // The centre line's samples (every quarter voxel, from lo to hi, a block's voxels
   // consecutive) are not stored: a check computes them from the key (a few hundred bytes a
   // segment less to allocate, write and sweep; checks are as frequent as new segments).
   bool built = false;  // radius_m and the key's samples set
   SegmentKey key;
 };
+
+// The segment's tube as a mask list sharing the segment's ownership (null before it is
+// built): a region holding the list keeps the segment.
+inline MaskList tubeOf(const std::shared_ptr<SharedSegment>& s) {
+  return s->has_tube ? MaskList(s, &s->tube) : nullptr;
+}
 
 // The voxels of the segment from voxel 0 to voxel `d` (voxel units): the centre line's
 // samples (every quarter voxel from 0 to d, in sampling order, each voxel once) and the
@@ -98,7 +106,9 @@ class SegmentCache {
                                      const places::GridGeometry& geometry,
                                      BlockInterestCache& blocks);
   // Marks the segment used and, once per update, checks its blocking against `blocks`' layer
-  // (after BlockInterestCache::beginUpdate); builds its voxel list when unblocked.
+  // (after BlockInterestCache::beginUpdate); builds its voxel list when unblocked. A segment
+  // is built for one radius (regions tell tubes apart by address): another one is a logic
+  // error.
   void refresh(SharedSegment& s, double radius_m, const places::GridGeometry& geometry,
                BlockInterestCache& blocks);
   // Marks a segment used this update without refreshing it (a region let it go).

@@ -187,13 +187,13 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
     std::sort(expected.begin(), expected.end());
     const auto s = cache.get(key, radius_m, geometry, blocks);
     ASSERT_FALSE(s->blocked);
-    ASSERT_TRUE(s->voxels);
-    ASSERT_EQ(voxelsOf(*s->voxels), expected) << "lo " << key.lo.vec().transpose() << ", d "
+    ASSERT_TRUE(s->has_tube);
+    ASSERT_EQ(voxelsOf(s->tube), expected) << "lo " << key.lo.vec().transpose() << ", d "
                                     << offset.transpose();
     // The same offset elsewhere: the same voxels, translated.
     const places::GlobalIndex shift(coordinate(30), coordinate(30), coordinate(5));
     const auto t = cache.get({key.lo + shift, key.hi + shift}, radius_m, geometry, blocks);
-    ASSERT_TRUE(t->voxels);
+    ASSERT_TRUE(t->has_tube);
     std::vector<VoxelRef> shifted;
     for (const auto& [eb, ei] : expected) {
       const places::GlobalIndex e = geometry.globalOf(eb, geometry.fromLinear(ei)) + shift;
@@ -201,9 +201,9 @@ TEST_P(SegmentCacheTubes, TranslatedTubesEqualTheSortedScan) {
                            static_cast<std::uint32_t>(geometry.linear(geometry.voxelOf(e))));
     }
     std::sort(shifted.begin(), shifted.end());
-    ASSERT_EQ(voxelsOf(*t->voxels), shifted);
+    ASSERT_EQ(voxelsOf(t->tube), shifted);
     const std::size_t per_block = static_cast<std::size_t>(GetParam()) * GetParam() * GetParam();
-    ASSERT_EQ(*t->voxels, masksOf(shifted, per_block));
+    ASSERT_EQ(t->tube, masksOf(shifted, per_block));
     cache.endUpdate();
     blocks.endUpdate();
   }
@@ -239,7 +239,9 @@ TEST(SegmentCacheIndex, FindsKeptEntriesAndForgetsUnusedOnes) {
   update([&] {  // the same segments (by address), one per key
     for (int i = 0; i < 3000; ++i) ASSERT_EQ(cache.get(keyOf(i), 0.05, geometry, blocks), first[i]);
   });
-  const MaskList voxels = first[7]->voxels;
+  ASSERT_TRUE(first[7]->has_tube);
+  const BlockMasks voxels = first[7]->tube;
+  const std::weak_ptr<SharedSegment> forgotten = first[7];
   const std::shared_ptr<SharedSegment> held = first[9];  // as a region holds its segments
   first.clear();
   std::shared_ptr<SharedSegment> kept;
@@ -252,9 +254,9 @@ TEST(SegmentCacheIndex, FindsKeptEntriesAndForgetsUnusedOnes) {
     EXPECT_EQ(cache.get(keyOf(5), 0.05, geometry, blocks), kept);
     again = cache.get(keyOf(7), 0.05, geometry, blocks);
   });
-  ASSERT_TRUE(again->voxels);
-  EXPECT_NE(again->voxels, voxels);  // built anew
-  EXPECT_EQ(*again->voxels, *voxels);
+  ASSERT_TRUE(again->has_tube);
+  EXPECT_TRUE(forgotten.expired());  // built anew
+  EXPECT_EQ(again->tube, voxels);
   EXPECT_EQ(again->key, keyOf(7));
 }
 
