@@ -43,15 +43,19 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
     s.place = {id, attrs->position.head<2>(), attrs->position.z(), attrs->distance};
     s.alive = true;
   }
-  // Traversable edges, sorted by slot pair (each pair once: slots are one per place).
+  // Traversable edges, sorted by slot pair (each pair once: slots are one per place). The
+  // graph's edges are walked with their attributes (no copy of the layer's key set, no
+  // look-up per edge): an edge both of whose ends hold a live slot joins two places of the
+  // place layer, so these are the layer's intra-layer edges between places.
   std::vector<std::pair<std::pair<int, int>, double>> edges;
   edges.reserve(edge_length_.size() + 64);
-  for (const dsg::EdgeKey& key : graph.intraLayerEdges(dsg::layout::kPlaceLayer)) {
-    const auto a = slotOf(key.lo), b = slotOf(key.hi);
-    if (!a || !b) continue;
+  for (const auto& [key, e] : graph.edges()) {
+    const auto a = slotOf(key.lo);
+    if (!a) continue;
+    const auto b = slotOf(key.hi);
+    if (!b) continue;
     const Slot& sa = slots_[static_cast<std::size_t>(*a)];
     const Slot& sb = slots_[static_cast<std::size_t>(*b)];
-    const dsg::Edge& e = graph.getEdge(key.lo, key.hi);
     const double clearance = e.attributes.weighted ? e.attributes.weight
                                                    : std::min(sa.place.radius_m, sb.place.radius_m);
     if (clearance < config_.robot_radius_m) continue;

@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "dsgx/places/index.h"
 #include "utility_regions.h"
 
@@ -22,16 +24,20 @@ constexpr std::size_t maskWords(std::size_t voxels_per_block) { return (voxels_p
 std::size_t popcount(std::span<const std::uint64_t> mask);
 
 // One primitive's voxels (a sphere's, a shell's, a segment's tube): its blocks, increasing,
-// each with a non-empty mask.
+// each with a non-empty mask. The first kInlineBlocks blocks' masks at 8^3 voxels a block
+// (a potential-edge segment's tube spans about 3-6) are held inline: a tube, built inside its
+// segment, needs no allocation of its own and is read from the segment's own cache lines.
 struct BlockMasks {
-  std::size_t words = 0;                   // per block (maskWords)
-  std::vector<places::BlockIndex> blocks;  // increasing, distinct
-  std::vector<std::uint64_t> bits;         // `words` per block, in `blocks`' order
+  static constexpr std::size_t kInlineBlocks = 6;
+  static constexpr std::size_t kInlineWords = kInlineBlocks * 8;
+  std::size_t words = 0;  // per block (maskWords)
+  boost::container::small_vector<places::BlockIndex, kInlineBlocks> blocks;  // increasing, distinct
+  boost::container::small_vector<std::uint64_t, kInlineWords> bits;  // `words` per block, in `blocks`' order
 
   std::span<const std::uint64_t> mask(std::size_t k) const {
     return {bits.data() + k * words, words};
   }
-  std::size_t voxels() const { return popcount(bits); }
+  std::size_t voxels() const { return popcount({bits.data(), bits.size()}); }
   bool operator==(const BlockMasks& o) const = default;
 };
 

@@ -385,7 +385,8 @@ TEST_P(RegionVoxelsUnion, OredUnionEqualsThePlainUnion) {
       std::vector<VoxelRef> want;
       for (const std::uint32_t i : e->second) want.emplace_back(e->first, i);
       ASSERT_EQ(region.mask(k).size(), maskWords(kPerBlock));
-      ASSERT_EQ(masksOf(want, kPerBlock).bits,
+      const BlockMasks m = masksOf(want, kPerBlock);
+      ASSERT_EQ(std::vector<std::uint64_t>(m.bits.begin(), m.bits.end()),
                 std::vector<std::uint64_t>(region.mask(k).begin(), region.mask(k).end()));
     }
     previous = std::move(expected);
