@@ -247,7 +247,7 @@ std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double r
   if (2 * (entries_.size() + 1) > index_.size()) reindex(std::max<std::size_t>(1024, 2 * index_.size()));
   Slot& slot = index_[slotOf(key)];
   if (slot.entry == kEmpty) {
-    slot = {key, static_cast<std::uint32_t>(entries_.size())};
+    slot = {static_cast<std::uint32_t>(hashOf(key) >> 32), static_cast<std::uint32_t>(entries_.size())};
     entries_.push_back({key, std::make_shared<SharedSegment>()});
     entries_.back().segment->key = key;
   }
@@ -256,21 +256,33 @@ std::shared_ptr<SharedSegment> SegmentCache::get(const SegmentKey& key, double r
   return s;
 }
 
-std::size_t SegmentCache::slotOf(const SegmentKey& key) const {
+std::uint64_t SegmentCache::hashOf(const SegmentKey& key) {
   // The key's hash mixed (splitmix64's finaliser) so that its low bits pick the slot.
   std::uint64_t h = SegmentKeyHash()(key);
   h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
   h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-  h ^= h >> 31;
+  return h ^ (h >> 31);
+}
+
+std::size_t SegmentCache::slotOf(const SegmentKey& key) const {
+  const std::uint64_t h = hashOf(key);
+  const auto tag = static_cast<std::uint32_t>(h >> 32);
   const std::size_t mask = index_.size() - 1;
   for (std::size_t i = h & mask;; i = (i + 1) & mask)
-    if (index_[i].entry == kEmpty || index_[i].key == key) return i;
+    if (index_[i].entry == kEmpty || (index_[i].tag == tag && entries_[index_[i].entry].key == key))
+      return i;
 }
 
 void SegmentCache::reindex(std::size_t capacity) {
   index_.assign(capacity, Slot{});
-  for (std::size_t e = 0; e < entries_.size(); ++e)
-    index_[slotOf(entries_[e].key)] = {entries_[e].key, static_cast<std::uint32_t>(e)};
+  const std::size_t mask = capacity - 1;
+  for (std::size_t e = 0; e < entries_.size(); ++e) {
+    // Keys are distinct: the first free slot of the probe sequence.
+    const std::uint64_t h = hashOf(entries_[e].key);
+    std::size_t i = h & mask;
+    while (index_[i].entry != kEmpty) i = (i + 1) & mask;
+    index_[i] = {static_cast<std::uint32_t>(h >> 32), static_cast<std::uint32_t>(e)};
+  }
 }
 
 void SegmentCache::clear() {

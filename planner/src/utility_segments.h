@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include <Eigen/Core>
 
 #include "dsgx/places/index.h"
@@ -54,7 +56,11 @@ struct SharedSegment {
   bool blocked = false;
   // The blocks the last check read (a prefix of `samples`' blocks: it stops at the first
   // settled occupied voxel): their generation records and the generations then.
-  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> read;
+  // (Inline up to kInlineReads blocks: a 3 m line reads about 3-6.)
+  static constexpr std::size_t kInlineReads = 6;
+  using Reads = boost::container::small_vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>,
+                                               kInlineReads>;
+  Reads read;
   // The tube's voxels as block masks, inside the segment (no allocation of their own, next
   // to the fields a region's re-OR reads); built on first use while unblocked. A region
   // counts them by address (tubeOf) while unblocked.
@@ -129,10 +135,13 @@ class SegmentCache {
   // insertion allocates nothing but the segment, the sweep walks the dense array and rebuilds
   // the index.
   static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  // A slot holds the key's hash's high 32 bits and its entry (8 bytes: the index of ~150 k
+  // entries stays a few MB, not 32 B a slot); a tag match is confirmed on the entry's key.
   struct Slot {
-    SegmentKey key;
+    std::uint32_t tag = 0;
     std::uint32_t entry = kEmpty;
   };
+  static std::uint64_t hashOf(const SegmentKey& key);
   // The slot of `key`: its entry's, or the free one where it would go.
   std::size_t slotOf(const SegmentKey& key) const;
   // raw_samples_ for `key` (kept when it is the key sampled last).
@@ -160,7 +169,7 @@ class SegmentCache {
   std::vector<std::pair<int, int>> rows_;
   MaskBuilder tube_masks_;
   // The records a re-check takes over from the segment's last check (scratch).
-  std::vector<std::pair<BlockInterestCache::GenerationRef, std::uint64_t>> held_;
+  SharedSegment::Reads held_;
   SegmentKey raw_key_{};
   bool raw_valid_ = false;
 };
