@@ -33,12 +33,12 @@
 //     what no reachable viewpoint removes), until its utility regrows.
 //  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
 //     driving-height frontier (free space continuing unobserved at the robot's body height)
-//     gives candidates whatever their utility: by default (frontier_source "places") the
-//     places with frontier inside their sphere (dsg_planner_frontier.h); with "clusters" the
+//     gives candidates whatever their utility: by default (frontier_source "clusters") the
 //     map's frontier voxels clustered, each cluster attached to its nearest place and looked
 //     at as the sphere about its voxels, from a viewpoint whose camera sees at least
-//     frontier_min_visible_voxels of them (a cluster no sector's viewpoint sees is dropped;
-//     visibility.h). They go through steps 3-5 in one group ranked by their
+//     frontier_min_visible_voxels of them (else from the place itself, else the cluster is
+//     dropped; visibility.h); with "places" the places with frontier inside their sphere
+//     (dsg_planner_frontier.h). They go through steps 3-5 in one group ranked by their
 //     frontier voxels (frontier_rank "voxels"; "room": through step 2 by their own utility);
 //     such a goal is replanned once its cluster (or place) no longer borders unobserved space. Only when none is left is
 //     the answer no_candidates: a doorway place into a room never seen holds 20-30 nats,
@@ -129,12 +129,12 @@ struct DsgPlannerConfig {
   // seen from its door) is no frontier place: office_600, quick, 1800 s, seed 0, the "places"
   // fallback was down to openings of 5-10 voxels after 1300 s with 29 of 32 rooms explored
   // while the voxel-frontier baseline still had 19 141 frontier voxels in 200 clusters.
-  // "clusters" is opt-in (session 12, quick, 3 seeds, README): apartment_2bed's objects rose
-  // from 0.705 to 0.764, but the office's fell from 0.74 to 0.68 (rooms 25.3 -> 25.0 matched)
-  // and the studio test's segmentation matched one room fewer. Session 13, with the viewpoint
-  // test and the place's own view below: apartment_2bed objects 0.739, the office 26 / 23 / 26
-  // rooms (target 27) and objects 0.739, so still opt-in (README).
-  std::string frontier_source = "places";
+  // "clusters" is the default since session 13, with the viewpoint test and the place's own
+  // view below (quick, 3 seeds, README): apartment_2bed objects 0.691 -> 0.739, the studio
+  // 0.725 -> 0.733, the office rooms 25.0 matched either way (26 / 23 / 26) and objects 0.744
+  // -> 0.739; session 12's clusters without the viewpoint test lost the office's objects
+  // (0.68) and made the studio test's segmentation match one room fewer.
+  std::string frontier_source = "clusters";
   int frontier_max_cluster_voxels = 200;
   double frontier_attach_max_m = 2.0;
   // frontier_source "clusters" with the coarse pass: clusters of fewer voxels than this wait
