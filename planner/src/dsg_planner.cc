@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "dsgx/core/log.h"
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/frontier_voxels.h"
 #include "dsgx/planner/trajectory_terms.h"
@@ -194,12 +195,19 @@ std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph&
     const dsg::NodeId key = target->id;
     if (visits_[key] >= config_.max_visits_per_target) {
       dropped_.insert(key);
+      DSGX_DEBUG("planner: target {} (node {}) dropped after {} visits", dsg::NodeSymbol(key).str(),
+                 dsg::NodeSymbol(c.id).str(), visits_[key]);
       continue;
     }
     std::optional<ViewpointSample> s = sampleTarget(*target, c.id, state, cap, visited_.count(key) > 0);
     visited_.erase(key);  // the next sector is taken once per visit
     if (!s) {
       dropped_.insert(key);  // every sector used or blacklisted
+      DSGX_DEBUG("planner: target {} (node {}{}) dropped: no sector gives a viewpoint, centre "
+                 "({:.2f}, {:.2f}, {:.2f})",
+                 dsg::NodeSymbol(key).str(), dsg::NodeSymbol(c.id).str(),
+                 frontier_clusters_.count(c.id) > 0 ? ", a frontier cluster" : "",
+                 target->centre.x(), target->centre.y(), target->centre.z());
       continue;
     }
     s->viewpoint.target = c.id;  // the node the goal serves (replan poll, logs)
