@@ -1,6 +1,7 @@
 #include "dsgx/planner/dsg_planner.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -580,6 +581,7 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
       std::vector<Candidate> early;
       for (const Candidate& c : frontier) {
         const auto it = frontier_clusters_.find(c.id);
+        assert(it != frontier_clusters_.end() && "every cluster candidate has its cluster");
         if (static_cast<int>(it->second.voxels.size()) >= config_.frontier_late_max_voxels) {
           early.push_back(c);
           continue;
