@@ -130,20 +130,29 @@ namespace {
 class LineRows {
  public:
   LineRows(const Eigen::Vector3i& d, double radius_v)
-      : d_(d.cast<double>()), dd_(d_.squaredNorm()), r2_((radius_v + 0.25) * (radius_v + 0.25)) {}
+      : d_(d.cast<double>()), dd_(d_.squaredNorm()), r2_((radius_v + 0.25) * (radius_v + 0.25)) {
+    along_x_ = dd_ == 0.0 || (d_.y() == 0.0 && d_.z() == 0.0);
+    if (along_x_) return;
+    // The quadratic's coefficients' factors, once per segment (multiplications per row, no
+    // division: the run is widened by a voxel each side, far beyond their rounding).
+    inv_dd_ = 1.0 / dd_;
+    const double a = (d_.y() * d_.y() + d_.z() * d_.z()) * inv_dd_;
+    four_a_ = 4.0 * a;
+    inv_2a_ = 1.0 / (2.0 * a);
+    b_per_s_ = -2.0 * d_.x() * inv_dd_;
+  }
   // [x0, x1] cut to the run (x0 > x1: none).
   std::pair<int, int> run(int y, int z, int x0, int x1) const {
-    if (dd_ == 0.0 || (d_.y() == 0.0 && d_.z() == 0.0)) return {x0, x1};  // the line along x
+    if (along_x_) return {x0, x1};  // the line along x
     // |p|^2 - (p.d)^2 / dd <= r2 for p = (x, y, z): a x^2 + b x + c <= 0, a > 0.
     const double s = y * d_.y() + z * d_.z();
-    const double a = (d_.y() * d_.y() + d_.z() * d_.z()) / dd_;
-    const double b = -2.0 * d_.x() * s / dd_;
-    const double c = static_cast<double>(y) * y + static_cast<double>(z) * z - s * s / dd_ - r2_;
-    const double disc = b * b - 4.0 * a * c;
+    const double b = b_per_s_ * s;
+    const double c = static_cast<double>(y) * y + static_cast<double>(z) * z - s * s * inv_dd_ - r2_;
+    const double disc = b * b - four_a_ * c;
     if (disc < 0.0) return {1, 0};
     const double root = std::sqrt(disc);
-    const double lo = std::floor((-b - root) / (2.0 * a)) - 1.0;
-    const double hi = std::ceil((-b + root) / (2.0 * a)) + 1.0;
+    const double lo = std::floor((-b - root) * inv_2a_) - 1.0;
+    const double hi = std::ceil((-b + root) * inv_2a_) + 1.0;
     return {std::max(x0, static_cast<int>(std::max(lo, static_cast<double>(x0)))),
             std::min(x1, static_cast<int>(std::min(hi, static_cast<double>(x1))))};
   }
@@ -152,54 +161,66 @@ class LineRows {
   Eigen::Vector3d d_;
   double dd_;
   double r2_;
+  bool along_x_ = true;
+  double inv_dd_ = 0.0, four_a_ = 0.0, inv_2a_ = 0.0, b_per_s_ = 0.0;
 };
 
-// Calls visit(o) for each voxel o of the tube, in z, y, x order (segmentTube).
+constexpr std::pair<int, int> kNoRun{std::numeric_limits<int>::max(), std::numeric_limits<int>::min()};
+constexpr int kShortRun = 4;  // runs of at most this many voxels are not cut
+
+// Calls visit(o) for each voxel o of the tube: in z, y, x order when `ordered`, else rows in
+// the order the samples reach them (a mask needs no order).
 template <typename Visit>
 void forEachTubeVoxel(const Eigen::Vector3i& d, double radius_v,
-                      const std::vector<Eigen::Vector3i>& samples,
-                      std::vector<std::pair<int, int>>& rows, Visit&& visit) {
+                      const std::vector<Eigen::Vector3i>& samples, TubeRows& rows, bool ordered,
+                      Visit&& visit) {
   // A point of the segment is within 1/8 voxel of a sample, and a sample within 1/2 voxel
   // (per axis) of its sample voxel, so a voxel of the tube is within w = radius_v + 5/8 voxels
   // (per axis) of a sample voxel. Per row (y, z) of the bounding box, those candidates form
   // one run of x (the sample voxels near a row are consecutive along the line, a step apart
-  // in x): only they are tested, in z, y, x order.
+  // in x): only they are tested. Only the rows the samples reach are visited (a diagonal
+  // line's box has ~|d|^2 rows, the line ~|d|), and only they are reset afterwards.
   const int w = static_cast<int>(std::floor(radius_v + 0.625 + 1e-9));
   const Eigen::Vector3i lo = d.cwiseMin(Eigen::Vector3i::Zero()) - Eigen::Vector3i::Constant(w);
   const Eigen::Vector3i hi = d.cwiseMax(Eigen::Vector3i::Zero()) + Eigen::Vector3i::Constant(w);
   const int ny = hi.y() - lo.y() + 1, nz = hi.z() - lo.z() + 1;
-  rows.assign(static_cast<std::size_t>(ny) * nz,
-              {std::numeric_limits<int>::max(), std::numeric_limits<int>::min()});
+  const std::size_t cells = static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
+  if (rows.runs.size() < cells) rows.runs.resize(cells, kNoRun);
+  rows.touched.clear();
   for (const Eigen::Vector3i& v : samples)
     for (int z = v.z() - w; z <= v.z() + w; ++z)
       for (int y = v.y() - w; y <= v.y() + w; ++y) {
-        auto& [x0, x1] = rows[static_cast<std::size_t>(y - lo.y()) +
-                              static_cast<std::size_t>(ny) * static_cast<std::size_t>(z - lo.z())];
+        const std::size_t k = static_cast<std::size_t>(y - lo.y()) +
+                              static_cast<std::size_t>(ny) * static_cast<std::size_t>(z - lo.z());
+        auto& [x0, x1] = rows.runs[k];
+        if (x0 > x1) rows.touched.push_back(static_cast<std::uint32_t>(k));
         x0 = std::min(x0, v.x() - w);
         x1 = std::max(x1, v.x() + w);
       }
+  if (ordered) std::sort(rows.touched.begin(), rows.touched.end());
   const TubeTest inTube(d, radius_v * radius_v);
   const LineRows line(d, radius_v);
   Eigen::Vector3i o;
-  std::size_t k = 0;
-  for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
-    for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y(), ++k) {
-      if (rows[k].first > rows[k].second) continue;
-      const auto [x0, x1] = line.run(o.y(), o.z(), rows[k].first, rows[k].second);
-      for (o.x() = x0; o.x() <= x1; ++o.x())
-        if (inTube(o)) visit(o);
-    }
+  for (const std::uint32_t k : rows.touched) {
+    o.y() = lo.y() + static_cast<int>(k % static_cast<std::uint32_t>(ny));
+    o.z() = lo.z() + static_cast<int>(k / static_cast<std::uint32_t>(ny));
+    // A short run is tested whole (its cut would cost more than the tests it saves).
+    const auto [r0, r1] = rows.runs[k];
+    const auto [x0, x1] = r1 - r0 < kShortRun ? std::pair<int, int>(r0, r1) : line.run(o.y(), o.z(), r0, r1);
+    rows.runs[k] = kNoRun;
+    for (o.x() = x0; o.x() <= x1; ++o.x())
+      if (inTube(o)) visit(o);
+  }
 }
 
 // The tube of the segment from `lo` by `d` as block masks, straight from the test (no list).
 BlockMasks tubeMasks(const places::GlobalIndex& lo, const Eigen::Vector3i& d, double radius_v,
-                     const std::vector<Eigen::Vector3i>& samples,
-                     std::vector<std::pair<int, int>>& rows, const places::GridGeometry& g,
-                     MaskBuilder& builder) {
+                     const std::vector<Eigen::Vector3i>& samples, TubeRows& rows,
+                     const places::GridGeometry& g, MaskBuilder& builder) {
   const auto n = static_cast<std::size_t>(g.voxels_per_side);
   const VoxelAddress address(lo, g);
   builder.begin(n * n * n);
-  forEachTubeVoxel(d, radius_v, samples, rows, [&](const Eigen::Vector3i& o) {
+  forEachTubeVoxel(d, radius_v, samples, rows, false, [&](const Eigen::Vector3i& o) {
     const VoxelRef r = address(o);
     builder.add(r.first, r.second);
   });
@@ -209,15 +230,15 @@ BlockMasks tubeMasks(const places::GlobalIndex& lo, const Eigen::Vector3i& d, do
 }  // namespace
 
 void segmentTube(const Eigen::Vector3i& d, double radius_v,
-                 const std::vector<Eigen::Vector3i>& samples,
-                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube) {
+                 const std::vector<Eigen::Vector3i>& samples, TubeRows& rows,
+                 std::vector<Eigen::Vector3i>& tube) {
   tube.clear();
-  forEachTubeVoxel(d, radius_v, samples, rows, [&](const Eigen::Vector3i& o) { tube.push_back(o); });
+  forEachTubeVoxel(d, radius_v, samples, rows, true, [&](const Eigen::Vector3i& o) { tube.push_back(o); });
 }
 
 std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
                                          const std::vector<Eigen::Vector3i>& samples) {
-  std::vector<std::pair<int, int>> rows;
+  TubeRows rows;
   std::vector<Eigen::Vector3i> tube;
   segmentTube(d, radius_v, samples, rows, tube);
   return tube;

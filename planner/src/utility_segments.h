@@ -86,12 +86,18 @@ inline MaskList tubeOf(const std::shared_ptr<SharedSegment>& s) {
 std::vector<Eigen::Vector3i> segmentSamples(const Eigen::Vector3i& d);
 std::vector<Eigen::Vector3i> segmentTube(const Eigen::Vector3i& d, double radius_v,
                                          const std::vector<Eigen::Vector3i>& samples);
+// Scratch of tube building: per row (y, z) of a segment's box its run of candidate x (every run
+// empty between calls), and the rows a call reached.
+struct TubeRows {
+  std::vector<std::pair<int, int>> runs;
+  std::vector<std::uint32_t> touched;
+};
 // The same into caller-owned buffers (cleared first; `rows` is scratch), so that a cache
 // building many segments allocates only when a segment is longer than any before.
 void segmentSamples(const Eigen::Vector3i& d, std::vector<Eigen::Vector3i>& samples);
 void segmentTube(const Eigen::Vector3i& d, double radius_v,
                  const std::vector<Eigen::Vector3i>& samples,
-                 std::vector<std::pair<int, int>>& rows, std::vector<Eigen::Vector3i>& tube);
+                 TubeRows& rows, std::vector<Eigen::Vector3i>& tube);
 struct SegmentTemplate {
   std::vector<Eigen::Vector3i> tube;
   std::vector<Eigen::Vector3i> samples;
@@ -166,7 +172,7 @@ class SegmentCache {
   // its voxels.
   std::vector<Eigen::Vector3i> raw_samples_;
   std::vector<VoxelRef> samples_;  // raw_samples_ translated by the key's lo
-  std::vector<std::pair<int, int>> rows_;
+  TubeRows rows_;
   MaskBuilder tube_masks_;
   // The records a re-check takes over from the segment's last check (scratch).
   SharedSegment::Reads held_;

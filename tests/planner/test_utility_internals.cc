@@ -133,7 +133,7 @@ TEST(SegmentTemplate, SamplesEqualTheClosedForm) {
 TEST(SegmentTemplate, ReusedBuffersEqualFreshResults) {
   std::mt19937 rng(5);
   std::vector<Eigen::Vector3i> samples, tube;
-  std::vector<std::pair<int, int>> rows;
+  TubeRows rows;
   for (int it = 0; it < 300; ++it) {
     const int range = it % 2 == 0 ? 30 : 3;
     const Eigen::Vector3i d(static_cast<int>(rng() % (2 * range + 1)) - range,
