@@ -152,6 +152,7 @@ std::optional<ViewTarget> DsgPlanner::targetOf(const dsg::SceneGraph& graph,
   if (const auto it = frontier_clusters_.find(c.id); it != frontier_clusters_.end()) {
     ViewTarget view = it->second.view;  // a frontier cluster attached to the place c.id
     view.utility = c.utility;
+    if (config_.frontier_own_memory) view.id = detail::frontierKey(c.id);
     return view;
   }
   const dsg::Node* node = graph.findNode(c.id);
@@ -194,20 +195,37 @@ std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph&
     // draws the same bearings) when a re-extracted place comes back under a new id.
     target->id = memory_->canonicalId(*target);
     const dsg::NodeId key = target->id;
-    if (visits_[key] >= config_.max_visits_per_target) {
+    const bool cluster = frontier_clusters_.count(c.id) > 0;
+    const int max_visits = cluster && config_.frontier_max_visits > 0
+                               ? config_.frontier_max_visits
+                               : config_.max_visits_per_target;
+    if (visits_[key] >= max_visits) {
       dropped_.insert(key);
-      DSGX_DEBUG("planner: target {} (node {}) dropped after {} visits", dsg::NodeSymbol(key).str(),
-                 dsg::NodeSymbol(c.id).str(), visits_[key]);
+      DSGX_DEBUG("planner: t {:.0f} s: target {} (node {}{}) dropped after {} visits, centre "
+                 "({:.2f}, {:.2f}, {:.2f})",
+                 state.sim_time_s, dsg::NodeSymbol(key).str(), dsg::NodeSymbol(c.id).str(),
+                 cluster ? ", a frontier cluster" : "", visits_[key], target->centre.x(),
+                 target->centre.y(), target->centre.z());
       continue;
     }
-    std::optional<ViewpointSample> s = sampleTarget(*target, c.id, state, cap, visited_.count(key) > 0);
+    // frontier_revisit "opening": the second visit of a cluster looks in from the opening.
+    const bool opening = cluster && config_.frontier_revisit == "opening" && visits_[key] == 1;
+    std::optional<ViewpointSample> s =
+        sampleTarget(*target, c.id, state, cap, visited_.count(key) > 0, opening);
     visited_.erase(key);  // the next sector is taken once per visit
+    if (cluster && s)
+      DSGX_DEBUG("planner: t {:.0f} s: frontier cluster {} (node {}) at ({:.2f}, {:.2f}), {} "
+                 "voxels, visits {}: viewpoint ({:.2f}, {:.2f}) yaw {:.2f} sector {}",
+                 state.sim_time_s, dsg::NodeSymbol(key).str(), dsg::NodeSymbol(c.id).str(),
+                 target->centre.x(), target->centre.y(), frontier_clusters_.at(c.id).voxels.size(),
+                 visits_[key], s->viewpoint.pose.xy.x(), s->viewpoint.pose.xy.y(),
+                 s->viewpoint.pose.yaw_rad, s->sector);
     if (!s) {
       dropped_.insert(key);  // every sector used or blacklisted
-      DSGX_DEBUG("planner: target {} (node {}{}) dropped: no sector gives a viewpoint, centre "
-                 "({:.2f}, {:.2f}, {:.2f})",
-                 dsg::NodeSymbol(key).str(), dsg::NodeSymbol(c.id).str(),
-                 frontier_clusters_.count(c.id) > 0 ? ", a frontier cluster" : "",
+      DSGX_DEBUG("planner: t {:.0f} s: target {} (node {}{}) dropped: no sector gives a "
+                 "viewpoint, centre ({:.2f}, {:.2f}, {:.2f})",
+                 state.sim_time_s, dsg::NodeSymbol(key).str(), dsg::NodeSymbol(c.id).str(),
+                 cluster ? ", a frontier cluster" : "",
                  target->centre.x(), target->centre.y(), target->centre.z());
       continue;
     }
@@ -220,14 +238,28 @@ std::vector<ViewpointSample> DsgPlanner::sampleViewpoints(const dsg::SceneGraph&
 
 std::optional<ViewpointSample> DsgPlanner::sampleTarget(const ViewTarget& target,
                                                         dsg::NodeId node, const PlannerState& state,
-                                                        double cap, bool revisit) {
+                                                        double cap, bool revisit,
+                                                        bool opening) {
   const auto cluster = frontier_clusters_.find(node);
   if (cluster != frontier_clusters_.end() && config_.frontier_min_visible_voxels > 0) {
     const detail::ClusterSight sight{config_.frontier_min_visible_voxels,
                                      config_.frontier_max_scored_voxels};
     std::optional<Eigen::Vector2d> place_xy;
-    if (const auto* place = place_paths_.findPlace(node); place && config_.frontier_view_from_place)
-      place_xy = place->xy;
+    const auto* place = place_paths_.findPlace(node);
+    if (place && config_.frontier_view_from_place) place_xy = place->xy;
+    if (opening && clearance_) {
+      // Seen before from outside and still frontier: look in from the opening itself.
+      const Eigen::Vector2d from = place ? place->xy : state.robot.xy;
+      if (const auto pose = detail::openingPose(cluster->second.voxels, *state.map, *clearance_,
+                                                state.floor_z_m, from)) {
+        ViewpointSample at;
+        at.viewpoint.pose = *pose;
+        at.viewpoint.target = target.id;
+        at.viewpoint.utility = target.utility;
+        at.sector = -2;  // no sector: the opening
+        return at;
+      }
+    }
     return detail::observableViewpoint(*sampler_, target, cluster->second.voxels, *state.map,
                                        state.robot.xy, state.floor_z_m, cap, revisit, sight,
                                        place_xy);
@@ -346,6 +378,9 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
   const std::vector<places::FrontierCluster> clusters = places::clusterFrontiers(
       frontier_extractor_->voxels(), geometry, config_.frontier_max_cluster_voxels,
       config_.frontier_min_voxels);
+  for (const places::FrontierCluster& c : clusters)
+    DSGX_DEBUG("planner: t {:.0f} s: raw frontier cluster centre ({:.2f}, {:.2f}, {:.2f}), {} voxels",
+               state.sim_time_s, c.centroid.x(), c.centroid.y(), c.centroid.z(), c.voxels.size());
   // A cluster is looked at as a place would be: no smaller than a doorway place's sphere.
   constexpr double kMinViewRadiusM = 0.3;
   std::vector<Candidate> out;
@@ -355,6 +390,9 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
     const EntityUtility* own = utility_.findEntity(t.place);
     out.push_back({t.place, by_voxels ? static_cast<double>(t.voxels.size()) * std::log(2.0)
                                       : (own ? own->own_utility : 0.0)});
+    DSGX_DEBUG("planner: t {:.0f} s: frontier cluster at ({:.2f}, {:.2f}), {} voxels, place {}",
+               state.sim_time_s, t.view.centre.x(), t.view.centre.y(), t.voxels.size(),
+               dsg::NodeSymbol(t.place).str());
     frontier_clusters_[t.place] = {t.view, std::move(t.voxels)};
   }
   std::stable_sort(out.begin(), out.end(),
@@ -423,7 +461,13 @@ bool DsgPlanner::decideAmong(std::vector<Group> groups, const PlannerState& stat
                           poses[b].yaw_rad, config_.tsp.turn_weight_m_per_rad)
                 : kUnreachableCost;
       }
-    const TspSolution tour = solveTour(problem, config_.tsp);
+    TspSolution tour;
+    const bool by_gain = frontier_goal_ && config_.frontier_order == "gain_per_cost";
+    if (by_gain) {
+      tour.order = detail::gainPerCostOrder(problem, config_.frontier_gain_offset_m);
+    } else {
+      tour = solveTour(problem, config_.tsp);
+    }
     last_.tsp_exact = tour.exact;
     NavigationMaps maps;
     maps.places = &place_paths_;
@@ -459,7 +503,10 @@ bool DsgPlanner::decideAmong(std::vector<Group> groups, const PlannerState& stat
           "{:.1f} m path; {} viewpoints ordered{}",
           last_.candidates, last_.groups, last_.room ? dsg::symbolName(last_.room) : "-",
           last_.room_utility, dsg::symbolName(s.viewpoint.target), s.viewpoint.utility,
-          nav.length_m, n, tour.exact ? " (exact TSP)" : "");
+          nav.length_m, n, by_gain ? " (by gain per cost)" : tour.exact ? " (exact TSP)" : "");
+      DSGX_DEBUG("planner: t {:.0f} s: goal {} at ({:.2f}, {:.2f}) yaw {:.2f}", state.sim_time_s,
+                 dsg::symbolName(s.viewpoint.target), s.viewpoint.pose.xy.x(),
+                 s.viewpoint.pose.xy.y(), s.viewpoint.pose.yaw_rad);
       current_room_ = group->room;
       current_goal_ = s.viewpoint;
       current_keyed_ = keyed[tour.order[k] - 1];

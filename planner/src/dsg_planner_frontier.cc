@@ -116,4 +116,43 @@ std::optional<ViewpointSample> observableViewpoint(
   return std::nullopt;
 }
 
+std::optional<Pose2> openingPose(const std::vector<places::GlobalIndex>& voxels,
+                                 const places::VoxelMap& map, const EsdfClearance& clearance,
+                                 double floor_z_m, const Eigen::Vector2d& from_xy,
+                                 const OpeningRule& rule) {
+  if (voxels.empty()) return std::nullopt;
+  const places::GridGeometry& grid = map.geometry();
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  Eigen::Vector2d open = Eigen::Vector2d::Zero();
+  constexpr int kSideways[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const places::GlobalIndex& g : voxels) {
+    centroid += grid.centerOf(g).head<2>();
+    for (const auto& d : kSideways)
+      if (unobserved(map, {g.x + d[0], g.y + d[1], g.z})) open += Eigen::Vector2d(d[0], d[1]);
+  }
+  centroid /= static_cast<double>(voxels.size());
+  if (open.norm() < 1e-9) open = centroid - from_xy;
+  if (open.norm() < 1e-9) return std::nullopt;
+  open.normalize();
+  const double yaw = std::atan2(open.y(), open.x());
+  for (double s = 0.0; s <= rule.max_setback_m + 1e-9; s += rule.step_m) {
+    const Eigen::Vector2d xy = centroid - s * open;
+    if (clearance.isFree(xy, floor_z_m)) return Pose2{xy, yaw};
+  }
+  return std::nullopt;
+}
+
+std::vector<std::size_t> gainPerCostOrder(const TspProblem& problem, double offset_m) {
+  const std::size_t n = problem.utility.size() - 1;
+  std::vector<double> gain(n + 1, 0.0);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 1; i <= n; ++i) {
+    gain[i] = problem.utility[i] / (problem.cost(0, i) + offset_m);
+    order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&gain](std::size_t a, std::size_t b) { return gain[a] > gain[b]; });
+  return order;
+}
+
 }  // namespace dsgx::planner::detail

@@ -30,6 +30,8 @@
 #include "dsgx/places/frontier_voxels.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/planner/place_paths.h"
+#include "dsgx/planner/traversability.h"
+#include "dsgx/planner/tsp.h"
 #include "dsgx/planner/viewpoints.h"
 
 namespace dsgx::planner::detail {
@@ -92,5 +94,31 @@ std::optional<ViewpointSample> observableViewpoint(
     const std::vector<places::GlobalIndex>& voxels, const places::VoxelMap& map,
     const Eigen::Vector2d& robot_xy, double floor_z_m, double max_distance_m, bool revisit,
     const ClusterSight& sight, const std::optional<Eigen::Vector2d>& place_xy = std::nullopt);
+
+// Where a frontier cluster opens onto unobserved space, looked into from the cluster itself
+// (DsgPlanner's frontier_revisit "opening"). A cluster seen once from outside whose frontier
+// persists is usually a doorway into a room never entered, looked at obliquely from the
+// corridor: every sector's viewpoint stays in the corridor, and the room behind stays unseen.
+// The opening's direction is the sum over the cluster's voxels of the offsets to their
+// unobserved sideways neighbours (x, y), normalised; without any it is the direction
+// `from_xy` -> the cluster's centroid. The pose faces that direction from the first point on
+// the line centroid - s x direction, s = 0, step_m, ... up to max_setback_m [m] (back into the
+// observed space), where the robot fits (EsdfClearance::isFree); nullopt when none does.
+struct OpeningRule {
+  double step_m = 0.25;
+  double max_setback_m = 1.0;
+};
+std::optional<Pose2> openingPose(const std::vector<places::GlobalIndex>& voxels,
+                                 const places::VoxelMap& map, const EsdfClearance& clearance,
+                                 double floor_z_m, const Eigen::Vector2d& from_xy,
+                                 const OpeningRule& rule = {});
+
+// The frontier fallback's order with frontier_order "gain_per_cost" (as the voxel-frontier
+// baseline ranks its clusters): the viewpoints 1..n of `problem` by decreasing utility / (leg
+// cost from the robot, node 0, + offset_m) (ties: the lower index). Unlike the TSP's open path,
+// whose first leg may head for the far end of a sweep, the robot goes where the frontier pays
+// most for its way: a doorway place beside it is not passed over for 1 500 s (office_600,
+// seed 1, README).
+std::vector<std::size_t> gainPerCostOrder(const TspProblem& problem, double offset_m);
 
 }  // namespace dsgx::planner::detail

@@ -10,7 +10,7 @@ dsg::NodeId TargetMemory::canonicalId(const ViewTarget& target) const {
   dsg::NodeId best = target.id;
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& [id, e] : entries_) {  // sorted ids: ties keep the lower one
-    if (e.object != target.object) continue;
+    if (e.object != target.object || e.prefix != dsg::NodeSymbol(target.id).prefix()) continue;
     const double d = (e.centre - target.centre).norm();
     const double reach = std::max(match_distance_m_, match_radius_fraction_ * std::min(e.radius_m, target.radius_m));
     if (d < reach && d < best_d) {
@@ -22,7 +22,7 @@ dsg::NodeId TargetMemory::canonicalId(const ViewTarget& target) const {
 }
 
 void TargetMemory::remember(dsg::NodeId canonical, const ViewTarget& target) {
-  entries_.try_emplace(canonical, Entry{target.centre, target.radius_m, target.object});
+  entries_.try_emplace(canonical, Entry{target.centre, target.radius_m, target.object, dsg::NodeSymbol(canonical).prefix()});
 }
 
 }  // namespace dsgx::planner::detail

@@ -10,7 +10,8 @@
 // within 0.5 m of an earlier goal with another id, and the robot spent 250 of 300 s
 // revisiting the tall free space of one room whose upper voxels its camera cannot see.
 //
-// A target is the same as a remembered one of the same kind (place or object) when their
+// A target is the same as a remembered one of the same kind (place, object, or frontier
+// cluster: the id's symbol prefix, see frontierKey) when their
 // centres are closer than max(match_distance_m, match_radius_fraction x the smaller radius).
 // With the fraction 1 (DsgPlanner's default) each centre lies inside the other's sphere: the
 // tall free space of a room holds many overlapping places (centres 0.1-1 m apart, radii
@@ -27,6 +28,13 @@
 #include "dsgx/planner/viewpoints.h"
 
 namespace dsgx::planner::detail {
+
+// The id a frontier cluster attached to `place` is remembered under when its visits are its
+// own (DsgPlanner's frontier_own_memory): the place's index under prefix kFrontierPrefix.
+inline constexpr char kFrontierPrefix = 'f';
+inline dsg::NodeId frontierKey(dsg::NodeId place) {
+  return dsg::NodeSymbol(kFrontierPrefix, dsg::NodeSymbol(place).index());
+}
 
 class TargetMemory {
  public:
@@ -45,6 +53,7 @@ class TargetMemory {
     Eigen::Vector3d centre;
     double radius_m = 0.0;
     bool object = false;
+    char prefix = 0;  // of the id remembered: the kind
   };
   double match_distance_m_;
   double match_radius_fraction_;

@@ -196,12 +196,15 @@ places::VoxelMap roomMap(const std::string& obstacle) {
   return map;
 }
 
-std::vector<GlobalIndex> roomCluster() {
+// The voxels x in [x_lo, x_hi), z in [z_lo, z_hi) of the row y.
+std::vector<GlobalIndex> rowCluster(int y, int x_lo, int x_hi, int z_lo, int z_hi) {
   std::vector<GlobalIndex> out;
-  for (int z = 5; z < 10; ++z)
-    for (int x = 28; x < 33; ++x) out.emplace_back(x, 30, z);
+  for (int z = z_lo; z < z_hi; ++z)
+    for (int x = x_lo; x < x_hi; ++x) out.emplace_back(x, y, z);
   return out;
 }
+
+std::vector<GlobalIndex> roomCluster() { return rowCluster(30, 28, 33, 5, 10); }
 
 // Samples the cluster's target from a robot at (3.05, 0.5), below the cluster: the nearest
 // sector is the one towards -y. One place covers the room (the sampler's free space).
@@ -293,6 +296,94 @@ TEST(DrivingFrontier, AClusterNoSectorSeesIsLookedAtFromItsPlace) {
   EXPECT_FALSE(without.sample(4).has_value());
   RoomSight more("box", "behind");
   EXPECT_FALSE(more.sample(static_cast<int>(seen) + 1, door).has_value());
+}
+
+// The corridor's ESDF: every free voxel observed, at the distance from its centre to the
+// nearest wall voxel's centre (walls of the same height only: the corridor's are vertical).
+places::Layer<places::EsdfVoxel> corridorEsdf(const places::GridGeometry& geometry) {
+  places::Layer<places::EsdfVoxel> esdf(geometry);
+  std::vector<Eigen::Vector2d> walls;
+  for (int y = -1; y <= 15; ++y)
+    for (int x = -1; x <= 40; ++x)
+      if (inWall(x, y, 0)) walls.emplace_back((x + 0.5) * 0.1, (y + 0.5) * 0.1);
+  for (int y = 0; y < 15; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const Eigen::Vector2d c((x + 0.5) * 0.1, (y + 0.5) * 0.1);
+      double d = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& w : walls) d = std::min(d, (w - c).norm());
+      for (int z = 0; z < 15; ++z) {
+        places::EsdfVoxel& v = esdf.allocateVoxel(GlobalIndex(x, y, z));
+        v.observed = true;
+        v.distance_m = static_cast<float>(d);
+      }
+    }
+  return esdf;
+}
+
+// The doorway's frontier: the corridor's free voxels in front of it (y = 0, x 10-18), whose
+// neighbour in the doorway (y = -1) is unobserved, in the driving band (z 3-11).
+std::vector<GlobalIndex> doorwayCluster() { return rowCluster(0, 10, 19, 3, 12); }
+
+// A room seen only through its door: the pose that looks into it stands at the doorway's
+// cluster (centroid (1.45, 0.05)) facing the unobserved side (-y), set back into the corridor
+// by the first step at which the robot fits; the jambs' centres are 0.51 m from the centroid.
+TEST(DrivingFrontier, AnOpeningIsLookedIntoFromTheClusterFacingTheUnobservedSide) {
+  const places::VoxelMap map = corridorMap();
+  const places::Layer<places::EsdfVoxel> esdf = corridorEsdf(map.geometry());
+  const Eigen::Vector2d from(1.45, 1.0);  // the attached place, in the corridor
+  ClearanceConfig small;
+  small.robot_radius_m = 0.2;
+  auto pose = openingPose(doorwayCluster(), map, EsdfClearance(esdf, small), 0.0, from);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->xy.x(), 1.45, 1e-9);
+  EXPECT_NEAR(pose->xy.y(), 0.05, 1e-9);
+  EXPECT_NEAR(pose->yaw_rad, -M_PI / 2, 1e-9);
+  // A robot of 0.55 m does not fit at the doorway: one step (0.25 m) back it does (0.58 m or
+  // more from the jambs).
+  ClearanceConfig wide = small;
+  wide.robot_radius_m = 0.55;
+  pose = openingPose(doorwayCluster(), map, EsdfClearance(esdf, wide), 0.0, from);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->xy.y(), 0.30, 1e-9);
+  EXPECT_NEAR(pose->yaw_rad, -M_PI / 2, 1e-9);
+  // Nowhere on the line is 0.9 m from every wall: 1.55 - y from the far wall, and at least
+  // 0.9 m from the jambs takes y >= 0.70 m.
+  ClearanceConfig huge = small;
+  huge.robot_radius_m = 0.9;
+  EXPECT_FALSE(openingPose(doorwayCluster(), map, EsdfClearance(esdf, huge), 0.0, from));
+  // A shorter set-back limit gives up sooner.
+  EXPECT_FALSE(openingPose(doorwayCluster(), map, EsdfClearance(esdf, wide), 0.0, from,
+                           OpeningRule{0.25, 0.2}));
+}
+
+// Voxels with no unobserved sideways neighbour give no opening's direction: the pose faces
+// from the attached place to the cluster, at the cluster's centroid.
+TEST(DrivingFrontier, AClusterWithoutAnUnobservedSideIsFacedFromItsPlace) {
+  const places::VoxelMap map = corridorMap();
+  const places::Layer<places::EsdfVoxel> esdf = corridorEsdf(map.geometry());
+  const std::vector<GlobalIndex> inner{{30, 7, 5}, {31, 7, 5}, {32, 7, 5}};
+  const auto pose = openingPose(inner, map, EsdfClearance(esdf, ClearanceConfig{}), 0.0,
+                                Eigen::Vector2d(2.15, 0.75));
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->xy.x(), 3.15, 1e-9);
+  EXPECT_NEAR(pose->xy.y(), 0.75, 1e-9);
+  EXPECT_NEAR(pose->yaw_rad, 0.0, 1e-9);
+  EXPECT_FALSE(openingPose({}, map, EsdfClearance(esdf, ClearanceConfig{}), 0.0, {0.0, 0.0}));
+}
+
+// gain_per_cost: utility / (cost from the robot + offset). Viewpoint 1: 100 nats 9 m away
+// (10 per metre with the 1 m offset); 2: 30 nats 2 m away (10, a tie: the lower index first);
+// 3: 40 nats 1 m away (20). The legs between viewpoints do not count.
+TEST(DrivingFrontier, GainPerCostOrdersByUtilityPerMetreFromTheRobot) {
+  TspProblem problem;
+  problem.cost = Eigen::MatrixXd::Constant(4, 4, 50.0);
+  problem.cost(0, 1) = 9.0;
+  problem.cost(0, 2) = 2.0;
+  problem.cost(0, 3) = 1.0;
+  problem.utility = {0.0, 100.0, 30.0, 40.0};
+  EXPECT_EQ(gainPerCostOrder(problem, 1.0), (std::vector<std::size_t>{3, 1, 2}));
+  // A larger offset favours utility: 100/19 > 40/11 > 30/12.
+  EXPECT_EQ(gainPerCostOrder(problem, 10.0), (std::vector<std::size_t>{1, 3, 2}));
 }
 
 }  // namespace

@@ -357,5 +357,27 @@ TEST(TargetMemory, NearestEntryWinsAndEntriesKeepTheirFirstCentre) {
   EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(3, {9.0, 9.0, 1.0}, 0.2)), 3u);
 }
 
+// A frontier cluster remembered under its own key (frontierKey, frontier_own_memory) is
+// another kind of target than the place it attaches to: a visit of the doorway place leaves
+// the cluster of the room behind it unvisited, and the other way round.
+TEST(TargetMemory, AFrontierClusterIsNotThePlaceItAttachesTo) {
+  detail::TargetMemory memory(0.5, 1.0);
+  const dsg::NodeId place = dsg::NodeSymbol(dsg::layout::kPlacePrefix, 4);
+  memory.remember(place, ViewTarget::sphere(place, {2.0, 1.0, 1.0}, 0.9));
+  const dsg::NodeId key = detail::frontierKey(place);
+  EXPECT_NE(key, place);
+  EXPECT_EQ(dsg::NodeSymbol(key).index(), 4u);
+  // 0.3 m from the place's centre: the place itself, but not the cluster.
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(dsg::NodeSymbol(dsg::layout::kPlacePrefix, 9),
+                                                  {2.3, 1.0, 1.0}, 0.5)),
+            place);
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(key, {2.3, 1.0, 1.0}, 0.5)), key);
+  // Clusters match clusters as places match places.
+  memory.remember(key, ViewTarget::sphere(key, {2.3, 1.0, 1.0}, 0.5));
+  const dsg::NodeId other = detail::frontierKey(dsg::NodeSymbol(dsg::layout::kPlacePrefix, 12));
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(other, {2.6, 1.0, 1.0}, 0.5)), key);
+  EXPECT_EQ(memory.canonicalId(ViewTarget::sphere(other, {3.2, 1.0, 1.0}, 0.5)), other);
+}
+
 }  // namespace
 }  // namespace dsgx::planner

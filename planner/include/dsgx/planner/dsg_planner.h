@@ -155,6 +155,22 @@ struct DsgPlannerConfig {
   // place's centre facing it is tried before the cluster is dropped (a doorway place into a
   // room seen only obliquely from the corridor; dsg_planner_frontier.h).
   bool frontier_view_from_place = true;
+  // frontier_source "clusters": a doorway into a room never entered, looked at once from the
+  // corridor, keeps its frontier and was dropped after its one visit (max_visits_per_target).
+  // frontier_own_memory: a cluster's visits, sectors and drop are its own (clusters are matched
+  // only with clusters, target_memory.h), not those of the place it attaches to.
+  // frontier_max_visits: viewpoints a cluster gets before it is dropped (0: max_visits_per_target).
+  // frontier_revisit "opening": a cluster visited before is looked at from the cluster itself,
+  // facing its unobserved side (the doorway, facing into the room; dsg_planner_frontier.h),
+  // before any further sector; "sectors": the next sector, as any target.
+  bool frontier_own_memory = false;
+  int frontier_max_visits = 0;
+  std::string frontier_revisit = "sectors";
+  // The order in which the fallback's viewpoints are tried: "tsp" (step 4, as any group's) or
+  // "gain_per_cost": by utility / (path cost from the robot + frontier_gain_offset_m), as the
+  // voxel-frontier baseline ranks its clusters (dsg_planner_frontier.h).
+  std::string frontier_order = "tsp";
+  double frontier_gain_offset_m = 1.0;
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,
   // until its utility grows by room_stall_regrow_fraction (room_progress.h); 0 s: off.
@@ -233,6 +249,19 @@ struct DsgPlannerConfig {
             Range{0.0, 100.0});
     v.field("frontier_view_from_place", frontier_view_from_place,
             "a frontier cluster no sector sees is looked at from its place (clusters)");
+    v.field("frontier_own_memory", frontier_own_memory,
+            "a frontier cluster's visits are its own, not its place's (clusters)");
+    v.field("frontier_max_visits", frontier_max_visits,
+            "viewpoints a frontier cluster gets, 0 = max_visits_per_target (clusters)",
+            Range{0, 100});
+    v.field("frontier_revisit", frontier_revisit,
+            "a revisited frontier cluster: the next sector, or from its opening (clusters)",
+            OneOf{{"sectors", "opening"}});
+    v.field("frontier_order", frontier_order,
+            "the fallback's viewpoints: by the TSP, or by utility per path cost (clusters)",
+            OneOf{{"tsp", "gain_per_cost"}});
+    v.field("frontier_gain_offset_m", frontier_gain_offset_m,
+            "added to a frontier viewpoint's path cost in gain_per_cost [m]", Range{0.01, 1000.0});
     v.field("room_stall_window_s", room_stall_window_s,
             "time in a room between stall checks, 0 = off [s]", Range{0.0, 1e6});
     v.field("room_stall_min_drop_fraction", room_stall_min_drop_fraction,
@@ -307,9 +336,11 @@ class DsgPlanner : public Planner {
                                                 std::vector<ViewTarget>& keyed);
   // A viewpoint of `target` (candidate node `node`) in the nearest usable sector, past the last
   // one with `revisit`; a frontier cluster's only where its camera sees the cluster
-  // (frontier_min_visible_voxels). Nullopt: no sector left.
+  // (frontier_min_visible_voxels), or with `opening` from the cluster facing its unobserved
+  // side first (frontier_revisit). Nullopt: no sector left.
   std::optional<ViewpointSample> sampleTarget(const ViewTarget& target, dsg::NodeId node,
-                                              const PlannerState& state, double cap, bool revisit);
+                                              const PlannerState& state, double cap, bool revisit,
+                                              bool opening = false);
   // Counts a visit (reached or given up on) of the target remembered as keyed.id.
   void countVisit(const ViewTarget& keyed);
   // Chooses a goal among `groups` (room, viewpoints, TSP, path) into `result`; false when none
