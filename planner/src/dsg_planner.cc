@@ -361,7 +361,8 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
     own[id] = e.own_utility;
   }
   std::vector<Candidate> out;
-  const bool by_voxels = config_.frontier_rank == "voxels";
+  const bool by_voxels = config_.frontier_rank != "room";
+  const bool behind = config_.frontier_rank == "opening";
   for (const detail::FrontierPlace& f :
        detail::frontierPlaces(*state.graph, *state.map, ids, frontierBand(state),
                               static_cast<std::size_t>(config_.frontier_min_voxels)))
@@ -384,12 +385,19 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
   // A cluster is looked at as a place would be: no smaller than a doorway place's sphere.
   constexpr double kMinViewRadiusM = 0.3;
   std::vector<Candidate> out;
-  const bool by_voxels = config_.frontier_rank == "voxels";
+  const bool by_voxels = config_.frontier_rank != "room";
+  const bool behind = config_.frontier_rank == "opening";
   for (detail::FrontierClusterTarget& t : detail::attachFrontierClusters(
            clusters, place_paths_, geometry, config_.frontier_attach_max_m, kMinViewRadiusM)) {
     const EntityUtility* own = utility_.findEntity(t.place);
-    out.push_back({t.place, by_voxels ? static_cast<double>(t.voxels.size()) * std::log(2.0)
-                                      : (own ? own->own_utility : 0.0)});
+    double voxels = static_cast<double>(t.voxels.size());
+    if (behind) {
+      const auto* place = place_paths_.findPlace(t.place);
+      const auto opening =
+          detail::openingOf(t.voxels, *state.map, place ? place->xy : state.robot.xy);
+      if (opening) voxels += static_cast<double>(detail::unobservedBehind(*opening, *state.map));
+    }
+    out.push_back({t.place, by_voxels ? voxels * std::log(2.0) : (own ? own->own_utility : 0.0)});
     DSGX_DEBUG("planner: t {:.0f} s: frontier cluster at ({:.2f}, {:.2f}), {} voxels, place {}",
                state.sim_time_s, t.view.centre.x(), t.view.centre.y(), t.voxels.size(),
                dsg::NodeSymbol(t.place).str());

@@ -116,30 +116,74 @@ std::optional<ViewpointSample> observableViewpoint(
   return std::nullopt;
 }
 
+std::optional<Opening> openingOf(const std::vector<places::GlobalIndex>& voxels,
+                                 const places::VoxelMap& map, const Eigen::Vector2d& from_xy) {
+  if (voxels.empty()) return std::nullopt;
+  const places::GridGeometry& grid = map.geometry();
+  Opening out;
+  out.direction = Eigen::Vector2d::Zero();  // the sum of the offsets to unobserved neighbours
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  constexpr int kSideways[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const places::GlobalIndex& g : voxels) {
+    centroid += grid.centerOf(g);
+    for (const auto& d : kSideways)
+      if (unobserved(map, {g.x + d[0], g.y + d[1], g.z})) out.direction += Eigen::Vector2d(d[0], d[1]);
+  }
+  centroid /= static_cast<double>(voxels.size());
+  out.centroid = centroid.head<2>();
+  out.z_m = centroid.z();
+  if (out.direction.norm() < 1e-9) out.direction = out.centroid - from_xy;
+  if (out.direction.norm() < 1e-9) return std::nullopt;
+  out.direction.normalize();
+  return out;
+}
+
 std::optional<Pose2> openingPose(const std::vector<places::GlobalIndex>& voxels,
                                  const places::VoxelMap& map, const EsdfClearance& clearance,
                                  double floor_z_m, const Eigen::Vector2d& from_xy,
                                  const OpeningRule& rule) {
-  if (voxels.empty()) return std::nullopt;
-  const places::GridGeometry& grid = map.geometry();
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  Eigen::Vector2d open = Eigen::Vector2d::Zero();
-  constexpr int kSideways[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  for (const places::GlobalIndex& g : voxels) {
-    centroid += grid.centerOf(g).head<2>();
-    for (const auto& d : kSideways)
-      if (unobserved(map, {g.x + d[0], g.y + d[1], g.z})) open += Eigen::Vector2d(d[0], d[1]);
-  }
-  centroid /= static_cast<double>(voxels.size());
-  if (open.norm() < 1e-9) open = centroid - from_xy;
-  if (open.norm() < 1e-9) return std::nullopt;
-  open.normalize();
-  const double yaw = std::atan2(open.y(), open.x());
-  for (double s = 0.0; s <= rule.max_setback_m + 1e-9; s += rule.step_m) {
-    const Eigen::Vector2d xy = centroid - s * open;
-    if (clearance.isFree(xy, floor_z_m)) return Pose2{xy, yaw};
-  }
+  const std::optional<Opening> opening = openingOf(voxels, map, from_xy);
+  if (!opening) return std::nullopt;
+  const Eigen::Vector2d& centroid = opening->centroid;
+  const double yaw = std::atan2(opening->direction.y(), opening->direction.x());
+  // Back from the opening first; then towards the attached place (the way the robot came, when
+  // a door jamb stands behind the cluster).
+  std::vector<Eigen::Vector2d> backs{-opening->direction};
+  if ((from_xy - centroid).norm() > 1e-9) backs.push_back((from_xy - centroid).normalized());
+  for (const Eigen::Vector2d& back : backs)
+    for (double s = 0.0; s <= rule.max_setback_m + 1e-9; s += rule.step_m) {
+      const Eigen::Vector2d xy = centroid + s * back;
+      if (clearance.isFree(xy, floor_z_m)) return Pose2{xy, yaw};
+    }
   return std::nullopt;
+}
+
+std::size_t unobservedBehind(const Opening& opening, const places::VoxelMap& map,
+                             const BehindRule& rule) {
+  const places::GridGeometry& grid = map.geometry();
+  const double step = grid.voxel_size_m;
+  const double mid = std::atan2(opening.direction.y(), opening.direction.x());
+  std::size_t count = 0;
+  for (int k = 0; k < rule.rays; ++k) {
+    const double a = rule.rays == 1 ? mid
+                                    : mid - rule.half_angle_rad +
+                                          2.0 * rule.half_angle_rad * k / (rule.rays - 1);
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    std::optional<places::GlobalIndex> last;
+    for (double s = step; s <= rule.max_distance_m + 1e-9; s += step) {
+      const Eigen::Vector2d xy = opening.centroid + s * u;
+      const places::GlobalIndex g = grid.globalIndexOf({xy.x(), xy.y(), opening.z_m});
+      if (last && *last == g) continue;
+      last = g;
+      const places::OccupancyVoxel* v = map.occupancy().findVoxel(g);
+      if (v == nullptr || !v->observed) {
+        ++count;
+      } else if (v->log_odds >= 0.0f) {
+        break;  // a surface: what lies beyond is another room's
+      }
+    }
+  }
+  return count;
 }
 
 std::vector<std::size_t> gainPerCostOrder(const TspProblem& problem, double offset_m) {

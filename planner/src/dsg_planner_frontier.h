@@ -101,9 +101,19 @@ std::optional<ViewpointSample> observableViewpoint(
 // corridor: every sector's viewpoint stays in the corridor, and the room behind stays unseen.
 // The opening's direction is the sum over the cluster's voxels of the offsets to their
 // unobserved sideways neighbours (x, y), normalised; without any it is the direction
-// `from_xy` -> the cluster's centroid. The pose faces that direction from the first point on
-// the line centroid - s x direction, s = 0, step_m, ... up to max_setback_m [m] (back into the
-// observed space), where the robot fits (EsdfClearance::isFree); nullopt when none does.
+// `from_xy` (the attached place) -> the cluster's centroid. The pose faces that direction
+// from the first point on the line centroid - s x direction, s = 0, step_m, ... up to
+// max_setback_m [m] (back into the observed space), else on the line from the centroid towards
+// `from_xy` (a door jamb behind a cluster just inside a room), where the robot fits
+// (EsdfClearance::isFree); nullopt when none does.
+struct Opening {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();   // of the cluster's voxel centres [m]
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();  // unit, towards the unobserved side
+  double z_m = 0.0;                                      // the voxel centres' mean height [m]
+};
+// The cluster's opening (nullopt: no voxels, or no direction at all).
+std::optional<Opening> openingOf(const std::vector<places::GlobalIndex>& voxels,
+                                 const places::VoxelMap& map, const Eigen::Vector2d& from_xy);
 struct OpeningRule {
   double step_m = 0.25;
   double max_setback_m = 1.0;
@@ -112,6 +122,21 @@ std::optional<Pose2> openingPose(const std::vector<places::GlobalIndex>& voxels,
                                  const places::VoxelMap& map, const EsdfClearance& clearance,
                                  double floor_z_m, const Eigen::Vector2d& from_xy,
                                  const OpeningRule& rule = {});
+
+// How much unobserved space lies behind an opening (DsgPlanner's frontier_rank "opening"):
+// `rays` horizontal rays at the opening's height, spread evenly over direction +- half_angle_rad
+// (one ray: the direction itself), each walked in steps of one voxel from the centroid up to
+// max_distance_m; the distinct unobserved voxels a ray crosses count, observed free ones are
+// passed, the first occupied one ends the ray. A doorway into a room never seen counts most of
+// its rays' length (13 rays x 30 voxels at 3 m); a hole under a table, closed by observed floor
+// and furniture beyond, a few voxels per ray.
+struct BehindRule {
+  int rays = 13;
+  double half_angle_rad = 1.5707963267948966;  // pi / 2: the half-plane in front
+  double max_distance_m = 3.0;
+};
+std::size_t unobservedBehind(const Opening& opening, const places::VoxelMap& map,
+                             const BehindRule& rule = {});
 
 // The frontier fallback's order with frontier_order "gain_per_cost" (as the voxel-frontier
 // baseline ranks its clusters): the viewpoints 1..n of `problem` by decreasing utility / (leg

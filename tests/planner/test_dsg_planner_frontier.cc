@@ -356,6 +356,42 @@ TEST(DrivingFrontier, AnOpeningIsLookedIntoFromTheClusterFacingTheUnobservedSide
                            OpeningRule{0.25, 0.2}));
 }
 
+// A post on the line back from the doorway (the column x = 1.45 m, y 0-1.05 m, inside an
+// obstacle): the pose is taken on the line towards the attached place instead, still facing
+// the opening; 0.25 m along it the robot fits.
+TEST(DrivingFrontier, AnOpeningBlockedBehindIsLookedIntoFromTheWayToItsPlace) {
+  const places::VoxelMap map = corridorMap();
+  places::Layer<places::EsdfVoxel> esdf = corridorEsdf(map.geometry());
+  for (int y = 0; y <= 10; ++y)
+    for (int z = 0; z < 15; ++z) esdf.allocateVoxel(GlobalIndex(14, y, z)).inside = true;
+  const Eigen::Vector2d from(2.45, 1.05);
+  const auto pose = openingPose(doorwayCluster(), map, EsdfClearance(esdf, ClearanceConfig{}),
+                                0.0, from);
+  ASSERT_TRUE(pose.has_value());
+  const Eigen::Vector2d expected = Eigen::Vector2d(1.45, 0.05) + 0.25 * Eigen::Vector2d(1, 1).normalized();
+  EXPECT_NEAR((pose->xy - expected).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(pose->yaw_rad, -M_PI / 2, 1e-9);
+}
+
+// Behind the doorway nothing is observed: the one ray straight through it crosses 30 unobserved
+// voxels in 3 m (y -0.05 to -2.95 m). Along the corridor (+x) every voxel is observed free up to
+// the end wall: nothing. The half-plane's 13 rays count more than the one, less than 13 x 30
+// (the rays beside the doorway end at the wall y = -1).
+TEST(DrivingFrontier, UnobservedBehindCountsWhatLiesBeyondTheOpening) {
+  const places::VoxelMap map = corridorMap();
+  const auto opening = openingOf(doorwayCluster(), map, {1.45, 1.0});
+  ASSERT_TRUE(opening.has_value());
+  EXPECT_NEAR((opening->centroid - Eigen::Vector2d(1.45, 0.05)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(opening->z_m, 0.75, 1e-9);
+  EXPECT_EQ(unobservedBehind(*opening, map, BehindRule{1, 0.0, 3.0}), 30u);
+  Opening along = *opening;
+  along.direction = Eigen::Vector2d::UnitX();
+  EXPECT_EQ(unobservedBehind(along, map, BehindRule{1, 0.0, 3.0}), 0u);
+  const std::size_t fan = unobservedBehind(*opening, map);
+  EXPECT_GT(fan, 30u);
+  EXPECT_LT(fan, 13u * 30u);
+}
+
 // Voxels with no unobserved sideways neighbour give no opening's direction: the pose faces
 // from the attached place to the cluster, at the cluster's centroid.
 TEST(DrivingFrontier, AClusterWithoutAnUnobservedSideIsFacedFromItsPlace) {

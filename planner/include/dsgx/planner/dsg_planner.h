@@ -115,7 +115,10 @@ struct DsgPlannerConfig {
   // above ε (the room of the highest aggregated utility), each place worth its own utility.
   // office_600, quick, 1800 s, seed 0, coarse pass at 300 nats: with "room" the fallback
   // took 165 of 257 decisions, mostly in the merged corridor room, and 22 rooms were matched;
-  // with "voxels" 25 (README).
+  // with "voxels" 25 (README). "opening" (frontier_source "clusters"): as "voxels", each
+  // cluster worth its voxels plus the unobserved voxels behind its opening (rays in its
+  // half-plane, dsg_planner_frontier.h), so a doorway into a room never seen outranks a hole
+  // under a table.
   std::string frontier_rank = "voxels";
   // What the fallback calls the frontier. "places": the places with at least
   // frontier_min_voxels driving-height frontier voxels inside their sphere, each looked at as
@@ -228,8 +231,9 @@ struct DsgPlannerConfig {
     v.field("frontier_min_voxels", frontier_min_voxels,
             "driving-height frontier voxels that make a place a frontier place", Range{1, 100000});
     v.field("frontier_rank", frontier_rank,
-            "the fallback's places: one group by frontier voxels, or by room and own utility",
-            OneOf{{"voxels", "room"}});
+            "the fallback's places: one group by frontier voxels (and with opening the "
+            "unobserved voxels behind), or by room and own utility",
+            OneOf{{"voxels", "opening", "room"}});
     v.field("frontier_source", frontier_source,
             "the fallback's frontier: places with frontier in their sphere, or voxel clusters "
             "attached to their nearest place",
