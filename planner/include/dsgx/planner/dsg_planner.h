@@ -118,8 +118,8 @@ struct DsgPlannerConfig {
   // with "voxels" 25 (README). "opening" (frontier_source "clusters"): as "voxels", each
   // cluster worth its voxels plus the unobserved voxels behind its opening (rays in its
   // half-plane, dsg_planner_frontier.h), so a doorway into a room never seen outranks a hole
-  // under a table.
-  std::string frontier_rank = "voxels";
+  // under a table (with frontier_source "places", "opening" ranks as "voxels").
+  std::string frontier_rank = "opening";
   // What the fallback calls the frontier. "places": the places with at least
   // frontier_min_voxels driving-height frontier voxels inside their sphere, each looked at as
   // its sphere (dsg_planner_frontier.h). "clusters": the driving-height voxel frontier of the
@@ -166,13 +166,15 @@ struct DsgPlannerConfig {
   // frontier_revisit "opening": a cluster visited before is looked at from the cluster itself,
   // facing its unobserved side (the doorway, facing into the room; dsg_planner_frontier.h),
   // before any further sector; "sectors": the next sector, as any target.
-  bool frontier_own_memory = false;
-  int frontier_max_visits = 0;
-  std::string frontier_revisit = "sectors";
+  // Defaults since session 14, with utility.edge_max_length_m 1.5 m: office_600, quick, 1800 s,
+  // seeds 0 / 1 / 2, 27 / 27 / 27 rooms matched (session 13's defaults: 26 / 23 / 26; README).
+  bool frontier_own_memory = true;
+  int frontier_max_visits = 3;
+  std::string frontier_revisit = "opening";
   // The order in which the fallback's viewpoints are tried: "tsp" (step 4, as any group's) or
   // "gain_per_cost": by utility / (path cost from the robot + frontier_gain_offset_m), as the
   // voxel-frontier baseline ranks its clusters (dsg_planner_frontier.h).
-  std::string frontier_order = "tsp";
+  std::string frontier_order = "gain_per_cost";
   double frontier_gain_offset_m = 1.0;
   // A room in which room_stall_window_s of simulated time lowered its utility by less than
   // room_stall_min_drop_fraction is tried after the other rooms and the frontier fallback,

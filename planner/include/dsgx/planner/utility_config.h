@@ -70,8 +70,12 @@ struct UtilityConfig {
   // Places: the sphere of influence has radius = the place's `distance` + this margin [m].
   double sphere_margin_m = 0.0;
   // Places: straight segments to every other place whose centre lies within this distance
-  // (potential undiscovered edges); 0 turns segments off [m].
-  double edge_max_length_m = 3.0;
+  // (potential undiscovered edges); 0 turns segments off [m]. The thesis says "nearby places"
+  // without a number. The pairs grow with the square of this length and each costs its tube:
+  // office_600 (about 4 100 places on 600 m², 0.4 m apart), quick, 1800 s, seeds 0 / 1, with
+  // session 14's frontier defaults (dsg_planner.h): 3 m matched 27 / 26 rooms at 148 / 132 ms
+  // median decision, 2 m 27 / 27 at 72 / 75 ms, 1.5 m 27 / 27 at 58 / 57 ms (README).
+  double edge_max_length_m = 1.5;
   // Places: a voxel lies on a segment when its centre is within this distance of it [m].
   double edge_tube_radius_m = 0.05;
 
