@@ -361,8 +361,7 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
     own[id] = e.own_utility;
   }
   std::vector<Candidate> out;
-  const bool by_voxels = config_.frontier_rank != "room";
-  const bool behind = config_.frontier_rank == "opening";
+  const bool by_voxels = config_.frontier_rank != "room";  // "opening" ranks places as "voxels"
   for (const detail::FrontierPlace& f :
        detail::frontierPlaces(*state.graph, *state.map, ids, frontierBand(state),
                               static_cast<std::size_t>(config_.frontier_min_voxels)))
