@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <deque>
+#include <cstdint>
 #include <set>
 #include <unordered_set>
 
@@ -33,6 +33,75 @@ const std::vector<GlobalIndex>& offsets(bool use_26) {
   static const std::vector<GlobalIndex> k26 = neighbourOffsets(true);
   return use_26 ? k26 : k6;
 }
+
+// A set of voxels that can only lose members (clustering's "unvisited"): a bit per cell of
+// the voxels' bounding box (one more cell on each side, so that a neighbour's test needs no
+// bounds check), or a hash set when that box would exceed kMaxCells.
+class VoxelSet {
+ public:
+  static constexpr std::int64_t kMaxCells = std::int64_t{1} << 28;  // 32 MiB of bits
+
+  explicit VoxelSet(const std::vector<GlobalIndex>& members) {
+    if (members.empty()) return;
+    GlobalIndex lo = members.front(), hi = members.front();
+    for (const GlobalIndex& g : members) {
+      lo = {std::min(lo.x, g.x), std::min(lo.y, g.y), std::min(lo.z, g.z)};
+      hi = {std::max(hi.x, g.x), std::max(hi.y, g.y), std::max(hi.z, g.z)};
+    }
+    lo_ = {lo.x - 1, lo.y - 1, lo.z - 1};
+    nx_ = std::int64_t{hi.x} - lo.x + 3;
+    ny_ = std::int64_t{hi.y} - lo.y + 3;
+    const std::int64_t nz = std::int64_t{hi.z} - lo.z + 3;
+    if (nx_ * ny_ * nz > kMaxCells) {
+      hashed_.insert(members.begin(), members.end());
+      return;
+    }
+    bits_.assign(static_cast<std::size_t>((nx_ * ny_ * nz + 63) / 64), 0);
+    for (const GlobalIndex& g : members) {
+      const std::size_t c = cell(g);
+      bits_[c / 64] |= std::uint64_t{1} << (c % 64);
+    }
+    dense_ = true;
+  }
+
+  // Removes `g`; whether it was a member. `g` may lie one cell outside the members' box.
+  bool erase(const GlobalIndex& g) {
+    if (!dense_) return hashed_.erase(g) > 0;
+    const std::size_t c = cell(g);
+    const std::uint64_t bit = std::uint64_t{1} << (c % 64);
+    if ((bits_[c / 64] & bit) == 0) return false;
+    bits_[c / 64] &= ~bit;
+    return true;
+  }
+
+ private:
+  std::size_t cell(const GlobalIndex& g) const {
+    return static_cast<std::size_t>((std::int64_t{g.z} - lo_.z) * ny_ * nx_ +
+                                    (std::int64_t{g.y} - lo_.y) * nx_ + (g.x - lo_.x));
+  }
+  bool dense_ = false;
+  GlobalIndex lo_{0, 0, 0};
+  std::int64_t nx_ = 0, ny_ = 0;
+  std::vector<std::uint64_t> bits_;
+  std::unordered_set<GlobalIndex, places::GlobalIndexHash> hashed_;
+};
+
+// The occupancy and TSDF blocks of a block's 3 x 3 x 3 neighbourhood (null: unallocated),
+// indexed (dx + 1) + 3 ((dy + 1) + 3 (dz + 1)).
+struct BlockNeighbourhood {
+  BlockNeighbourhood(const places::VoxelMap& map, const BlockIndex& b) {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const BlockIndex nb(b.x + dx, b.y + dy, b.z + dz);
+          const int c = (dx + 1) + 3 * ((dy + 1) + 3 * (dz + 1));
+          occupancy[c] = map.occupancy().findBlock(nb);
+          tsdf[c] = map.tsdf().findBlock(nb);
+        }
+  }
+  std::array<const places::Block<places::OccupancyVoxel>*, 27> occupancy{};
+  std::array<const places::Block<places::TsdfVoxel>*, 27> tsdf{};
+};
 
 }  // namespace
 
@@ -85,17 +154,39 @@ void FrontierExtractor::extractBlock(const places::VoxelMap& map, const BlockInd
     by_block_.erase(b);
     return;
   }
-  std::vector<GlobalIndex> found;
+  // isFrontierVoxel for each voxel of the block, with the 27 blocks around it looked up once
+  // (a neighbour of a voxel lies in one of them) instead of twice per neighbour.
+  const BlockNeighbourhood around(map, b);
   const int n = geo.voxels_per_side;
-  for (int z = 0; z < n; ++z)
+  const auto unobserved = [&](int x, int y, int z) {
+    const int cx = x < 0 ? 0 : (x < n ? 1 : 2), cy = y < 0 ? 0 : (y < n ? 1 : 2),
+              cz = z < 0 ? 0 : (z < n ? 1 : 2);
+    const int c = cx + 3 * (cy + 3 * cz);
+    const places::VoxelIndex v(x - (cx - 1) * n, y - (cy - 1) * n, z - (cz - 1) * n);
+    const std::size_t lin = geo.linear(v);
+    const places::Block<places::OccupancyVoxel>* o = around.occupancy[c];
+    if (o != nullptr && o->voxel(lin).observed) return false;
+    const places::Block<places::TsdfVoxel>* t = around.tsdf[c];
+    return t == nullptr || t->voxel(lin).weight <= 0.0f;
+  };
+  const std::vector<GlobalIndex>& steps = offsets(config_.use_26_neighbourhood);
+  std::vector<GlobalIndex> found;
+  for (int z = 0; z < n; ++z) {
+    const GlobalIndex g0 = geo.globalOf(b, places::VoxelIndex(0, 0, z));
+    const double h = geo.centerOf(g0).z() - floor_z_m;
+    if (h < config_.min_height_m || h > config_.max_height_m) continue;
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const places::VoxelIndex v(x, y, z);
         const places::OccupancyVoxel& o = block->voxel(geo.linear(v));
         if (!o.observed || o.log_odds >= config_.free_max_log_odds) continue;
-        const GlobalIndex g = geo.globalOf(b, v);
-        if (isFrontierVoxel(map, g, config_, floor_z_m)) found.push_back(g);
+        for (const GlobalIndex& d : steps)
+          if (unobserved(x + d.x, y + d.y, z + d.z)) {
+            found.push_back(geo.globalOf(b, v));
+            break;
+          }
       }
+  }
   std::sort(found.begin(), found.end());
   if (found.empty())
     by_block_.erase(b);
@@ -109,29 +200,32 @@ FrontierUpdateStats FrontierExtractor::update(const places::VoxelMap& map, doubl
   const auto& occ_blocks = map.occupancy().blocks();
   stats.blocks_total = occ_blocks.size();
   const bool full = !config_.incremental || map_ != &map || floor_z_m != floor_z_m_;
-  std::set<BlockIndex> dirty;
   if (full) {
     by_block_.clear();
     seen_generation_.clear();
-    for (const auto& [b, block] : occ_blocks) dirty.insert(b);
-  } else {
-    for (const auto& [b, block] : occ_blocks) {
-      const auto* t = map.tsdf().findBlock(b);
-      const std::uint64_t gen = t ? t->generation : 0;
-      auto it = seen_generation_.find(b);
-      if (it != seen_generation_.end() && it->second == gen) continue;
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) dirty.insert(BlockIndex(b.x + dx, b.y + dy, b.z + dz));
-    }
   }
+  // One pass: a block whose TSDF generation is not the one seen last makes itself and its 26
+  // neighbours dirty (a frontier voxel reads its neighbours), and is recorded as seen.
+  std::vector<BlockIndex> dirty;
+  for (const auto& [b, block] : occ_blocks) {
+    const auto* t = map.tsdf().findBlock(b);
+    const std::uint64_t gen = t ? t->generation : 0;
+    const auto [seen, inserted] = seen_generation_.try_emplace(b, gen);
+    if (full) {
+      dirty.push_back(b);
+      continue;
+    }
+    if (!inserted && seen->second == gen) continue;
+    seen->second = gen;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) dirty.emplace_back(b.x + dx, b.y + dy, b.z + dz);
+  }
+  std::sort(dirty.begin(), dirty.end());
+  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
   for (const BlockIndex& b : dirty) extractBlock(map, b, floor_z_m);
   for (auto it = by_block_.begin(); it != by_block_.end();)  // blocks removed from the map
     it = occ_blocks.count(it->first) ? std::next(it) : by_block_.erase(it);
-  for (const auto& [b, block] : occ_blocks) {
-    const auto* t = map.tsdf().findBlock(b);
-    seen_generation_[b] = t ? t->generation : 0;
-  }
   map_ = &map;
   floor_z_m_ = floor_z_m;
   stats.full = full;
@@ -203,15 +297,16 @@ std::vector<FrontierCluster> clusterFrontiers(const std::vector<GlobalIndex>& vo
                                               int max_cluster_voxels, int min_cluster_voxels) {
   std::vector<GlobalIndex> sorted = voxels;
   std::sort(sorted.begin(), sorted.end());
-  std::unordered_set<GlobalIndex, places::GlobalIndexHash> unvisited(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  VoxelSet unvisited(sorted);
   std::vector<FrontierCluster> out;
+  std::vector<GlobalIndex> queue;  // breadth first: a vector read from `head` on
   for (const GlobalIndex& seed : sorted) {
     if (!unvisited.erase(seed)) continue;
     std::vector<GlobalIndex> component{seed};
-    std::deque<GlobalIndex> queue{seed};
-    while (!queue.empty()) {
-      const GlobalIndex g = queue.front();
-      queue.pop_front();
+    queue.assign(1, seed);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const GlobalIndex g = queue[head];
       for (const GlobalIndex& d : offsets(true)) {
         const GlobalIndex n = g + d;
         if (unvisited.erase(n)) {

@@ -34,9 +34,13 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
   core::ScopedTimer timer(timings_, "planner/place_paths");
   // Places: keep slots stable, mark the vanished ones dead.
   for (Slot& s : slots_) s.alive = false;
+  live_lo_ = std::numeric_limits<dsg::NodeId>::max();
+  live_hi_ = std::numeric_limits<dsg::NodeId>::min();
   for (dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer)) {
     const auto* attrs = graph.getNode(id).as<dsg::PlaceNodeAttributes>();
     if (!attrs) continue;
+    live_lo_ = std::min(live_lo_, id);
+    live_hi_ = std::max(live_hi_, id);
     auto [it, inserted] = slot_of_.try_emplace(id, static_cast<int>(slots_.size()));
     if (inserted) slots_.emplace_back();
     Slot& s = slots_[static_cast<std::size_t>(it->second)];
@@ -47,10 +51,27 @@ std::size_t PlaceGraphPaths::update(const dsg::SceneGraph& graph) {
   // graph's edges are walked with their attributes (no copy of the layer's key set, no
   // look-up per edge): an edge both of whose ends hold a live slot joins two places of the
   // place layer, so these are the layer's intra-layer edges between places.
+  // Only the edges whose lower id lies between the smallest and the largest live slot's id
+  // can join two of them (the map is sorted by lower id, then higher); consecutive edges share
+  // their lower id, looked up once.
   std::vector<std::pair<std::pair<int, int>, double>> edges;
   edges.reserve(edge_length_.size() + 64);
-  for (const auto& [key, e] : graph.edges()) {
-    const auto a = slotOf(key.lo);
+  const auto& all_edges = graph.edges();
+  auto first = all_edges.end(), last = all_edges.end();
+  if (live_lo_ <= live_hi_) {
+    first = all_edges.lower_bound(dsg::EdgeKey(live_lo_, live_lo_));
+    last = live_hi_ == std::numeric_limits<dsg::NodeId>::max()
+               ? all_edges.end()
+               : all_edges.lower_bound(dsg::EdgeKey(live_hi_ + 1, live_hi_ + 1));
+  }
+  std::optional<dsg::NodeId> lo_id;
+  std::optional<int> a;
+  for (auto it = first; it != last; ++it) {
+    const auto& [key, e] = *it;
+    if (lo_id != key.lo) {
+      lo_id = key.lo;
+      a = slotOf(key.lo);
+    }
     if (!a) continue;
     const auto b = slotOf(key.hi);
     if (!b) continue;

@@ -44,7 +44,7 @@ std::uint64_t BlockInterestCache::generationOf(const BlockIndex& b) const {
   return block ? block->generation : kAbsent;
 }
 
-const BlockInterestCache::Local& BlockInterestCache::local(const BlockIndex& b) {
+BlockInterestCache::Local& BlockInterestCache::local(const BlockIndex& b) {
   const auto* block = layer_->findBlock(b);
   const std::uint64_t generation = block ? block->generation : kAbsent;
   auto [it, inserted] = locals_.try_emplace(b);
@@ -69,17 +69,28 @@ const BlockInterestCache::Entry& BlockInterestCache::entry(const BlockIndex& b,
   e.checked = stamp_;
   std::array<std::uint64_t, 7> generations{};
   generations.fill(0);
-  generations[0] = generationOf(b);
+  e.block = layer_->findBlock(b);
+  generations[0] = e.block ? e.block->generation : kAbsent;
   if (interest_.frontier_only)
     for (std::size_t f = 0; f < kFaces.size(); ++f) generations[f + 1] = generationOf(b + kFaces[f]);
   const bool stale = inserted || generations != e.generations;
-  // The locals this entry reads stay in use (endUpdate keeps them).
-  const Local& own = local(b);
+  if (!stale) {
+    // The locals this entry was computed from stay in use (endUpdate keeps them); they are at
+    // the same generations, so nothing in them needs reading.
+    for (Local* l : e.locals)
+      if (l != nullptr) l->used = stamp_;
+    return e;
+  }
+  Local& own = local(b);
   std::array<const Local*, 6> faces{};
+  e.locals.fill(nullptr);
+  e.locals[0] = &own;
   if (interest_.frontier_only)
-    for (std::size_t f = 0; f < kFaces.size(); ++f) faces[f] = &local(b + kFaces[f]);
-  e.block = layer_->findBlock(b);
-  if (!stale) return e;
+    for (std::size_t f = 0; f < kFaces.size(); ++f) {
+      Local& l = local(b + kFaces[f]);
+      faces[f] = &l;
+      e.locals[f + 1] = &l;
+    }
 
   ++recomputed_;
   e.generations = generations;

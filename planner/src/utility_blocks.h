@@ -22,6 +22,8 @@
 namespace dsgx::planner::detail {
 
 class BlockInterestCache {
+  struct Local;  // below: one block's per-voxel flags
+
  public:
   using OccupancyLayer = places::Layer<places::OccupancyVoxel>;
 
@@ -35,6 +37,10 @@ class BlockInterestCache {
     std::vector<std::uint64_t> uncertain;
     std::array<std::uint64_t, 7> generations{};  // own, then the 6 face neighbours
     std::uint64_t checked = 0;  // the update stamp of the last validation
+    // The per-voxel flags it was computed from, in the order of `generations` (null: not
+    // read). Kept in use through these while the entry is (no look-up); a Local outlives
+    // every entry pointing at it (endUpdate drops unused entries with the unused Locals).
+    std::array<Local*, 7> locals{};
   };
 
   explicit BlockInterestCache(const VoxelInterest& interest) : interest_(interest) {}
@@ -91,7 +97,7 @@ class BlockInterestCache {
     std::vector<std::uint8_t> flags;  // empty: block not allocated (every voxel unobserved)
     std::uint64_t used = 0;
   };
-  const Local& local(const places::BlockIndex& b);
+  Local& local(const places::BlockIndex& b);
   // Brings the record's occupied mask to its current generation.
   void refreshOccupied(Generation& g) const;
 

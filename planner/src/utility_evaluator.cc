@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 
 #include "dsgx/core/error.h"
@@ -41,6 +42,8 @@ struct UtilityEvaluator::RegionCache {
   detail::RegionVoxels voxels;
   detail::RegionEntropy result;
   std::uint64_t seen = 0;  // the full update that last had the region among its inputs
+  // The full update whose input the region was last synced to (0: a poll synced it since).
+  std::uint64_t synced = 0;
 };
 
 namespace {
@@ -78,17 +81,18 @@ bool boxTouched(const Cache& cache, const std::vector<places::BlockIndex>& chang
 // left the region. `changed` (a full update's; null for a poll): the blocks whose generation
 // changed since the last full update; a region of the same key none of whose segments' blocks
 // is among them is as it was (its segments are not visited).
-bool syncGeometry(Cache& cache, const detail::RegionInput& in, double tube_radius_m,
-                  const places::GridGeometry& geometry, detail::BlockInterestCache& blocks,
-                  detail::SegmentCache& segments,
+bool syncGeometry(Cache& cache, const detail::RegionInput& in, bool known_same,
+                  double tube_radius_m, const places::GridGeometry& geometry,
+                  detail::BlockInterestCache& blocks, detail::SegmentCache& segments,
                   const std::vector<places::BlockIndex>* changed) {
   const auto n = static_cast<std::size_t>(geometry.voxels_per_side);
   const std::size_t voxels_per_block = n * n * n;
-  const bool same = cache.built && cache.key == in.key;
+  assert(!known_same || (cache.built && cache.key == in.key && cache.partners == in.partners));
+  const bool same = known_same || (cache.built && cache.key == in.key);
   if (same) {
     // The same primitives: only a segment's blocking can have changed (a partner may have
     // a new id at the same voxel: the ids follow).
-    if (cache.partners != in.partners) cache.partners = in.partners;
+    if (!known_same && cache.partners != in.partners) cache.partners = in.partners;
     if (changed != nullptr && !boxTouched(cache, *changed)) return false;
     bool moved = false;
     for (std::size_t k = 0; k < cache.segments.size(); ++k) {
@@ -225,7 +229,8 @@ UtilityEvaluator::UtilityEvaluator(const UtilityConfig& config, rooms::ObjectRoo
           detail::VoxelInterest{config.free_probability_max, config.occupied_probability_min,
                                 config.unobserved_at_frontier_only})),
       segments_(std::make_unique<detail::SegmentCache>()),
-      inputs_(std::make_unique<std::vector<detail::RegionInput>>()) {
+      inputs_(std::make_unique<std::vector<detail::RegionInput>>()),
+      place_inputs_(std::make_unique<detail::PlaceRegionCache>()) {
   validateUtilityConfig(config_, "utility");
   checkClassNames(config_.semantic_class_weights, "utility.semantic_class_weights", model_);
   checkClassNames(config_.object_size_prior_m, "utility.object_size_prior_m", model_);
@@ -239,6 +244,7 @@ void UtilityEvaluator::reset() {
   regions_.clear();
   blocks_->clear();
   segments_->clear();
+  place_inputs_->clear();
 }
 
 const EntityUtility* UtilityEvaluator::findEntity(dsg::NodeId id) const {
@@ -289,7 +295,7 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   const std::vector<dsg::NodeId> objects = detail::objectIds(graph);
   // The inputs' vectors are kept from the last update (no allocation per place and update).
   std::vector<detail::RegionInput>& inputs = *inputs_;
-  detail::placeRegions(graph, places, config_, layer.geometry(), inputs);
+  place_inputs_->update(graph, places, config_, layer.geometry(), inputs);
   for (dsg::NodeId id : objects) inputs.push_back(detail::objectRegion(graph.getNode(id), config_));
   inputs_timer.stop();
 
@@ -301,13 +307,22 @@ UtilityUpdateStats UtilityEvaluator::update(const dsg::SceneGraph& graph,
   segments_->beginUpdate(true);
   // The regions stay in regions_ (no map rebuilt per update); those no input names are
   // dropped after the caches' sweeps (as the regions they held were before).
+  // Inputs come in runs of increasing id (places, then objects): each look-up starts at the
+  // entry after the last one (constant time while the run goes on).
+  auto hint = regions_.begin();
   for (const detail::RegionInput& in : inputs) {
-    std::shared_ptr<RegionCache>& cache = regions_[in.id];
+    const auto slot = regions_.try_emplace(hint, in.id);
+    hint = std::next(slot);
+    std::shared_ptr<RegionCache>& cache = slot->second;
     if (!cache) cache = std::make_shared<RegionCache>();
     cache->seen = updates_;
     ++stats.regions;
-    const bool rebuilt = syncGeometry(*cache, in, config_.edge_tube_radius_m, layer.geometry(),
-                                      *blocks_, *segments_, &blocks_->changed());
+    // A kept input is the last full update's: a region synced to it then holds its key.
+    const bool known_same = in.kept && cache->synced + 1 == updates_;
+    cache->synced = updates_;
+    const bool rebuilt = syncGeometry(*cache, in, known_same, config_.edge_tube_radius_m,
+                                      layer.geometry(), *blocks_, *segments_,
+                                      &blocks_->changed());
     const std::size_t visited = evaluate(*cache, *blocks_, interest);
     if (rebuilt) ++stats.regions_rebuilt;
     if (rebuilt || visited > 0) ++stats.regions_recomputed;
@@ -350,7 +365,8 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   // full update.
   blocks_->beginUpdate(layer);
   segments_->beginUpdate(false);
-  syncGeometry(*cache, *input, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
+  cache->synced = 0;
+  syncGeometry(*cache, *input, false, config_.edge_tube_radius_m, layer.geometry(), *blocks_,
                *segments_, nullptr);
   evaluate(*cache, *blocks_, interest);
   const double entropy = cache->result.entropy;
@@ -358,10 +374,41 @@ std::optional<double> UtilityEvaluator::currentOwnUtility(const dsg::SceneGraph&
   return config_.w_geometric_objects * entropy + objectSemanticEntropy(graph, *node);
 }
 
+namespace {
+
+// The nodes of `graph` whose ids carry `prefix`, as a range of its id-sorted node map (a
+// prefix is the id's top byte: its ids are contiguous there).
+auto nodesWithPrefix(const dsg::SceneGraph& graph, char prefix) {
+  const auto& nodes = graph.nodes();
+  const auto next = static_cast<char>(static_cast<unsigned char>(prefix) + 1);
+  const auto last = static_cast<unsigned char>(prefix) == 0xFF
+                        ? nodes.end()
+                        : nodes.lower_bound(dsg::NodeSymbol(next, 0).id());
+  return std::make_pair(nodes.lower_bound(dsg::NodeSymbol(prefix, 0).id()), last);
+}
+
+// Makes `map` hold exactly the entries of `sorted` (increasing ids, each once): entries of
+// ids still present are overwritten in place, the others erased or inserted at their place.
+// One merge, no allocation for the ids that stay (most of them, update after update).
+void assignSorted(std::map<dsg::NodeId, EntityUtility>& map,
+                  const std::vector<std::pair<dsg::NodeId, EntityUtility>>& sorted) {
+  auto it = map.begin();
+  for (const auto& [id, e] : sorted) {
+    while (it != map.end() && it->first < id) it = map.erase(it);
+    if (it != map.end() && it->first == id) {
+      (it++)->second = e;
+    } else {
+      map.emplace_hint(it, id, e);
+    }
+  }
+  map.erase(it, map.end());
+}
+
+}  // namespace
+
 void UtilityEvaluator::aggregate(const dsg::SceneGraph& graph,
                                  const std::vector<dsg::NodeId>& places,
                                  const std::vector<dsg::NodeId>& objects) {
-  entities_.clear();
   total_ = 0.0;
   const auto geometric = [&](dsg::NodeId id, double weight) {
     EntityUtility e;
@@ -372,30 +419,41 @@ void UtilityEvaluator::aggregate(const dsg::SceneGraph& graph,
     e.own_utility = weight * r.entropy;
     return e;
   };
-  for (dsg::NodeId id : places) entities_[id] = geometric(id, config_.w_geometric_places);
+  // Every entity of this update with its own terms, in id order (the map's order: total_
+  // sums in it, as it always did).
+  std::vector<std::pair<dsg::NodeId, EntityUtility>>& own = scratch_entities_;
+  own.clear();
+  own.reserve(places.size() + objects.size() + 64);
+  for (dsg::NodeId id : places) own.emplace_back(id, geometric(id, config_.w_geometric_places));
   for (dsg::NodeId id : objects) {
     EntityUtility e = geometric(id, config_.w_geometric_objects);
     e.semantic_entropy = objectSemanticEntropy(graph, graph.getNode(id));
     e.own_utility += e.semantic_entropy;
-    entities_[id] = e;
+    own.emplace_back(id, e);
   }
-  const auto is_building = [](dsg::NodeId id) {
-    return dsg::NodeSymbol(id).prefix() == layout::kBuildingPrefix;
-  };
-  for (const auto& [id, node] : graph.nodes()) {
-    if (is_building(id)) entities_[id] = EntityUtility{};
-    if (!layout::isRoom(id)) continue;
-    if (const auto* room = node.as<dsg::RoomNodeAttributes>()) {
-      EntityUtility& e = entities_[id];
+  for (auto [it, end] = nodesWithPrefix(graph, layout::kBuildingPrefix); it != end; ++it)
+    own.emplace_back(it->first, EntityUtility{});
+  for (auto [it, end] = nodesWithPrefix(graph, layout::kRoomPrefix); it != end; ++it) {
+    if (const auto* room = it->second.as<dsg::RoomNodeAttributes>()) {
+      EntityUtility e;
       e.semantic_entropy = weightedEntropy(room->semantic_class_probabilities, weights_);
       e.own_utility = e.semantic_entropy;
+      own.emplace_back(it->first, e);
     }
   }
+  // Places, objects, buildings and rooms are each sorted; ids of one prefix never meet
+  // another's, so a stable sort by id only interleaves the runs.
+  std::stable_sort(own.begin(), own.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  assignSorted(entities_, own);
   for (auto& [id, e] : entities_) {
     e.utility = e.own_utility;
     total_ += e.own_utility;
   }
   // Upwards, layer by layer: objects -> places -> rooms -> building.
+  const auto is_building = [](dsg::NodeId id) {
+    return dsg::NodeSymbol(id).prefix() == layout::kBuildingPrefix;
+  };
   const auto addToParent = [&](dsg::NodeId id, bool (*is_parent)(dsg::NodeId)) {
     const auto parent = graph.getNode(id).parent();
     if (parent && is_parent(*parent)) entities_[*parent].utility += entities_.at(id).utility;

@@ -1,7 +1,6 @@
 #include "utility_inputs.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cmath>
 #include <unordered_map>
@@ -68,6 +67,17 @@ void clearKeepingCapacity(RegionInput& in) {
   in.key.clear();
 }
 
+// A place's input without its segments: its sphere of influence (none for a negative radius)
+// and the key's centre and radius. The input's vectors keep their capacity.
+void startPlaceInput(RegionInput& in, dsg::NodeId id, const Eigen::Vector3d& centre,
+                     double radius) {
+  clearKeepingCapacity(in);
+  in.id = id;
+  if (radius >= 0.0) in.region.spheres.push_back({centre, radius});
+  append(in.key, centre);
+  in.key.push_back(radius);
+}
+
 // Spatial hash with cells of edge_max_length_m (none when it is not positive): a place's
 // partners lie in the 27 cells around its own. The places sorted by cell (then index); each
 // cell a range of them.
@@ -92,6 +102,62 @@ struct PlaceCells {
   std::vector<std::pair<places::GlobalIndex, std::size_t>> by_cell;
   std::unordered_map<places::GlobalIndex, std::pair<std::size_t, std::size_t>, places::GlobalIndexHash> cells;
 };
+
+// Every place's partners (the others within max_len, centre to centre), in increasing index:
+// adjacent[offset[k], offset[k + 1]) for place k.
+struct PartnerLists {
+  std::vector<std::size_t> offset;
+  std::vector<std::uint32_t> adjacent;
+};
+
+// Each pair is tested once (from its smaller index; the squared distance is the same either
+// way round, bit for bit), against the places of the 27 cells around the smaller one's, which
+// are gathered once per cell.
+PartnerLists nearbyPairs(const std::vector<Eigen::Vector3d>& centre, double max_len) {
+  const double max2 = max_len * max_len;
+  const PlaceCells grid(centre, max_len);
+  const auto& by_cell = grid.by_cell;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (smaller, larger)
+  std::vector<std::size_t> degree(centre.size() + 1, 0);
+  std::vector<std::uint32_t> around;  // the places of the 27 cells about one cell
+  for (std::size_t i = 0; i < by_cell.size();) {
+    const places::GlobalIndex c = by_cell[i].first;
+    std::size_t j = i;
+    while (j < by_cell.size() && by_cell[j].first == c) ++j;
+    around.clear();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = grid.cells.find({c.x + dx, c.y + dy, c.z + dz});
+          if (it == grid.cells.end()) continue;
+          for (std::size_t q = it->second.first; q < it->second.second; ++q)
+            around.push_back(static_cast<std::uint32_t>(by_cell[q].second));
+        }
+    for (std::size_t p = i; p < j; ++p) {
+      const std::size_t k = by_cell[p].second;
+      for (std::uint32_t l : around) {
+        if (l <= k || (centre[l] - centre[k]).squaredNorm() > max2) continue;
+        pairs.emplace_back(static_cast<std::uint32_t>(k), l);
+        ++degree[k];
+        ++degree[l];
+      }
+    }
+    i = j;
+  }
+  PartnerLists out;
+  out.offset.assign(centre.size() + 1, 0);
+  for (std::size_t k = 0; k < centre.size(); ++k) out.offset[k + 1] = out.offset[k] + degree[k];
+  out.adjacent.resize(out.offset.back());
+  std::vector<std::size_t> fill(out.offset.begin(), out.offset.end() - 1);
+  for (const auto& [k, l] : pairs) {
+    out.adjacent[fill[k]++] = l;
+    out.adjacent[fill[l]++] = k;
+  }
+  for (std::size_t k = 0; k < centre.size(); ++k)
+    std::sort(out.adjacent.begin() + static_cast<std::ptrdiff_t>(out.offset[k]),
+              out.adjacent.begin() + static_cast<std::ptrdiff_t>(out.offset[k + 1]));
+  return out;
+}
 
 }  // namespace
 
@@ -142,48 +208,100 @@ void placeRegions(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& 
     voxel.push_back(geometry.globalIndexOf(attrs.position));
   }
   const double max_len = config.edge_max_length_m;
-  const double max2 = max_len * max_len;
-  const PlaceCells grid(centre, max_len);
-  const auto& by_cell = grid.by_cell;
-  const auto& cells = grid.cells;
-  const auto cellOf = [&](const Eigen::Vector3d& p) { return grid.cellOf(p); };
   out.resize(places.size());
-  // The partners of one place as bits by index (read in increasing index: the id order).
-  std::vector<std::uint64_t> near((places.size() + 63) / 64, 0);
+  for (std::size_t k = 0; k < places.size(); ++k) {
+    startPlaceInput(out[k], places[k], centre[k], radius[k]);
+  }
+  if (max_len <= 0.0) return;
+  const PartnerLists partners = nearbyPairs(centre, max_len);
   for (std::size_t k = 0; k < places.size(); ++k) {
     RegionInput& in = out[k];
-    clearKeepingCapacity(in);
-    in.id = places[k];
-    if (radius[k] >= 0.0) in.region.spheres.push_back({centre[k], radius[k]});
-    append(in.key, centre[k]);
-    in.key.push_back(radius[k]);
-    if (max_len <= 0.0) continue;
-    const places::GlobalIndex c = cellOf(centre[k]);
-    std::size_t first = near.size(), last = 0, count = 0;  // the words set
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
-          if (it == cells.end()) continue;
-          for (std::size_t i = it->second.first; i < it->second.second; ++i) {
-            const std::size_t l = by_cell[i].second;
-            if (l == k || (centre[l] - centre[k]).squaredNorm() > max2) continue;
-            near[l / 64] |= std::uint64_t{1} << (l % 64);
-            first = std::min(first, l / 64);
-            last = std::max(last, l / 64);
-            ++count;
-          }
-        }
+    const auto first = partners.adjacent.begin() + static_cast<std::ptrdiff_t>(partners.offset[k]);
+    const auto last = partners.adjacent.begin() + static_cast<std::ptrdiff_t>(partners.offset[k + 1]);
+    const auto count = static_cast<std::size_t>(last - first);
     in.segments.reserve(count);
     in.partners.reserve(count);
     in.key.reserve(in.key.size() + 3 * count);
-    for (std::size_t w = first; w <= last && count > 0; ++w) {
-      for (std::uint64_t bits = near[w]; bits != 0; bits &= bits - 1)
-        addSegment(in, voxel[k], voxel[64 * w + static_cast<std::size_t>(std::countr_zero(bits))],
-                   places[64 * w + static_cast<std::size_t>(std::countr_zero(bits))]);
-      near[w] = 0;
-    }
+    for (auto it = first; it != last; ++it) addSegment(in, voxel[k], voxel[*it], places[*it]);
   }
+}
+
+void PlaceRegionCache::clear() {
+  ids_.clear();
+  centre_.clear();
+  radius_.clear();
+  max_len_m_ = voxel_m_ = -1.0;
+  kept_ = 0;
+}
+
+void PlaceRegionCache::update(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
+                              const UtilityConfig& config, const places::GridGeometry& geometry,
+                              std::vector<RegionInput>& inputs) {
+  const double max_len = config.edge_max_length_m;
+  const bool comparable = max_len == max_len_m_ && geometry.voxel_size_m == voxel_m_;
+  const std::size_t n = places.size();
+  std::vector<Eigen::Vector3d> centre(n);
+  std::vector<double> radius(n);
+  std::vector<places::GlobalIndex> voxel(n);
+  std::vector<std::ptrdiff_t> before(n, -1);  // the place's index in the last update
+  std::vector<char> dirty(n, 1);
+  std::vector<Eigen::Vector3d> touched;  // old and new centres of places that came, went, moved
+  std::size_t prev = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& attrs = *graph.getNode(places[k]).as<dsg::PlaceNodeAttributes>();
+    centre[k] = attrs.position;
+    radius[k] = attrs.distance + config.sphere_margin_m;
+    voxel[k] = geometry.globalIndexOf(attrs.position);
+    for (; prev < ids_.size() && ids_[prev] < places[k]; ++prev) touched.push_back(centre_[prev]);
+    if (prev < ids_.size() && ids_[prev] == places[k]) {
+      before[k] = static_cast<std::ptrdiff_t>(prev);
+      dirty[k] = !(comparable && centre_[prev] == centre[k] && radius_[prev] == radius[k]);
+      if (dirty[k]) touched.push_back(centre_[prev]);
+      ++prev;
+    }
+    if (dirty[k]) touched.push_back(centre[k]);
+  }
+  for (; prev < ids_.size(); ++prev) touched.push_back(centre_[prev]);
+  const PlaceCells grid(centre, max_len);
+  const auto near = [&](const Eigen::Vector3d& q, auto&& f) {
+    const places::GlobalIndex c = grid.cellOf(q);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = grid.cells.find({c.x + dx, c.y + dy, c.z + dz});
+          if (it == grid.cells.end()) continue;
+          for (std::size_t i = it->second.first; i < it->second.second; ++i) f(grid.by_cell[i].second);
+        }
+  };
+  if (max_len > 0.0)
+    for (const Eigen::Vector3d& q : touched) near(q, [&](std::size_t l) { dirty[l] = 1; });
+  const double max2 = max_len * max_len;
+  std::vector<RegionInput> next(n);
+  std::vector<std::size_t> partners;
+  kept_ = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (before[k] >= 0) next[k] = std::move(inputs[static_cast<std::size_t>(before[k])]);
+    RegionInput& in = next[k];
+    in.kept = !dirty[k];
+    if (in.kept) {
+      ++kept_;
+      continue;
+    }
+    startPlaceInput(in, places[k], centre[k], radius[k]);
+    if (max_len <= 0.0) continue;
+    partners.clear();
+    near(centre[k], [&](std::size_t l) {
+      if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) partners.push_back(l);
+    });
+    std::sort(partners.begin(), partners.end());
+    for (std::size_t l : partners) addSegment(in, voxel[k], voxel[l], places[l]);
+  }
+  inputs = std::move(next);
+  ids_ = places;
+  centre_ = std::move(centre);
+  radius_ = std::move(radius);
+  max_len_m_ = max_len;
+  voxel_m_ = geometry.voxel_size_m;
 }
 
 std::optional<RegionInput> placeRegion(const dsg::SceneGraph& graph,

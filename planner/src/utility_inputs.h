@@ -23,6 +23,9 @@ struct RegionInput {
   std::vector<SegmentKey> segments;  // canonical keys, in the other places' id order
   std::vector<dsg::NodeId> partners;  // the other place of each segment (increasing)
   std::vector<double> key;
+  // Set by PlaceRegionCache: the input is the one of the last full update for this id, as it
+  // was (so its key equals the key a region synced then holds).
+  bool kept = false;
 };
 
 // Place ids (prefix 'p' in the places layer), sorted. Throws InputError naming a place whose
@@ -43,6 +46,34 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
 void placeRegions(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
                   const UtilityConfig& config, const places::GridGeometry& geometry,
                   std::vector<RegionInput>& out);
+// placeRegions across full updates. A place keeps its last input (moved over, `kept` set)
+// when its centre and radius are bit for bit the same and no place within edge_max_length_m
+// of it came, went or moved (of the 27 grid cells about its own, none holds such a place's old
+// or new centre); the others are built as placeRegions builds them. So the inputs equal
+// placeRegions' every update, at the cost of the changed places' neighbourhoods.
+class PlaceRegionCache {
+ public:
+  // `inputs`: on entry the vector this call left last time (its first entries the places'
+  // inputs; what the caller appended after them is discarded); on return, the places' inputs
+  // in the order of `places` (the caller may append others).
+  void update(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
+              const UtilityConfig& config, const places::GridGeometry& geometry,
+              std::vector<RegionInput>& inputs);
+  void clear();
+  // Places whose input the last update kept.
+  std::size_t kept() const { return kept_; }
+
+ private:
+  // The last update's places (sorted ids), their centres [m] and radii [m], and what the
+  // inputs were built with (another config or grid rebuilds every input).
+  std::vector<dsg::NodeId> ids_;
+  std::vector<Eigen::Vector3d> centre_;
+  std::vector<double> radius_;
+  double max_len_m_ = -1.0;
+  double voxel_m_ = -1.0;
+  std::size_t kept_ = 0;
+};
+
 // The same for the one place `id` of `places` (a scan of the others for its segments: what
 // placeRegions gives it, without building every place's region); nullopt when `id` is not in
 // `places`.

@@ -150,6 +150,31 @@ TEST(FrontierClusters, SeparateComponentsAndDropSmallOnes) {
   EXPECT_NEAR(clusters[1].centroid.y(), 0.55, 1e-9);
 }
 
+TEST(FrontierClusters, AFarVoxelSetClustersAsItsPartsDo) {
+  // Random blobs near the origin (their bounding box: a bit set) and the same blobs with one
+  // far-away cluster added (a box past VoxelSet::kMaxCells: a hash set). The near clusters
+  // must come out the same, voxel for voxel and in the same order.
+  std::vector<GlobalIndex> near;
+  unsigned state = 12345u;
+  const auto next = [&state](int n) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<int>((state >> 8) % static_cast<unsigned>(n));
+  };
+  for (int i = 0; i < 3000; ++i) near.emplace_back(next(60), next(40), next(6));
+  near.push_back(near.front());  // a repeat counts once
+  std::vector<GlobalIndex> far = near;
+  for (int x = 0; x < 8; ++x) far.emplace_back(200000 + x, 150000, 900);
+  const auto a = clusterFrontiers(near, geometry(), 1000, 2);
+  const auto b = clusterFrontiers(far, geometry(), 1000, 2);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(b.size(), a.size() + 1);
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].voxels, b[k].voxels) << k;
+  EXPECT_EQ(b.back().voxels.size(), 8u);
+  std::size_t total = 0;
+  for (const auto& c : a) total += c.voxels.size();
+  EXPECT_LE(total, near.size() - 1);
+}
+
 TEST(FrontierClusters, LargeClustersSplitAlongTheirPrincipalAxis) {
   // A 100 x 3 voxel strip along a diagonal of the xy plane.
   std::vector<GlobalIndex> v;

@@ -6,7 +6,8 @@
 // sorted voxels and from the builder) against the voxels they came from, a region's
 // incrementally ORed voxels against the plain union of its lists through random sequences of
 // lists coming and going, a block part's entropy from masks against a sum voxel by voxel; the
-// centre line's samples against their closed form.
+// centre line's samples against their closed form; the place inputs kept across updates
+// (PlaceRegionCache) against placeRegions built afresh.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -19,7 +20,9 @@
 
 #include <gtest/gtest.h>
 
+#include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/layer.h"
+#include "utility_inputs.h"
 #include "utility_block_masks.h"
 #include "utility_blocks.h"
 #include "utility_region_voxels.h"
@@ -459,6 +462,72 @@ TEST(RegionVoxelsSum, PartSumEqualsAVoxelByVoxelSum) {
     EXPECT_NEAR(s.entropy, entropy, 1e-9) << "it " << it;
     blocks.endUpdate();
   }
+}
+
+// Random churn of places (moves by a voxel or more, radius changes, new ids, removals, some
+// moves of less than a voxel): after every step the cached inputs equal placeRegions' built
+// afresh, field for field, and unchanged places far from any change are kept.
+TEST(PlaceRegionCache, EqualsInputsBuiltAfreshThroughRandomChurn) {
+  namespace layout = dsg::layout;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  UtilityConfig config;
+  config.edge_max_length_m = 1.5;
+  places::GridGeometry geometry;
+  geometry.voxel_size_m = 0.1;
+  geometry.voxels_per_side = 8;
+  dsg::SceneGraph graph;
+  std::uint64_t next_id = 0;
+  const auto add = [&](const Eigen::Vector3d& p, double r) {
+    dsg::PlaceNodeAttributes a;
+    a.position = p;
+    a.distance = r;
+    graph.addNode(layout::kPlaceLayer, dsg::NodeSymbol(layout::kPlacePrefix, next_id++), std::move(a));
+  };
+  for (int k = 0; k < 300; ++k) add({12.0 * u(rng), 8.0 * u(rng), 0.3 + 1.5 * u(rng)}, 0.2 + 0.5 * u(rng));
+  PlaceRegionCache cache;
+  std::vector<RegionInput> cached;
+  std::size_t kept_total = 0;
+  for (int step = 0; step < 40; ++step) {
+    const std::vector<dsg::NodeId> ids = placeIds(graph);
+    cache.update(graph, ids, config, geometry, cached);
+    const std::vector<RegionInput> fresh = placeRegions(graph, ids, config, geometry);
+    ASSERT_EQ(cached.size(), fresh.size()) << step;
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      ASSERT_EQ(cached[k].id, fresh[k].id) << step;
+      ASSERT_EQ(cached[k].key, fresh[k].key) << step << " " << k;
+      ASSERT_EQ(cached[k].partners, fresh[k].partners) << step << " " << k;
+      ASSERT_EQ(cached[k].segments, fresh[k].segments) << step << " " << k;
+      ASSERT_EQ(cached[k].region.spheres.size(), fresh[k].region.spheres.size());
+    }
+    if (step > 0) kept_total += cache.kept();
+    // Churn: a few places in one corner of the map change each step.
+    for (int c = 0; c < 6; ++c) {
+      const std::vector<dsg::NodeId> now = placeIds(graph);
+      const dsg::NodeId id = now[static_cast<std::size_t>(u(rng) * static_cast<double>(now.size()))];
+      auto& a = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+      if (a.position.x() > 4.0) continue;  // the rest of the map stays as it is
+      const double what = u(rng);
+      if (what < 0.25) {
+        a.position += Eigen::Vector3d(0.3 * u(rng) - 0.15, 0.3 * u(rng) - 0.15, 0.0);
+      } else if (what < 0.4) {
+        a.position.x() += 0.01;  // within its voxel, most of the time
+      } else if (what < 0.55) {
+        a.distance += 0.05;
+      } else if (what < 0.75) {
+        const Eigen::Vector3d p = a.position;
+        const double r = a.distance;
+        graph.removeNode(id);
+        add(p, r);  // the same place under a new id
+      } else if (what < 0.9) {
+        graph.removeNode(id);
+      } else {
+        add({4.0 * u(rng), 8.0 * u(rng), 0.3 + 1.5 * u(rng)}, 0.3);
+      }
+    }
+  }
+  // Two thirds of the map never change: most inputs are kept.
+  EXPECT_GT(kept_total, 39u * 150u);
 }
 
 }  // namespace

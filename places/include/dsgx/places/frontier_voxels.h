@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -98,7 +99,8 @@ class FrontierExtractor {
   core::Timings* timings_;
   const places::VoxelMap* map_ = nullptr;
   double floor_z_m_ = 0.0;
-  std::map<places::BlockIndex, std::uint64_t> seen_generation_;
+  // The TSDF generation of each block at its last extraction (one hash look-up a block).
+  std::unordered_map<places::BlockIndex, std::uint64_t, places::BlockIndexHash> seen_generation_;
   std::map<places::BlockIndex, std::vector<places::GlobalIndex>> by_block_;  // sorted per block
 };
 

@@ -150,6 +150,8 @@ class PlaceGraphPaths {
   core::Timings* timings_;
   std::vector<Slot> slots_;
   std::unordered_map<dsg::NodeId, int> slot_of_;
+  // The smallest and the largest id of a live slot (max > min: none), for the edge walk.
+  dsg::NodeId live_lo_ = 1, live_hi_ = 0;
   std::vector<std::vector<std::pair<int, double>>> adjacency_;  // traversable edges by slot
   // Traversable edges (lo < hi), sorted by slot pair.
   std::vector<std::pair<std::pair<int, int>, double>> edge_length_;

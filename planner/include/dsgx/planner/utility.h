@@ -128,6 +128,7 @@ namespace detail {
 class BlockInterestCache;  // utility_blocks.h
 class SegmentCache;        // utility_segments.h
 struct RegionInput;        // utility_inputs.h
+class PlaceRegionCache;    // utility_inputs.h
 }
 
 class UtilityEvaluator {
@@ -198,12 +199,16 @@ class UtilityEvaluator {
   rooms::ObjectRoomModel model_;
   ClassWeights weights_;
   std::map<dsg::NodeId, EntityUtility> entities_;
+  // aggregate()'s entities of one update, sorted before they replace entities_' (a buffer).
+  std::vector<std::pair<dsg::NodeId, EntityUtility>> scratch_entities_;
   std::map<dsg::NodeId, std::shared_ptr<RegionCache>> regions_;
   std::uint64_t updates_ = 0;  // full updates (RegionCache::seen)
   std::unique_ptr<detail::BlockInterestCache> blocks_;  // per-block voxel codes
   std::unique_ptr<detail::SegmentCache> segments_;      // per place pair
   // The last update's region inputs, reused as buffers by the next.
   std::unique_ptr<std::vector<detail::RegionInput>> inputs_;
+  // Builds the places' inputs of a full update, keeping those no change came near.
+  std::unique_ptr<detail::PlaceRegionCache> place_inputs_;
   double total_ = 0.0;
 };
 
