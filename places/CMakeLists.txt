@@ -18,6 +18,7 @@ add_library(dsgx_places
   src/place_clustering.cc
   src/place_edges.cc
   src/place_extractor.cc
+  src/place_locator.cc
   src/place_queries.cc
   src/place_region.cc
   src/projection.cc

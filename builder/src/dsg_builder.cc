@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dsgx/dsg/dsgx_layout.h"
-#include "dsgx/places/place_queries.h"
+#include "dsgx/places/place_locator.h"
 #include "dsgx/rooms/passage_probe.h"
 #include "dsgx/spectral/pose_graph.h"
 
@@ -158,16 +158,17 @@ void DsgBuilder::mirrorKeyframe(std::size_t index, double sensor_z_m, double tim
 
 void DsgBuilder::attachAgents() {
   std::vector<dsg::NodeId> still;
+  places::NearestPlaceBatch nearest(graph_, unattached_agents_.size());  // adds parent edges only
   for (const dsg::NodeId id : unattached_agents_) {
     const dsg::Node* node = graph_.findNode(id);
     if (node == nullptr) continue;
-    const auto place = places::findNearestPlace(graph_, node->attributes().position);
+    const auto place = nearest.nearest(node->attributes().position);
     if (!place) {
       still.push_back(id);
       continue;
     }
-    if (node->parent() != place)
-      graph_.addEdge(*place, id, {}, dsg::ParentPolicy::kReplace);
+    if (node->parent() != place->id)
+      graph_.addEdge(place->id, id, {}, dsg::ParentPolicy::kReplace);
   }
   unattached_agents_ = std::move(still);
 }

@@ -201,13 +201,17 @@ ObjectUpdateStats ObjectExtractor::update(const places::VoxelMap& map, dsg::Scen
   searchOwedBoxes(graph, stats, timings);
   if (config_.attach_to_places) {
     core::ScopedTimer attach_timer(timings, "objects/attach");
+    // Objects near the sensor or without a parent (attaching one changes no other's parent).
+    std::vector<dsg::NodeId> due;
     for (const auto& [id, object] : objects_) {
       const dsg::Node* node = graph.findNode(id);
       if (!node) continue;
       const bool near = (object.summary.centroid() - sensor_m).norm() <= config_.active_radius_m;
-      if (near || !node->parent())
-        stats.attached += attachToNearestPlace(graph, id, config_.attach_max_distance_m) ? 1 : 0;
+      if (near || !node->parent()) due.push_back(id);
     }
+    places::NearestPlaceBatch nearest(graph, due.size());  // attaching changes edges, not places
+    for (const dsg::NodeId id : due)
+      stats.attached += attachToNearestPlace(graph, nearest, id, config_.attach_max_distance_m) ? 1 : 0;
   }
   return stats;
 }
@@ -299,8 +303,9 @@ ObjectExtractor::Pending ObjectExtractor::matchOntoTracked(Pending batch, const 
 
 std::size_t ObjectExtractor::attachAll(dsg::SceneGraph& graph) const {
   std::size_t n = 0;
+  places::NearestPlaceBatch nearest(graph, objects_.size());  // attaching changes edges only
   for (const auto& [id, object] : objects_)
-    if (graph.hasNode(id)) n += attachToNearestPlace(graph, id, config_.attach_max_distance_m) ? 1 : 0;
+    if (graph.hasNode(id)) n += attachToNearestPlace(graph, nearest, id, config_.attach_max_distance_m) ? 1 : 0;
   return n;
 }
 

@@ -4,3 +4,4 @@ dsgx_add_test(test_places_map SOURCES test_mesh.cc test_semantics.cc test_tsdf.c
               LIBS dsgx::places dsgx::mesh TBB::tbb)
 dsgx_add_test(test_places_extractor SOURCES test_place_extractor.cc
               LIBS dsgx::places dsgx::dsg dsgx::mesh dsgx::render)
+dsgx_add_test(test_places_locator SOURCES test_place_locator.cc LIBS dsgx::places dsgx::dsg)
