@@ -26,8 +26,11 @@ double distanceToCell(const GridGeometry& geo, const BlockIndex& b, const Eigen:
   return (p.cwiseMax(lo).cwiseMin(hi) - p).norm();
 }
 
-// FNV-1a over each GVD voxel's index, distance bits and basis count (sorted order).
-std::uint64_t signature(const std::set<GlobalIndex>& voxels, const Layer<EsdfVoxel>& esdf) {
+// FNV-1a over each GVD voxel's index, distance bits and basis count (sorted order). A cell is
+// one ESDF block: its voxels are read from the block, looked up once.
+std::uint64_t signature(const BlockIndex& cell, const CellVoxels& voxels, const Layer<EsdfVoxel>& esdf) {
+  const GridGeometry& geo = esdf.geometry();
+  const Block<EsdfVoxel>* block = esdf.findBlock(cell);
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](std::uint32_t v) {
     for (int i = 0; i < 4; ++i) {
@@ -36,7 +39,7 @@ std::uint64_t signature(const std::set<GlobalIndex>& voxels, const Layer<EsdfVox
     }
   };
   for (const GlobalIndex& g : voxels) {
-    const EsdfVoxel* e = esdf.findVoxel(g);
+    const EsdfVoxel* e = block ? &block->voxel(geo.linear(geo.voxelOf(g))) : nullptr;
     std::uint32_t bits = 0;
     if (e) std::memcpy(&bits, &e->distance_m, sizeof bits);
     mix(static_cast<std::uint32_t>(g.x));
@@ -52,7 +55,7 @@ std::uint64_t signature(const std::set<GlobalIndex>& voxels, const Layer<EsdfVox
 bool resign(PlaceIndex& index, const BlockIndex& cell, const Layer<EsdfVoxel>& esdf) {
   const auto it = index.gvd_cells.find(cell);
   if (it == index.gvd_cells.end()) return index.signatures.erase(cell) != 0;
-  const std::uint64_t s = signature(it->second, esdf);
+  const std::uint64_t s = signature(cell, it->second, esdf);
   auto [slot, inserted] = index.signatures.try_emplace(cell, s);
   if (inserted) return true;
   if (slot->second == s) return false;
@@ -118,7 +121,7 @@ RegionPlan planRegion(PlaceIndex& index, const Gvd& gvd, const Layer<EsdfVoxel>&
   for (const GlobalIndex& g : gvd.added()) {
     const BlockIndex cell = geo.blockOf(g);
     changed.insert(cell);
-    if (index.gvd_cells[cell].insert(g).second) ++index.gvd_count;
+    if (index.gvd_cells[cell].insert(g)) ++index.gvd_count;
   }
   if (index.gvd_count != gvd.size()) {
     rebuild(index, gvd, geo);
@@ -137,7 +140,10 @@ RegionPlan planRegion(PlaceIndex& index, const Gvd& gvd, const Layer<EsdfVoxel>&
   for (const BlockIndex& cell : index.footprint_cells)
     if (index.gvd_cells.count(cell) || index.place_cells.count(cell)) changed.insert(cell);
   index.footprint_cells.clear();
-  for (const BlockIndex& cell : changed) resign(index, cell, esdf);
+  // The window's cells are signed already (nothing changed since): sign the others.
+  const std::unordered_set<BlockIndex, BlockIndexHash> signed_now(plan.window.begin(), plan.window.end());
+  for (const BlockIndex& cell : changed)
+    if (!signed_now.count(cell)) resign(index, cell, esdf);
 
   // Places holding a voxel in a changed cell, or owned by one, are re-extracted: their owner
   // cells join the region.

@@ -2,6 +2,7 @@
 // Internal to the place extractor: its index of GVD voxels and places, and the three steps of
 // one update — plan the active region (place_region.cc), compute the region's edges and drop
 // small components (place_edges.cc), write the result into the graph (place_apply.cc).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -25,6 +26,35 @@
 
 namespace dsgx::places::place_detail {
 
+// A cell's GVD voxels: a sorted set in one vector. Every update walks the cells near the
+// sensor in order (their signatures), which a node-based std::set makes a pointer chase; a cell
+// holds at most a few hundred GVD voxels, so an insert or erase shifting the tail is cheap.
+class CellVoxels {
+ public:
+  using const_iterator = std::vector<GlobalIndex>::const_iterator;
+  // False when g is there already.
+  bool insert(const GlobalIndex& g) {
+    const auto it = std::lower_bound(voxels_.begin(), voxels_.end(), g);
+    if (it != voxels_.end() && *it == g) return false;
+    voxels_.insert(it, g);
+    return true;
+  }
+  // False when g is not there.
+  bool erase(const GlobalIndex& g) {
+    const auto it = std::lower_bound(voxels_.begin(), voxels_.end(), g);
+    if (it == voxels_.end() || *it != g) return false;
+    voxels_.erase(it);
+    return true;
+  }
+  bool empty() const { return voxels_.empty(); }
+  std::size_t size() const { return voxels_.size(); }
+  const_iterator begin() const { return voxels_.begin(); }
+  const_iterator end() const { return voxels_.end(); }
+
+ private:
+  std::vector<GlobalIndex> voxels_;  // sorted, unique
+};
+
 struct PlaceRecord {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   BlockIndex cell;                  // cell (ESDF block) of the position: the owner cell
@@ -35,7 +65,7 @@ struct PlaceRecord {
 struct PlaceIndex {
   std::optional<GridGeometry> geometry;
   // Every GVD voxel, by cell; kept in step with Gvd::added() / removed().
-  std::unordered_map<BlockIndex, std::set<GlobalIndex>, BlockIndexHash> gvd_cells;
+  std::unordered_map<BlockIndex, CellVoxels, BlockIndexHash> gvd_cells;
   std::size_t gvd_count = 0;
   // Per cell, a hash of its GVD voxels' indices, distances and basis counts when last seen:
   // a cell whose hash changed is re-extracted.
