@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <cmath>
+
 #include "dsgx/core/error.h"
 #include "map_test_util.h"
 #include "synthetic_frames.h"
@@ -313,6 +315,17 @@ TEST(Map, MemoryGrowsWithMappedArea) {
   EXPECT_GE(map.memoryBytes(), one);
   EXPECT_GT(map.observedVoxelCount(), 1000u);
   EXPECT_EQ(map.framesIntegrated(), frames.size() + 1);
+}
+
+// floorDiv's shift path (powers of two) and division path both round towards minus infinity.
+TEST(Index, FloorDivRoundsDownForEveryDivisor) {
+  for (const int b : {1, 2, 3, 5, 8, 16, 17, 32, 64})
+    for (int a = -1000; a <= 1000; ++a)
+      ASSERT_EQ(detail::floorDiv(a, b), static_cast<int>(std::floor(static_cast<double>(a) / b)))
+          << a << " / " << b;
+  const GridGeometry geo{0.1, 16};
+  EXPECT_EQ(geo.blockOf(GlobalIndex(-1, -16, -17)), BlockIndex(-1, -1, -2));
+  EXPECT_EQ(geo.voxelOf(GlobalIndex(-1, -16, -17)), VoxelIndex(15, 0, 15));
 }
 
 }  // namespace

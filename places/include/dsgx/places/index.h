@@ -5,6 +5,7 @@
 //   GlobalIndex — a voxel's position in the whole grid, in voxel units.
 // Voxel (i, j, k) of the global grid covers [i, i+1) x [j, j+1) x [k, k+1) * voxel_size_m,
 // with its centre at (i + 0.5) * voxel_size_m.
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,8 +16,14 @@
 namespace dsgx::places {
 
 namespace detail {
-// Floor division for negative coordinates.
-inline int floorDiv(int a, int b) { return (a >= 0) ? a / b : -((-a + b - 1) / b); }
+// Floor division for negative coordinates (b > 0). A power-of-two b (block sides are, by
+// default) is an arithmetic shift — floor division by definition in C++20 — instead of a
+// division: voxel look-ups do three of these each.
+inline int floorDiv(int a, int b) {
+  const auto ub = static_cast<unsigned>(b);
+  if ((ub & (ub - 1)) == 0) return a >> std::countr_zero(ub);
+  return (a >= 0) ? a / b : -((-a + b - 1) / b);
+}
 
 template <typename Tag>
 struct Index3 {
