@@ -22,3 +22,7 @@ dsgx_target_warnings(bench_places)
 add_executable(places_replay places_replay.cc)
 target_link_libraries(places_replay PRIVATE dsgx::places dsgx::eval dsgx::render dsgx::mesh)
 dsgx_target_warnings(places_replay)
+# One objects/attach loop: 40 findNearestPlace scans beside a PlaceLocator build and 40 queries.
+add_executable(bench_place_locator bench_place_locator.cc)
+target_link_libraries(bench_place_locator PRIVATE dsgx::places benchmark::benchmark)
+dsgx_target_warnings(bench_place_locator)

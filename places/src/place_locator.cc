@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "dsgx/core/error.h"
@@ -42,8 +43,18 @@ struct PlaceLocator::Search {
 
 PlaceLocator::PlaceLocator(const dsg::SceneGraph& graph, double cell_size_m) : cell_m_(cell_size_m) {
   if (!(cell_size_m > 0.0)) throw InputError("PlaceLocator: cell_size_m must be positive");
-  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kPlaceLayer)) {
-    const auto* attrs = graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+  // The layer's ids and the graph's nodes are both sorted by id: walk them side by side (the
+  // places' ids are mostly consecutive nodes) instead of looking each id up.
+  const auto& nodes = graph.nodes();
+  auto node = nodes.begin();
+  const std::vector<dsg::NodeId> ids = graph.nodeIds(dsg::layout::kPlaceLayer);
+  places_.reserve(ids.size());
+  for (const dsg::NodeId id : ids) {
+    if (node != nodes.end() && node->first != id && std::next(node) != nodes.end() && std::next(node)->first == id)
+      ++node;
+    else if (node == nodes.end() || node->first != id)
+      node = nodes.find(id);
+    const auto* attrs = node->second.as<dsg::PlaceNodeAttributes>();
     if (!attrs || !attrs->position.allFinite()) continue;  // a NaN centre is never an answer
     places_.push_back({id, attrs->position, attrs->distance});
     if (attrs->distance > max_radius_m_) max_radius_m_ = attrs->distance;

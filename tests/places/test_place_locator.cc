@@ -62,6 +62,13 @@ RandomCase randomCase(std::uint32_t seed) {
     }
     addPlace(c.graph, index, p, r);
     centres.push_back(p);
+    if (rng() % 5 == 0 && used.insert(index + 1).second) {
+      // A node of another layer between place ids: the locator's walk over the graph's nodes
+      // must step past it.
+      dsg::ObjectNodeAttributes o;
+      o.position = p;
+      c.graph.addNode(dsg::layout::kObjectLayer, dsg::NodeSymbol('p', index + 1), o);
+    }
   }
   for (int i = 0; i < 300; ++i) {
     switch (rng() % 4) {
