@@ -13,7 +13,10 @@
 // (shouldReplan); full_median_ms (the fresh planner's plan()); full_over_incremental (ratio of
 // the medians); share (incremental plan() + polls over the simulated time).
 // Args: the simulated budget [s]; 1 to time the fresh planner beside each decision, 0 not to
-// (for profiling the exploring planner alone: full_* counters are then 0).
+// (for profiling the exploring planner alone: full_* counters are then 0); the sensor profile:
+// 0 full resolution (640 x 480 at 5 Hz), 1 the quick profile of issue 5's office runs (320 x 240
+// at 2 Hz: `--set sensor.camera.width_px=320 --set sensor.camera.height_px=240 --set
+// agent.frame_rate_hz=2`), whose 1800 s is the issue's target state.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -97,9 +100,16 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
   const double budget_s = static_cast<double>(state.range(0));
   const mesh::Scene scene = mesh::loadScene("office_600", mesh::ImportConfig{});
   const mesh::StartPose start = *scene.ground_truth.start;
-  const render::SensorConfig sensor = builder::explorationSensorDefaults();
-  const builder::AgentConfig agent_config;
+  const bool quick = state.range(2) != 0;
+  render::SensorConfig sensor = builder::explorationSensorDefaults();
+  builder::AgentConfig agent_config;
+  if (quick) {
+    sensor.camera.width_px = 320;
+    sensor.camera.height_px = 240;
+    agent_config.frame_rate_hz = 2.0;
+  }
   state.SetLabel("office_600, " + std::to_string(static_cast<int>(budget_s)) + " s simulated" +
+                 (quick ? ", quick profile" : ", full resolution") +
                  (state.range(1) != 0 ? ", fresh planner beside" : ""));
   for (auto _ : state) {
     builder::SessionConfig session_config;
@@ -129,8 +139,9 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DecisionIncrementalVsFull)
-    ->Args({120, 1})
-    ->Args({120, 0})
+    ->Args({120, 1, 0})
+    ->Args({120, 0, 0})
+    ->Args({1800, 1, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
