@@ -291,7 +291,8 @@ void PlaceRegionCache::update(const dsg::SceneGraph& graph, const std::vector<ds
     if (max_len <= 0.0) continue;
     partners.clear();
     near(centre[k], [&](std::size_t l) {
-      if (l != k && (centre[l] - centre[k]).squaredNorm() <= max2) partners.push_back(l);
+      // The test placeRegions makes (a NaN distance is not "beyond reach" there either).
+      if (l != k && !((centre[l] - centre[k]).squaredNorm() > max2)) partners.push_back(l);
     });
     std::sort(partners.begin(), partners.end());
     for (std::size_t l : partners) addSegment(in, voxel[k], voxel[l], places[l]);
