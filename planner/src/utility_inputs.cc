@@ -98,10 +98,44 @@ struct PlaceCells {
     const Eigen::Vector3d c = (p / max_len_).array().floor();
     return {static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())};
   }
+  // f(index) for every place of the 27 cells about cell c (cell by cell, each in index order).
+  template <class F>
+  void forEachNear(const places::GlobalIndex& c, F&& f) const {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
+          if (it == cells.end()) continue;
+          for (std::size_t i = it->second.first; i < it->second.second; ++i) f(by_cell[i].second);
+        }
+  }
   double max_len_;
   std::vector<std::pair<places::GlobalIndex, std::size_t>> by_cell;
   std::unordered_map<places::GlobalIndex, std::pair<std::size_t, std::size_t>, places::GlobalIndexHash> cells;
 };
+
+// The places' centres [m], sphere radii (distance + sphere_margin_m) [m] and centre voxels, in
+// the order of `places`.
+struct PlaceGeometry {
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<double> radius;
+  std::vector<places::GlobalIndex> voxel;
+};
+
+PlaceGeometry readPlaces(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
+                         const UtilityConfig& config, const places::GridGeometry& geometry) {
+  PlaceGeometry out;
+  out.centre.reserve(places.size());
+  out.radius.reserve(places.size());
+  out.voxel.reserve(places.size());
+  for (dsg::NodeId id : places) {
+    const auto& attrs = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
+    out.centre.push_back(attrs.position);
+    out.radius.push_back(attrs.distance + config.sphere_margin_m);
+    out.voxel.push_back(geometry.globalIndexOf(attrs.position));
+  }
+  return out;
+}
 
 // Every place's partners (the others within max_len, centre to centre), in increasing index:
 // adjacent[offset[k], offset[k + 1]) for place k.
@@ -125,14 +159,7 @@ PartnerLists nearbyPairs(const std::vector<Eigen::Vector3d>& centre, double max_
     std::size_t j = i;
     while (j < by_cell.size() && by_cell[j].first == c) ++j;
     around.clear();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const auto it = grid.cells.find({c.x + dx, c.y + dy, c.z + dz});
-          if (it == grid.cells.end()) continue;
-          for (std::size_t q = it->second.first; q < it->second.second; ++q)
-            around.push_back(static_cast<std::uint32_t>(by_cell[q].second));
-        }
+    grid.forEachNear(c, [&](std::size_t l) { around.push_back(static_cast<std::uint32_t>(l)); });
     for (std::size_t p = i; p < j; ++p) {
       const std::size_t k = by_cell[p].second;
       for (std::uint32_t l : around) {
@@ -198,15 +225,8 @@ std::vector<RegionInput> placeRegions(const dsg::SceneGraph& graph,
 void placeRegions(const dsg::SceneGraph& graph, const std::vector<dsg::NodeId>& places,
                   const UtilityConfig& config, const places::GridGeometry& geometry,
                   std::vector<RegionInput>& out) {
-  std::vector<Eigen::Vector3d> centre;
-  std::vector<double> radius;
-  std::vector<places::GlobalIndex> voxel;  // of each centre
-  for (dsg::NodeId id : places) {
-    const auto& attrs = *graph.getNode(id).as<dsg::PlaceNodeAttributes>();
-    centre.push_back(attrs.position);
-    radius.push_back(attrs.distance + config.sphere_margin_m);
-    voxel.push_back(geometry.globalIndexOf(attrs.position));
-  }
+  const PlaceGeometry read = readPlaces(graph, places, config, geometry);
+  const auto& [centre, radius, voxel] = read;
   const double max_len = config.edge_max_length_m;
   out.resize(places.size());
   for (std::size_t k = 0; k < places.size(); ++k) {
@@ -240,18 +260,13 @@ void PlaceRegionCache::update(const dsg::SceneGraph& graph, const std::vector<ds
   const double max_len = config.edge_max_length_m;
   const bool comparable = max_len == max_len_m_ && geometry.voxel_size_m == voxel_m_;
   const std::size_t n = places.size();
-  std::vector<Eigen::Vector3d> centre(n);
-  std::vector<double> radius(n);
-  std::vector<places::GlobalIndex> voxel(n);
+  PlaceGeometry read = readPlaces(graph, places, config, geometry);
+  auto& [centre, radius, voxel] = read;
   std::vector<std::ptrdiff_t> before(n, -1);  // the place's index in the last update
   std::vector<char> dirty(n, 1);
   std::vector<Eigen::Vector3d> touched;  // old and new centres of places that came, went, moved
   std::size_t prev = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const auto& attrs = *graph.getNode(places[k]).as<dsg::PlaceNodeAttributes>();
-    centre[k] = attrs.position;
-    radius[k] = attrs.distance + config.sphere_margin_m;
-    voxel[k] = geometry.globalIndexOf(attrs.position);
     for (; prev < ids_.size() && ids_[prev] < places[k]; ++prev) touched.push_back(centre_[prev]);
     if (prev < ids_.size() && ids_[prev] == places[k]) {
       before[k] = static_cast<std::ptrdiff_t>(prev);
@@ -263,18 +278,9 @@ void PlaceRegionCache::update(const dsg::SceneGraph& graph, const std::vector<ds
   }
   for (; prev < ids_.size(); ++prev) touched.push_back(centre_[prev]);
   const PlaceCells grid(centre, max_len);
-  const auto near = [&](const Eigen::Vector3d& q, auto&& f) {
-    const places::GlobalIndex c = grid.cellOf(q);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const auto it = grid.cells.find({c.x + dx, c.y + dy, c.z + dz});
-          if (it == grid.cells.end()) continue;
-          for (std::size_t i = it->second.first; i < it->second.second; ++i) f(grid.by_cell[i].second);
-        }
-  };
   if (max_len > 0.0)
-    for (const Eigen::Vector3d& q : touched) near(q, [&](std::size_t l) { dirty[l] = 1; });
+    for (const Eigen::Vector3d& q : touched)
+      grid.forEachNear(grid.cellOf(q), [&](std::size_t l) { dirty[l] = 1; });
   const double max2 = max_len * max_len;
   std::vector<RegionInput> next(n);
   std::vector<std::size_t> partners;
@@ -290,7 +296,7 @@ void PlaceRegionCache::update(const dsg::SceneGraph& graph, const std::vector<ds
     startPlaceInput(in, places[k], centre[k], radius[k]);
     if (max_len <= 0.0) continue;
     partners.clear();
-    near(centre[k], [&](std::size_t l) {
+    grid.forEachNear(grid.cellOf(centre[k]), [&](std::size_t l) {
       // The test placeRegions makes (a NaN distance is not "beyond reach" there either).
       if (l != k && !((centre[l] - centre[k]).squaredNorm() > max2)) partners.push_back(l);
     });
