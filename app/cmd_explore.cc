@@ -62,7 +62,7 @@ int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
     throw InputError(fmt::format("scene '{}': the start pose ({:.2f}, {:.2f}) is not in navigable "
                                  "free space", scene.name, start.position.x(), start.position.y()));
   std::unique_ptr<planner::Planner> planner = makePlanner(opt.planner, cfg, scene, opt.seed, &timings);
-  builder::MappingSession session(scene, cfg.sensor, sessionConfig(cfg), &timings);
+  builder::MappingSession session(scene, cfg.sensor, sessionConfig(cfg, scene), &timings);
   builder::SimulatedAgent agent(cfg.agent, {start.position.head<2>(), start.yaw_rad},
                                 start.position.z());
   const bool gt_navigation = cfg.planner.navigation.mode == "ground_truth";

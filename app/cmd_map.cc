@@ -62,7 +62,7 @@ int runMap(const GlobalOptions& global, const MapOptions& opt) {
   }
   const auto poses = posesToMap(opt, scene, cfg);
   if (poses.empty()) throw InputError("dsgx map: the trajectory has no pose");
-  builder::MappingSession session(scene, cfg.sensor, sessionConfig(cfg), &timings);
+  builder::MappingSession session(scene, cfg.sensor, sessionConfig(cfg, scene), &timings);
 
   RunReport report;
   report.planner = opt.tour ? "exhaustive_tour" : "trajectory";

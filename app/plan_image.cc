@@ -130,6 +130,13 @@ void drawPlaces(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
     cv::circle(img, px(p.position.head<2>()), 2, roomColour(p.room), cv::FILLED, cv::LINE_AA);
 }
 
+// Frontier nodes: where the map's free space at the robot's height continues unobserved.
+void drawFrontiers(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
+  for (const auto& f : o.frontiers)
+    cv::circle(img, px(f.position.head<2>()), std::max(2, static_cast<int>(f.radius_m * px.scale)),
+               cv::Scalar(0, 140, 255), 1, cv::LINE_AA);  // BGR orange
+}
+
 void drawPath(cv::Mat& img, const Projection& px, const std::vector<Eigen::Vector2d>& path,
               const cv::Scalar& colour, int thickness) {
   std::vector<cv::Point> line;
@@ -163,6 +170,7 @@ void drawRooms(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
 void drawOverlay(cv::Mat& img, const Projection& px, const PlanOverlay& o) {
   drawMeshDots(img, px, o);
   drawPlaces(img, px, o);
+  drawFrontiers(img, px, o);
   for (const auto& b : o.objects)
     cv::polylines(img, boxFootprint(px, b.center, b.half_extents_m, b.rotation), true,
                   classColour(b.class_name), 1, cv::LINE_AA);
@@ -224,6 +232,11 @@ PlanOverlay overlayFromDsg(const dsg::SceneGraph& graph) {
   }
   for (const auto& e : graph.intraLayerEdges(dsg::layout::kPlaceLayer))
     o.place_edges.emplace_back(place_index.at(e.lo), place_index.at(e.hi));
+  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kFrontierLayer)) {
+    const dsg::Node& n = graph.getNode(id);
+    const auto* p = n.as<dsg::PlaceNodeAttributes>();
+    o.frontiers.push_back({n.attributes().position, p ? p->distance : 0.0, -1});
+  }
   std::vector<std::pair<std::int64_t, Eigen::Vector2d>> keyframes;
   for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kObjectLayer)) {
     const dsg::Node& n = graph.getNode(id);

@@ -2,8 +2,8 @@
 // A top-down picture of a scene and its ground truth: the navigable footprint, room outlines
 // and labels, object boxes by class colour, doors and the start pose. Written as PNG.
 // An overlay adds what a run produced on top: the reconstructed mesh, the scene graph (places
-// as light discs coloured by room with their edges, room nodes with labels, object boxes), the
-// trajectory, and the planner's viewpoints and tour.
+// as light discs coloured by room with their edges, room nodes with labels, object boxes, the
+// frontier nodes as orange rings), the trajectory, and the planner's viewpoints and tour.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -48,6 +48,7 @@ struct PlanOverlay {
   std::vector<Eigen::Vector2d> trajectory;
   std::vector<PlanPlace> places;
   std::vector<std::pair<std::size_t, std::size_t>> place_edges;  // indices into places
+  std::vector<PlanPlace> frontiers;  // the DSG's frontier nodes (radius: their sphere)
   std::vector<PlanRoom> rooms;
   std::vector<std::pair<std::size_t, std::size_t>> room_edges;   // indices into rooms
   std::vector<PlanObject> objects;
@@ -56,7 +57,7 @@ struct PlanOverlay {
 };
 
 // The overlay of a DSG: its mesh (labels as mesh::ClassId values), places (coloured by their
-// parent room), place and room edges, rooms (label = name), objects (bounding box, else the
+// parent room), frontier nodes, place and room edges, rooms (label = name), objects (bounding box, else the
 // `aabb` metadata, else a 0.2 m box at the position) and the agent keyframes as trajectory.
 PlanOverlay overlayFromDsg(const dsg::SceneGraph& graph);
 

@@ -43,10 +43,15 @@ std::vector<std::string> plannerNames() {
 std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const AppConfig& cfg,
                                               const mesh::Scene& scene, std::uint64_t seed,
                                               core::Timings* timings) {
-  if (name == "dsg")
+  if (name == "dsg") {
+    if (cfg.planner.frontier_fallback && cfg.planner.frontier_source == "clusters" &&
+        !cfg.dsg.frontiers.enable)
+      throw InputError("dsg.frontiers.enable is false, but planner.frontier_source 'clusters' "
+                       "takes the fallback's candidates from the DSG's frontier nodes");
     return std::make_unique<planner::DsgPlanner>(
         plannerConfig(cfg, scene, seed), rooms::makeObjectRoomModel(cfg.dsg.rooms, "dsg.rooms"),
         timings);
+  }
   // Baselines: one branch each, below.
   if (name == "voxel-frontier" || name == "mesh-frontier" || name == "random") {
     // Frontier baselines and the random floor: their own sections, the DSG planner's

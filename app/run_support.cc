@@ -4,6 +4,7 @@
 
 #include "dsgx/core/error.h"
 #include "dsgx/mesh/scene_io.h"
+#include "planner_factory.h"
 
 namespace dsgx::app {
 namespace {
@@ -20,11 +21,15 @@ std::string defaultSceneName() {
                    ": no scene is marked as the default");
 }
 
-builder::SessionConfig sessionConfig(const AppConfig& config) {
+builder::SessionConfig sessionConfig(const AppConfig& config, const mesh::Scene& scene) {
   builder::SessionConfig s;
   s.front_end = config.front_end;
   s.dsg = config.dsg;
   s.dsg.footprint.camera_height_m = config.agent.camera_height_m;
+  // The frontier nodes lie in the band the DSG planner checks for clearance (the robot's body).
+  const planner::ClearanceConfig clearance = plannerConfig(config, scene, 0).clearance;
+  s.dsg.frontiers.min_height_m = clearance.min_height_m;
+  s.dsg.frontiers.max_height_m = clearance.max_height_m;
   s.coverage_period_s = config.output.coverage_period_s;
   return s;
 }

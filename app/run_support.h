@@ -12,7 +12,7 @@ namespace dsgx::app {
 std::string defaultSceneName();
 
 // The session configuration out of the application's sections.
-builder::SessionConfig sessionConfig(const AppConfig& config);
+builder::SessionConfig sessionConfig(const AppConfig& config, const mesh::Scene& scene);
 
 // While alive, SIGINT and SIGTERM set a flag instead of killing the process, so that a run
 // stops at the next frame and still writes complete outputs. Restores the default handlers.

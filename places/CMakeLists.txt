@@ -7,6 +7,7 @@ add_library(dsgx_places
   src/esdf_oracle.cc
   src/frame_validation.cc
   src/front_end.cc
+  src/frontier_layer.cc
   src/frontier_voxels.cc
   src/gvd.cc
   src/map_config.cc

@@ -5,11 +5,13 @@
 // of the same map (the baseline, measured in the same run), and the clustering of the result.
 // Counters (means over the measured frames): incremental_ms, full_ms, full_over_incremental,
 // cluster_ms, frontier_voxels, clusters, blocks_extracted, blocks_total, mismatch (1 if the
-// incremental set ever differed from the full one).
+// incremental set ever differed from the full one). BM_FrontierLayerVsFreshClustering: the
+// DSG's frontier nodes, below.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 
+#include "dsgx/places/frontier_layer.h"
 #include "dsgx/places/frontier_voxels.h"
 #include "dsgx/mesh/ground_truth_tour.h"
 #include "dsgx/mesh/scene_io.h"
@@ -83,6 +85,62 @@ void BM_FrontierIncrementalVsFull(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FrontierIncrementalVsFull)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The DSG's frontier nodes (places/frontier_layer.h, in the DSG planner's driving band): per
+// measured frame, FrontierLayer::update (incremental extraction, incremental clustering, the
+// nodes written into a graph) beside the baseline of the same run, a full extraction and a
+// fresh clusterFrontiers of the same map. Counters: layer_ms, fresh_ms, fresh_over_layer,
+// clusters, components_kept_share, mismatch (1 if the layer's clusters ever differed).
+void BM_FrontierLayerVsFreshClustering(benchmark::State& state) {
+  const mesh::Scene scene = mesh::loadScene("office_600", mesh::ImportConfig{});
+  const render::Sensor sensor(scene, render::SensorConfig{});
+  const auto tour = mesh::groundTruthTour(scene.ground_truth, mesh::TourConfig{});
+  const double floor_z = scene.ground_truth.start->position.z();
+  const places::FrontierLayerConfig config;  // 0.3-1.2 m, clusters of 5-200 voxels
+  FrontierConfig voxel_config;
+  voxel_config.min_height_m = config.min_height_m;
+  voxel_config.max_height_m = config.max_height_m;
+  for (auto _ : state) {
+    places::FrontEnd front_end;
+    places::FrontierLayer layer(config);
+    dsg::SceneGraph graph;
+    double layer_ms = 0, fresh_ms = 0, clusters = 0, kept = 0, components = 0;
+    bool mismatch = false;
+    const int frames = std::min<int>(kWarmupFrames + kMeasuredFrames, static_cast<int>(tour.size()));
+    for (int i = 0; i < frames; ++i) {
+      const auto& p = tour[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d eye(p.xy.x(), p.xy.y(), floor_z + kCameraHeightM);
+      front_end.processFrame(sensor.render(render::sensorPose(eye, p.yaw_rad, kPitchRad),
+                                           static_cast<std::uint64_t>(i)));
+      const auto t_layer = Clock::now();
+      const places::FrontierLayerStats s = layer.update(front_end.map(), floor_z, graph, 0);
+      const double ms = msSince(t_layer);
+      if (i < kWarmupFrames) continue;
+      layer_ms += ms;
+      const auto t_fresh = Clock::now();
+      const auto fresh = clusterFrontiers(extractAllFrontiers(front_end.map(), voxel_config, floor_z),
+                                          front_end.map().geometry(), config.max_cluster_voxels,
+                                          config.min_cluster_voxels);
+      fresh_ms += msSince(t_fresh);
+      clusters += static_cast<double>(fresh.size());
+      kept += static_cast<double>(s.components_kept);
+      components += static_cast<double>(s.components);
+      mismatch = mismatch || s.nodes != fresh.size();
+      for (std::size_t k = 0; k < fresh.size() && !mismatch; ++k) {
+        const places::FrontierCluster* c = layer.findCluster(places::frontierNodeId(k));
+        mismatch = c == nullptr || c->voxels != fresh[k].voxels;
+      }
+    }
+    const double n = frames - kWarmupFrames;
+    state.counters["layer_ms"] = layer_ms / n;
+    state.counters["fresh_ms"] = fresh_ms / n;
+    state.counters["fresh_over_layer"] = fresh_ms / layer_ms;
+    state.counters["clusters"] = clusters / n;
+    state.counters["components_kept_share"] = components > 0 ? kept / components : 0.0;
+    state.counters["mismatch"] = mismatch ? 1 : 0;
+  }
+}
+BENCHMARK(BM_FrontierLayerVsFreshClustering)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace dsgx::baselines

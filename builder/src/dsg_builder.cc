@@ -39,6 +39,7 @@ DsgBuilder::DsgBuilder(const DsgBuilderConfig& config, core::Timings* timings)
     : config_(validated(config)),
       timings_(timings),
       places_(config_.places, timings),
+      frontiers_(config_.frontiers, timings, "dsg.frontiers"),
       objects_(config_.objects),
       rooms_(config_.rooms, timings),
       agent_graph_(config_.agent_graph) {}
@@ -60,6 +61,14 @@ DsgUpdateStats DsgBuilder::update(const places::FrontEnd& front_end,
     stats.places = places_.update(front_end.esdf(), graph_, sensor, stamp);
     stats.places_ran = true;
     stats.places_s = since(t);
+  }
+  {
+    const auto t = Clock::now();
+    const double floor_z_m = std::isfinite(robot.floor_z_m)
+                                 ? robot.floor_z_m
+                                 : sensor.z() - config_.footprint.camera_height_m;
+    updateFrontiers(front_end, floor_z_m, stamp, stats);
+    stats.frontiers_s = since(t);
   }
   if (frame % static_cast<std::size_t>(config_.objects_every_n_frames) == 0) {
     const auto t = Clock::now();
@@ -94,6 +103,9 @@ DsgUpdateStats DsgBuilder::finish(const places::FrontEnd& front_end, double time
   stats.places_ran = true;
   stats.places_s = since(t);
   t = Clock::now();
+  if (last_floor_z_m_) updateFrontiers(front_end, *last_floor_z_m_, toNs(time_s), stats);
+  stats.frontiers_s = since(t);
+  t = Clock::now();
   stats.objects = objects_.updateAll(front_end.map(), graph_, timings_);
   stats.objects_ran = true;
   stats.objects_s = since(t);
@@ -112,6 +124,13 @@ DsgUpdateStats DsgBuilder::finish(const places::FrontEnd& front_end, double time
   stats.rooms_s = since(t);
   stats.total_s = since(t0);
   return stats;
+}
+
+void DsgBuilder::updateFrontiers(const places::FrontEnd& front_end, double floor_z_m,
+                                 std::uint64_t stamp_ns, DsgUpdateStats& stats) {
+  core::ScopedTimer timer(timings_, "dsg/frontiers");
+  stats.frontiers = frontiers_.update(front_end.map(), floor_z_m, graph_, stamp_ns);
+  last_floor_z_m_ = floor_z_m;
 }
 
 void DsgBuilder::updateAgent(const AgentPose& robot, double sensor_z_m, double time_s,

@@ -27,6 +27,7 @@ SimulatedAgent::SimulatedAgent(const AgentConfig& config, const AgentPose& start
   if (!start.xy.allFinite() || !std::isfinite(start.yaw_rad) || !std::isfinite(floor_z_m))
     throw InputError(fmt::format("agent start pose ({}, {}, yaw {}, floor {}) is not finite",
                                  start.xy.x(), start.xy.y(), start.yaw_rad, floor_z_m));
+  pose_.floor_z_m = floor_z_m;
 }
 
 void SimulatedAgent::setPath(std::vector<Eigen::Vector2d> path, std::optional<double> goal_yaw,

@@ -145,13 +145,13 @@ void FrontierExtractor::extractBlock(const places::VoxelMap& map, const BlockInd
   const places::GridGeometry& geo = map.geometry();
   const auto* block = map.occupancy().findBlock(b);
   if (block == nullptr) {
-    by_block_.erase(b);
+    setBlock(b, {});
     return;
   }
   // Skip blocks entirely outside the height band.
   const double z0 = b.z * geo.blockSizeM() - floor_z_m;
   if (z0 + geo.blockSizeM() < config_.min_height_m || z0 > config_.max_height_m) {
-    by_block_.erase(b);
+    setBlock(b, {});
     return;
   }
   // isFrontierVoxel for each voxel of the block, with the 27 blocks around it looked up once
@@ -188,10 +188,27 @@ void FrontierExtractor::extractBlock(const places::VoxelMap& map, const BlockInd
       }
   }
   std::sort(found.begin(), found.end());
-  if (found.empty())
-    by_block_.erase(b);
-  else
-    by_block_[b] = std::move(found);
+  setBlock(b, std::move(found));
+}
+
+void FrontierExtractor::setBlock(const BlockIndex& b, std::vector<GlobalIndex> found) {
+  const auto it = by_block_.find(b);
+  if (found.empty()) {
+    if (it == by_block_.end()) return;
+    by_block_.erase(it);
+  } else if (it == by_block_.end()) {
+    by_block_.emplace(b, std::move(found));
+  } else if (it->second != found) {
+    it->second = std::move(found);
+  } else {
+    return;  // unchanged
+  }
+  changed_.push_back(b);
+}
+
+const std::vector<GlobalIndex>* FrontierExtractor::findBlockVoxels(const BlockIndex& b) const {
+  const auto it = by_block_.find(b);
+  return it == by_block_.end() ? nullptr : &it->second;
 }
 
 FrontierUpdateStats FrontierExtractor::update(const places::VoxelMap& map, double floor_z_m) {
@@ -200,7 +217,9 @@ FrontierUpdateStats FrontierExtractor::update(const places::VoxelMap& map, doubl
   const auto& occ_blocks = map.occupancy().blocks();
   stats.blocks_total = occ_blocks.size();
   const bool full = !config_.incremental || map_ != &map || floor_z_m != floor_z_m_;
+  changed_.clear();
   if (full) {
+    for (const auto& [b, list] : by_block_) changed_.push_back(b);  // each may lose its voxels
     by_block_.clear();
     seen_generation_.clear();
   }
@@ -224,8 +243,16 @@ FrontierUpdateStats FrontierExtractor::update(const places::VoxelMap& map, doubl
   std::sort(dirty.begin(), dirty.end());
   dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
   for (const BlockIndex& b : dirty) extractBlock(map, b, floor_z_m);
-  for (auto it = by_block_.begin(); it != by_block_.end();)  // blocks removed from the map
-    it = occ_blocks.count(it->first) ? std::next(it) : by_block_.erase(it);
+  for (auto it = by_block_.begin(); it != by_block_.end();) {  // blocks removed from the map
+    if (occ_blocks.count(it->first)) {
+      ++it;
+      continue;
+    }
+    changed_.push_back(it->first);
+    it = by_block_.erase(it);
+  }
+  std::sort(changed_.begin(), changed_.end());
+  changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
   map_ = &map;
   floor_z_m_ = floor_z_m;
   stats.full = full;
@@ -292,34 +319,40 @@ std::vector<FrontierCluster> splitCluster(const FrontierCluster& cluster,
   return out;
 }
 
+std::vector<std::vector<GlobalIndex>> frontierComponents(const std::vector<GlobalIndex>& sorted) {
+  VoxelSet unvisited(sorted);
+  std::vector<std::vector<GlobalIndex>> out;
+  for (const GlobalIndex& seed : sorted) {
+    if (!unvisited.erase(seed)) continue;
+    std::vector<GlobalIndex> component{seed};  // breadth first: read from `head` on
+    for (std::size_t head = 0; head < component.size(); ++head) {
+      const GlobalIndex g = component[head];
+      for (const GlobalIndex& d : offsets(true))
+        if (const GlobalIndex n = g + d; unvisited.erase(n)) component.push_back(n);
+    }
+    out.push_back(std::move(component));
+  }
+  return out;
+}
+
+std::vector<FrontierCluster> componentClusters(std::vector<GlobalIndex> component,
+                                               const places::GridGeometry& geometry,
+                                               int max_cluster_voxels, int min_cluster_voxels) {
+  if (static_cast<int>(component.size()) < min_cluster_voxels) return {};
+  return splitCluster(makeCluster(std::move(component), geometry), geometry, max_cluster_voxels);
+}
+
 std::vector<FrontierCluster> clusterFrontiers(const std::vector<GlobalIndex>& voxels,
                                               const places::GridGeometry& geometry,
                                               int max_cluster_voxels, int min_cluster_voxels) {
   std::vector<GlobalIndex> sorted = voxels;
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  VoxelSet unvisited(sorted);
   std::vector<FrontierCluster> out;
-  std::vector<GlobalIndex> queue;  // breadth first: a vector read from `head` on
-  for (const GlobalIndex& seed : sorted) {
-    if (!unvisited.erase(seed)) continue;
-    std::vector<GlobalIndex> component{seed};
-    queue.assign(1, seed);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const GlobalIndex g = queue[head];
-      for (const GlobalIndex& d : offsets(true)) {
-        const GlobalIndex n = g + d;
-        if (unvisited.erase(n)) {
-          component.push_back(n);
-          queue.push_back(n);
-        }
-      }
-    }
-    if (static_cast<int>(component.size()) < min_cluster_voxels) continue;
-    for (FrontierCluster& piece :
-         splitCluster(makeCluster(std::move(component), geometry), geometry, max_cluster_voxels))
+  for (std::vector<GlobalIndex>& component : frontierComponents(sorted))
+    for (FrontierCluster& piece : componentClusters(std::move(component), geometry,
+                                                    max_cluster_voxels, min_cluster_voxels))
       out.push_back(std::move(piece));
-  }
   std::sort(out.begin(), out.end(), [](const FrontierCluster& a, const FrontierCluster& b) {
     return a.voxels.front() < b.voxels.front();
   });

@@ -59,18 +59,7 @@ DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel mo
                                                       config_.target_match_radius_fraction)),
       room_progress_(std::make_unique<detail::RoomProgress>(detail::RoomProgressRule{
           config_.room_stall_window_s, config_.room_stall_min_drop_fraction,
-          config_.room_stall_regrow_fraction})) {
-  if (config_.frontier_fallback && config_.frontier_source == "clusters") {
-    // The driving band of the clearance check; clusters as small as a frontier place's count.
-    places::FrontierConfig frontier;
-    frontier.min_height_m = config_.clearance.min_height_m;
-    frontier.max_height_m = config_.clearance.max_height_m;
-    frontier.min_cluster_voxels = config_.frontier_min_voxels;
-    frontier.max_cluster_voxels = config_.frontier_max_cluster_voxels;
-    frontier_extractor_ =
-        std::make_unique<places::FrontierExtractor>(frontier, timings, "planner.frontier");
-  }
-}
+          config_.room_stall_regrow_fraction})) {}
 
 DsgPlanner::~DsgPlanner() = default;
 
@@ -349,7 +338,7 @@ detail::FrontierBand DsgPlanner::frontierBand(const PlannerState& state) const {
 std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
                                                       double ceiling) {
   core::ScopedTimer timer(timings_, "planner/frontier");
-  if (frontier_extractor_) return frontierClusterCandidates(state);
+  if (clusterSource()) return frontierClusterCandidates(state);
   // Only places with voxels of interest can hold frontier voxels (the evaluator counts every
   // unobserved voxel next to observed free space); those above the ceiling were candidates
   // already.
@@ -364,8 +353,11 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
   const bool by_voxels = config_.frontier_rank != "room";  // "opening" ranks places as "voxels"
   for (const detail::FrontierPlace& f :
        detail::frontierPlaces(*state.graph, *state.map, ids, frontierBand(state),
-                              static_cast<std::size_t>(config_.frontier_min_voxels)))
-    out.push_back({f.id, by_voxels ? static_cast<double>(f.voxels) * std::log(2.0) : own[f.id]});
+                              static_cast<std::size_t>(config_.frontier_min_voxels))) {
+    const double frontier_utility = static_cast<double>(f.voxels) * std::log(2.0);
+    if (aboveEpsilon(frontier_utility))
+      out.push_back({f.id, by_voxels ? frontier_utility : own[f.id]});
+  }
   // By decreasing utility, as UtilityEvaluator::candidates (ties: the lower id).
   std::stable_sort(out.begin(), out.end(),
                    [](const Candidate& a, const Candidate& b) { return a.utility > b.utility; });
@@ -373,14 +365,20 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
 }
 
 std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState& state) {
-  frontier_extractor_->update(*state.map, state.floor_z_m);
+  // The DSG's frontier nodes (places/frontier_layer.h), in id order = the layer's cluster order.
+  std::vector<places::FrontierCluster> clusters;
+  if (state.frontiers != nullptr) {
+    for (const dsg::NodeId id : state.graph->nodeIds(dsg::layout::kFrontierLayer)) {
+      const places::FrontierCluster* c = state.frontiers->findCluster(id);
+      assert(c != nullptr && "every frontier node has its cluster");
+      if (c == nullptr) continue;
+      clusters.push_back(*c);
+      DSGX_DEBUG("planner: t {:.0f} s: frontier node {} centre ({:.2f}, {:.2f}, {:.2f}), {} voxels",
+                 state.sim_time_s, dsg::NodeSymbol(id).str(), c->centroid.x(), c->centroid.y(),
+                 c->centroid.z(), c->voxels.size());
+    }
+  }
   const places::GridGeometry& geometry = state.map->geometry();
-  const std::vector<places::FrontierCluster> clusters = places::clusterFrontiers(
-      frontier_extractor_->voxels(), geometry, config_.frontier_max_cluster_voxels,
-      config_.frontier_min_voxels);
-  for (const places::FrontierCluster& c : clusters)
-    DSGX_DEBUG("planner: t {:.0f} s: raw frontier cluster centre ({:.2f}, {:.2f}, {:.2f}), {} voxels",
-               state.sim_time_s, c.centroid.x(), c.centroid.y(), c.centroid.z(), c.voxels.size());
   // A cluster is looked at as a place would be: no smaller than a doorway place's sphere.
   constexpr double kMinViewRadiusM = 0.3;
   std::vector<Candidate> out;
@@ -396,7 +394,9 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
           detail::openingOf(t.voxels, *state.map, place ? place->xy : state.robot.xy);
       if (opening) voxels += static_cast<double>(detail::unobservedBehind(*opening, *state.map));
     }
-    out.push_back({t.place, by_voxels ? voxels * std::log(2.0) : (own ? own->own_utility : 0.0)});
+    const double frontier_utility = voxels * std::log(2.0);
+    if (!aboveEpsilon(frontier_utility)) continue;
+    out.push_back({t.place, by_voxels ? frontier_utility : (own ? own->own_utility : 0.0)});
     DSGX_DEBUG("planner: t {:.0f} s: frontier cluster at ({:.2f}, {:.2f}), {} voxels, place {}",
                state.sim_time_s, t.view.centre.x(), t.view.centre.y(), t.voxels.size(),
                dsg::NodeSymbol(t.place).str());
@@ -408,7 +408,7 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
 }
 
 bool DsgPlanner::frontierGoalLeft(const PlannerState& state) const {
-  if (!frontier_extractor_) {
+  if (!clusterSource()) {
     const dsg::Node* node = state.graph->findNode(current_goal_->target);
     const auto* place = node ? node->as<dsg::PlaceNodeAttributes>() : nullptr;
     return place != nullptr &&
@@ -416,9 +416,10 @@ bool DsgPlanner::frontierGoalLeft(const PlannerState& state) const {
                                        frontierBand(state)) >=
                static_cast<std::size_t>(config_.frontier_min_voxels);
   }
+  if (state.frontiers == nullptr) return false;
   std::size_t left = 0;
   for (const places::GlobalIndex& g : frontier_goal_voxels_)
-    if (places::isFrontierVoxel(*state.map, g, frontier_extractor_->config(), state.floor_z_m))
+    if (places::isFrontierVoxel(*state.map, g, state.frontiers->voxelConfig(), state.floor_z_m))
       ++left;
   return left >= static_cast<std::size_t>(config_.frontier_min_voxels);
 }
@@ -586,7 +587,7 @@ bool DsgPlanner::decideFrontier(const std::vector<Candidate>& frontier, const st
   frontier_goal_ = true;
   last_.navigation_attempts = 0;  // the fallback has its own attempts
   const std::string prefix = fmt::format("{} ({} {}): ", label, frontier.size(),
-                                         frontier_extractor_ ? "clusters" : "places");
+                                         clusterSource() ? "clusters" : "places");
   if (decideAmong(frontierGroups(*state.graph, frontier), state, stop, prefix, result)) {
     const auto it = frontier_clusters_.find(result.goal.target);
     if (it != frontier_clusters_.end()) frontier_goal_voxels_ = it->second.voxels;
@@ -631,7 +632,7 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     std::vector<Candidate> frontier = frontierCandidates(
         state, coarsePass() ? config_.coarse_epsilon_nats : config_.utility.epsilon);
     last_.frontier_candidates = frontier.size();
-    if (frontier_extractor_ && !fine.empty() && config_.frontier_late_max_voxels > 0) {
+    if (clusterSource() && !fine.empty() && config_.frontier_late_max_voxels > 0) {
       std::vector<Candidate> early;
       for (const Candidate& c : frontier) {
         const auto it = frontier_clusters_.find(c.id);

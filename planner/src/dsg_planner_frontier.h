@@ -10,8 +10,9 @@
 // never seen holds 20-30 nats and is no candidate. Generated 60 m² office, `needed`, seed 0:
 // the robot ended `no_candidates` at 123 s with the doorway places of Bathroom 1 at 20-28
 // nats; with `objects` it entered that room at 186 s through a doorway place that happened to
-// hold 52 nats. A frontier place is a candidate whatever its utility, so the planner never
-// stops while a passage leads to unobserved space at the height the robot drives in.
+// hold 52 nats. A frontier place is a candidate whatever its place's utility (worth its own
+// frontier utility, DsgPlannerConfig::frontier_above_epsilon), so the planner does not stop
+// while a passage leads to unobserved space at the height the robot drives in.
 //
 // A place is on the frontier when at least `min_voxels` voxels inside its sphere, at heights
 // [floor + min_height_m, floor + max_height_m] (the robot's body, traversability.h's band),

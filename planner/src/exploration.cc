@@ -43,6 +43,7 @@ PlannerState ExplorationLoop::state() const {
   s.ground_truth = ground_truth_;
   s.agent_graph = &session_.dsg().agentGraph();
   s.mesh = &session_.frontEnd().meshIntegrator();
+  s.frontiers = &session_.dsg().frontierLayer();
   s.robot = {agent_.pose().xy, agent_.pose().yaw_rad};
   s.floor_z_m = agent_.floorZ();
   s.sim_time_s = agent_.timeS();

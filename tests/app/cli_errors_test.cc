@@ -89,6 +89,10 @@ TEST_F(CliErrors, BadOptionsAndConfigValuesNameTheKey) {
   expectError("explore --budget-s 0 --out " + path("o"), "--budget-s");
   expectError("explore --planner no-such-planner --out " + path("o"), "no-such-planner");
   expectError("explore --scene no_such_scene --out " + path("o"), "no_such_scene");
+  // The dsg planner's default fallback takes its candidates from the DSG's frontier nodes.
+  expectError("--set dsg.frontiers.enable=false explore --out " + path("o"), "dsg.frontiers.enable");
+  expectError("--set dsg.frontiers.max_cluster_voxels=1 explore --out " + path("o"),
+              "dsg.frontiers.max_cluster_voxels");
   const std::string cfg = write("bad.yaml", "planner:\n  max_viewpoints: many\n");
   expectError("--config " + cfg + " explore --out " + path("o"), "planner.max_viewpoints");
   EXPECT_FALSE(fs::exists(path("o") + "/dsg.json"));

@@ -17,6 +17,7 @@ constexpr Rgb8 kEdgeColor{90, 90, 90};
 constexpr Rgb8 kAgentColor{30, 30, 30};
 constexpr Rgb8 kBuildingColor{60, 60, 60};
 constexpr Rgb8 kInterlayerColor{150, 150, 150};
+constexpr Rgb8 kFrontierColor{255, 140, 0};  // frontier nodes (layer 3 partition 1): orange
 
 // What the view draws a node as (by layer id, and for layer 2 by attribute type).
 enum class Role { kObject, kAgent, kPlace, kRoom, kBuilding };
@@ -167,7 +168,9 @@ void addNode(Context& ctx, ViewScene& out, const dsg::Node& n, Role role) {
   if (role == Role::kPlace) {
     const auto parent = n.parent();
     const auto it = parent ? ctx.room_index.find(*parent) : ctx.room_index.end();
-    const Rgb8 color = roomColor(it == ctx.room_index.end() ? -1 : it->second);
+    const Rgb8 color = dsg::layout::isFrontier(n.id())
+                           ? kFrontierColor
+                           : roomColor(it == ctx.room_index.end() ? -1 : it->second);
     out.spheres.push_back({p, static_cast<float>(ctx.cfg.place_radius_m), color});
     ctx.colors[n.id()] = color;
   } else if (role == Role::kRoom) {

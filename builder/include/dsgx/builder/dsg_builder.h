@@ -5,6 +5,8 @@
 //            footprint (every frame) counts as observed floor for the places' support test;
 //   objects  (objects::ObjectExtractor) every objects_every_n_frames frames, around the sensor,
 //            attached to their nearest place;
+//   frontiers (places::FrontierLayer) every frame: the driving-height voxel frontier's clusters
+//            as frontier nodes (layer 3, partition 1), the DSG planner's fallback candidates;
 //   agent    (spectral::AgentGraph) every frame: SE(2) keyframes every d metres or θ radians,
 //            odometry edges with the eq. 5.1 information and simulated loop closures, mirrored
 //            as 'a' nodes in layer 2 (dsgx_layout.h) with their parent = nearest place;
@@ -15,9 +17,10 @@
 // frame is bounded; `finish()` runs every stage over the whole map once (the final graph).
 //
 // Timers: "dsg/update" per call with the stages' own timers ("places/place_update",
-// "objects/update", "rooms/update", "dsg/agent") inside.
+// "dsg/frontiers", "objects/update", "rooms/update", "dsg/agent") inside.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -28,6 +31,7 @@
 #include "dsgx/dsg/scene_graph.h"
 #include "dsgx/objects/object_extractor.h"
 #include "dsgx/places/front_end.h"
+#include "dsgx/places/frontier_layer.h"
 #include "dsgx/places/place_extractor.h"
 #include "dsgx/rooms/room_finder.h"
 #include "dsgx/spectral/agent_graph.h"
@@ -54,6 +58,7 @@ struct FootprintConfig {
 
 struct DsgBuilderConfig {
   places::PlacesConfig places;
+  places::FrontierLayerConfig frontiers;  // the app copies the band from planner.clearance
   FootprintConfig footprint;
   objects::ObjectsConfig objects;
   rooms::RoomsConfig rooms;
@@ -65,6 +70,7 @@ struct DsgBuilderConfig {
   void declare(V& v) {
     using config::Range;
     v.section("places", places);
+    v.section("frontiers", frontiers);
     v.section("footprint", footprint);
     v.section("objects", objects);
     v.section("rooms", rooms);
@@ -79,6 +85,7 @@ struct DsgBuilderConfig {
 // What one update did and how long each stage took [s].
 struct DsgUpdateStats {
   bool places_ran = false;
+  places::FrontierLayerStats frontiers;
   bool objects_ran = false;
   bool rooms_ran = false;
   bool new_keyframe = false;
@@ -86,6 +93,7 @@ struct DsgUpdateStats {
   objects::ObjectUpdateStats objects;
   rooms::RoomUpdateStats rooms;
   double places_s = 0.0;
+  double frontiers_s = 0.0;
   double objects_s = 0.0;
   double rooms_s = 0.0;
   double agent_s = 0.0;
@@ -113,10 +121,15 @@ class DsgBuilder {
   const rooms::RoomFinder& roomFinder() const { return rooms_; }
   const objects::ObjectExtractor& objectExtractor() const { return objects_; }
   const places::PlaceExtractor& placeExtractor() const { return places_; }
+  // The voxels behind the graph's frontier nodes.
+  const places::FrontierLayer& frontierLayer() const { return frontiers_; }
   const DsgBuilderConfig& config() const { return config_; }
   std::size_t updates() const { return updates_; }
 
  private:
+  // The frontier nodes from the live map, the band above `floor_z_m` [m].
+  void updateFrontiers(const places::FrontEnd& front_end, double floor_z_m, std::uint64_t stamp_ns,
+                       DsgUpdateStats& stats);
   void updateAgent(const AgentPose& robot, double floor_z_m, double time_s, DsgUpdateStats& stats);
   void mirrorKeyframe(std::size_t index, double floor_z_m, double time_s);
   void attachAgents();
@@ -125,12 +138,14 @@ class DsgBuilder {
   core::Timings* timings_;
   dsg::SceneGraph graph_;
   places::PlaceExtractor places_;
+  places::FrontierLayer frontiers_;
   objects::ObjectExtractor objects_;
   rooms::RoomFinder rooms_;
   spectral::AgentGraph agent_graph_;
   std::size_t mirrored_edges_ = 0;         // agent-graph edges already in graph_
   std::vector<dsg::NodeId> unattached_agents_;  // keyframes still without a parent place
   std::size_t updates_ = 0;
+  std::optional<double> last_floor_z_m_;  // of the last frontier update (finish() reuses it)
 };
 
 // The keyframe node id of agent-graph keyframe `index` ('a' symbol).

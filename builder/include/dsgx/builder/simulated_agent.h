@@ -13,6 +13,7 @@
 // camera tilts at most max_tilt_rate_rad_s during the path's last part and the final turn.
 // The agent is idle only once the goal heading and the goal pitch are both reached.
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -48,10 +49,13 @@ struct AgentConfig {
   }
 };
 
-// Planar pose: position [m], heading [rad] (0 = +x, counter-clockwise).
+// Planar pose: position [m], heading [rad] (0 = +x, counter-clockwise), and the floor height
+// under the robot [m] (SimulatedAgent sets it; NaN: unknown, the DSG builder then takes the
+// camera height below the sensor).
 struct AgentPose {
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   double yaw_rad = 0.0;
+  double floor_z_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 class SimulatedAgent {

@@ -7,6 +7,9 @@
 //   layer 4 ROOMS      'R'  RoomNodeAttributes       name = room label; room-room sibling edges
 //   layer 3 PLACES     'p'  PlaceNodeAttributes      place-place sibling edges, weighted,
 //                                                    weight = min clearance along the edge [m]
+//   layer 3 partition 1 'F' PlaceNodeAttributes      frontier nodes (real_place false,
+//           (FRONTIERS)                              places/frontier_layer.h); an edge to the
+//                                                    nearest place, not a parent edge
 //   layer 2 OBJECTS    'O'  ObjectNodeAttributes     parent = nearest place
 //   layer 2 AGENTS     'a'  AgentNodeAttributes      keyframes; odometry sibling edges;
 //                                                    parent = nearest place
@@ -23,17 +26,21 @@ inline constexpr char kRoomPrefix = 'R';
 inline constexpr char kPlacePrefix = 'p';
 inline constexpr char kObjectPrefix = 'O';
 inline constexpr char kAgentPrefix = 'a';
+inline constexpr char kFrontierPrefix = 'F';
 
 inline constexpr LayerKey kBuildingLayer{LayerId::kBuildings};
 inline constexpr LayerKey kRoomLayer{LayerId::kRooms};
 inline constexpr LayerKey kPlaceLayer{LayerId::kPlaces};
 inline constexpr LayerKey kObjectLayer{LayerId::kObjects};
 inline constexpr LayerKey kAgentLayer{LayerId::kAgents};
+inline constexpr LayerKey kFrontierLayer{LayerId::kPlaces, 1};
+inline constexpr const char* kFrontierLayerName = "FRONTIERS";
 
 inline bool isPlace(NodeId id) { return NodeSymbol(id).prefix() == kPlacePrefix; }
 inline bool isObject(NodeId id) { return NodeSymbol(id).prefix() == kObjectPrefix; }
 inline bool isAgent(NodeId id) { return NodeSymbol(id).prefix() == kAgentPrefix; }
 inline bool isRoom(NodeId id) { return NodeSymbol(id).prefix() == kRoomPrefix; }
+inline bool isFrontier(NodeId id) { return NodeSymbol(id).prefix() == kFrontierPrefix; }
 
 // Attribute metadata keys written by dsgx (values in SI units).
 namespace keys {

@@ -48,6 +48,8 @@ class Node {
   template <typename T>
   T* as() { return attributesAs<T>(*attributes_); }
   std::optional<NodeId> parent() const { return parent_; }
+  // Every node sharing an edge with this one (any layer), sorted.
+  const std::set<NodeId>& adjacent() const { return adjacent_; }
 
  private:
   friend class SceneGraph;

@@ -89,6 +89,11 @@ class FrontierExtractor {
   FrontierUpdateStats update(const places::VoxelMap& map, double floor_z_m);
   // Every frontier voxel, sorted.
   std::vector<places::GlobalIndex> voxels() const;
+  // The blocks whose frontier voxels the last update changed (gained, lost or replaced), sorted;
+  // after a full re-extraction every block that had or has frontier voxels.
+  const std::vector<places::BlockIndex>& changedBlocks() const { return changed_; }
+  // The frontier voxels of one block, sorted; nullptr when it has none.
+  const std::vector<places::GlobalIndex>* findBlockVoxels(const places::BlockIndex& b) const;
   bool contains(const places::GlobalIndex& g) const;
   const FrontierConfig& config() const { return config_; }
 
@@ -101,7 +106,11 @@ class FrontierExtractor {
   double floor_z_m_ = 0.0;
   // The TSDF generation of each block at its last extraction (one hash look-up a block).
   std::unordered_map<places::BlockIndex, std::uint64_t, places::BlockIndexHash> seen_generation_;
+  // Sets block b's frontier voxels (none: erases it), recording b in changed_ if they differ.
+  void setBlock(const places::BlockIndex& b, std::vector<places::GlobalIndex> found);
+
   std::map<places::BlockIndex, std::vector<places::GlobalIndex>> by_block_;  // sorted per block
+  std::vector<places::BlockIndex> changed_;
 };
 
 // Full re-extraction over every allocated occupancy block (sorted).
@@ -120,6 +129,15 @@ struct FrontierCluster {
 FrontierCluster makeCluster(std::vector<places::GlobalIndex> voxels,
                             const places::GridGeometry& geometry);
 
+// The 26-connected components of `sorted` (sorted, without repeats), each in breadth-first
+// order from its smallest voxel; components in the order of their smallest voxel.
+std::vector<std::vector<places::GlobalIndex>> frontierComponents(
+    const std::vector<places::GlobalIndex>& sorted);
+// One component's clusters (clusterFrontiers' rule): none below min_cluster_voxels, else the
+// component split along its principal axis into pieces of at most max_cluster_voxels.
+std::vector<FrontierCluster> componentClusters(std::vector<places::GlobalIndex> component,
+                                               const places::GridGeometry& geometry,
+                                               int max_cluster_voxels, int min_cluster_voxels);
 // 26-connected components of `voxels` (any order), each split recursively in two by the plane
 // through its centroid normal to its principal axis while larger than max_cluster_voxels;
 // components below min_cluster_voxels are dropped. Sorted by their first voxel.

@@ -33,9 +33,11 @@
 //     what no reachable viewpoint removes), until its utility regrows.
 //  6. Fallback (frontier_fallback): when no candidate above ε gives a reachable viewpoint, the
 //     driving-height frontier (free space continuing unobserved at the robot's body height)
-//     gives candidates whatever their utility: by default (frontier_source "clusters") the
-//     map's frontier voxels clustered, each cluster attached to its nearest place and looked
-//     at as the sphere about its voxels, from a viewpoint whose camera sees at least
+//     gives candidates whatever their place's utility, each worth its own frontier utility
+//     (frontier_above_epsilon: above ε): by default (frontier_source "clusters") the
+//     DSG's frontier nodes (places/frontier_layer.h: the map's driving-height frontier voxels
+//     clustered by the DSG builder), each attached to its nearest place and looked at as the
+//     sphere about its voxels, from a viewpoint whose camera sees at least
 //     frontier_min_visible_voxels of them (else from the place itself, else the cluster is
 //     dropped; visibility.h); with "places" the places with frontier inside their sphere
 //     (dsg_planner_frontier.h). They go through steps 3-5 in one group ranked by their
@@ -70,10 +72,6 @@
 #include "dsgx/planner/viewpoints.h"
 #include "dsgx/spectral/hallucination.h"
 
-namespace dsgx::places {
-class FrontierExtractor;  // places/frontier_voxels.h
-}  // namespace dsgx::places
-
 namespace dsgx::planner {
 
 namespace detail {
@@ -103,12 +101,19 @@ struct DsgPlannerConfig {
   // three rooms entered instead of two, objects coverage 0.52 -> 0.70 (0.52 with 0.5).
   double target_match_distance_m = 0.5;
   double target_match_radius_fraction = 1.0;
-  // Before declaring no_candidates, places on the driving-height frontier (at least
-  // frontier_min_voxels unobserved voxels with an observed free neighbour sideways, inside the
-  // place's sphere at the clearance band's heights) are candidates whatever their utility: a
-  // doorway place into a room never seen holds 20-30 nats, under ε (dsg_planner_frontier.h).
+  // Before declaring no_candidates, the driving-height frontier (frontier_source) gives
+  // candidates whatever their place's utility: a doorway place into a room never seen holds
+  // 20-30 nats, under ε (dsg_planner_frontier.h), while its frontier is worth more.
+  // frontier_min_voxels: frontier voxels that make a place a frontier place ("places"), and
+  // that keep a frontier goal alive.
   bool frontier_fallback = true;
   int frontier_min_voxels = 5;
+  // A frontier candidate's own utility [nats]: log 2 for each of its driving-height frontier
+  // voxels (each borders unobserved space), plus with frontier_rank "opening" log 2 for each
+  // unobserved voxel behind its opening. With frontier_above_epsilon it must exceed
+  // utility.epsilon, like every candidate (issue 5: candidates are DSG entities with utility
+  // > ε); without, any frontier node or place is one.
+  bool frontier_above_epsilon = true;
   // How the fallback ranks its places. "voxels": one group over every frontier place (rooms
   // ignored), each worth its driving-height frontier voxels x log 2 [nats], so the widest
   // openings into unobserved space come first; "room": grouped by room like the candidates
@@ -122,12 +127,14 @@ struct DsgPlannerConfig {
   std::string frontier_rank = "opening";
   // What the fallback calls the frontier. "places": the places with at least
   // frontier_min_voxels driving-height frontier voxels inside their sphere, each looked at as
-  // its sphere (dsg_planner_frontier.h). "clusters": the driving-height voxel frontier of the
-  // whole map (places/frontier_voxels.h: observed free voxels beside unobserved ones, at the
-  // clearance band's heights), 26-connected clusters split at frontier_max_cluster_voxels and
-  // dropped under frontier_min_voxels; each cluster attaches to the place whose sphere is
-  // nearest it (within frontier_attach_max_m, horizontally), the largest per place, and is
-  // looked at as the sphere about its voxels. A place's sphere reaches only as far as its
+  // its sphere (dsg_planner_frontier.h). "clusters": the DSG's frontier nodes
+  // (places/frontier_layer.h, built by the DSG builder after every frame: the whole map's
+  // driving-height voxel frontier, observed free voxels beside unobserved ones at the
+  // clearance band's heights, in 26-connected clusters split at dsg.frontiers.max_cluster_voxels
+  // and dropped under dsg.frontiers.min_cluster_voxels); each node attaches to the place whose
+  // sphere is nearest it (within frontier_attach_max_m, horizontally: the place it is reached
+  // from), the largest per place, and is looked at as the sphere about its voxels. The planner
+  // searches no frontier itself: the fallback's candidates are DSG entities too. A place's sphere reaches only as far as its
   // clearance, so frontier between and beyond the spheres (a corridor's side openings, a room
   // seen from its door) is no frontier place: office_600, quick, 1800 s, seed 0, the "places"
   // fallback was down to openings of 5-10 voxels after 1300 s with 29 of 32 rooms explored
@@ -138,7 +145,6 @@ struct DsgPlannerConfig {
   // -> 0.739; session 12's clusters without the viewpoint test lost the office's objects
   // (0.68) and made the studio test's segmentation match one room fewer.
   std::string frontier_source = "clusters";
-  int frontier_max_cluster_voxels = 200;
   double frontier_attach_max_m = 2.0;
   // frontier_source "clusters" with the coarse pass: clusters of fewer voxels than this wait
   // until the residues between ε and coarse_epsilon_nats had their turn (0: no wait). Without
@@ -230,6 +236,9 @@ struct DsgPlannerConfig {
             Range{0.0, 2.0});
     v.field("frontier_fallback", frontier_fallback,
             "before no_candidates, places on the driving-height frontier are candidates");
+    v.field("frontier_above_epsilon", frontier_above_epsilon,
+            "a frontier candidate's own utility (log 2 per frontier voxel and voxel behind its "
+            "opening) must exceed utility.epsilon");
     v.field("frontier_min_voxels", frontier_min_voxels,
             "driving-height frontier voxels that make a place a frontier place", Range{1, 100000});
     v.field("frontier_rank", frontier_rank,
@@ -237,12 +246,9 @@ struct DsgPlannerConfig {
             "unobserved voxels behind), or by room and own utility",
             OneOf{{"voxels", "opening", "room"}});
     v.field("frontier_source", frontier_source,
-            "the fallback's frontier: places with frontier in their sphere, or voxel clusters "
-            "attached to their nearest place",
+            "the fallback's frontier: places with frontier in their sphere, or the DSG's "
+            "frontier nodes attached to their nearest place",
             OneOf{{"places", "clusters"}});
-    v.field("frontier_max_cluster_voxels", frontier_max_cluster_voxels,
-            "frontier clusters above this size are split (frontier_source clusters)",
-            Range{2, 1000000});
     v.field("frontier_late_max_voxels", frontier_late_max_voxels,
             "frontier clusters under this size wait for the residues (clusters, coarse pass)",
             Range{0, 1000000});
@@ -378,6 +384,12 @@ class DsgPlanner : public Planner {
                                     const std::vector<Candidate>& frontier) const;
   // Whether the coarse pass is on (coarse_epsilon_nats above utility.epsilon).
   bool coarsePass() const { return config_.coarse_epsilon_nats > config_.utility.epsilon; }
+  // Whether the fallback's frontier is the DSG's frontier nodes (frontier_source "clusters").
+  bool clusterSource() const { return config_.frontier_source == "clusters"; }
+  // Whether a frontier candidate of this frontier utility [nats] passes frontier_above_epsilon.
+  bool aboveEpsilon(double frontier_utility) const {
+    return !config_.frontier_above_epsilon || frontier_utility > config_.utility.epsilon;
+  }
   detail::FrontierBand frontierBand(const PlannerState& state) const;
   // Charges the simulated time since the last decision to the previous goal's room (its
   // group among `groups`, which should hold every candidate's room).
@@ -407,13 +419,12 @@ class DsgPlanner : public Planner {
   std::optional<Viewpoint> current_goal_;
   std::optional<ViewTarget> current_keyed_;  // the goal's target under its remembered id
   bool frontier_goal_ = false;  // the current goal came from the frontier fallback
-  // frontier_source "clusters": the map's frontier, and this decision's cluster per place
+  // frontier_source "clusters": this decision's frontier node per place
   // (the view target that replaces the place's sphere, and the cluster's voxels).
   struct ClusterView {
     ViewTarget view;
     std::vector<places::GlobalIndex> voxels;
   };
-  std::unique_ptr<places::FrontierExtractor> frontier_extractor_;
   std::map<dsg::NodeId, ClusterView> frontier_clusters_;
   std::vector<places::GlobalIndex> frontier_goal_voxels_;  // the current goal's cluster
   DecisionInfo last_;

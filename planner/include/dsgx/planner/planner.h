@@ -17,6 +17,7 @@
 
 #include "dsgx/dsg/scene_graph.h"
 #include "dsgx/places/esdf_integrator.h"
+#include "dsgx/places/frontier_layer.h"
 #include "dsgx/places/mesh_integrator.h"
 #include "dsgx/places/voxel_map.h"
 #include "dsgx/spectral/agent_graph.h"
@@ -54,6 +55,8 @@ struct PlannerState {
   const mesh::GroundTruth* ground_truth = nullptr;
   const spectral::AgentGraph* agent_graph = nullptr;
   const places::MeshIntegrator* mesh = nullptr;
+  // The voxels behind the graph's frontier nodes (layout::kFrontierLayer); null: none.
+  const places::FrontierLayer* frontiers = nullptr;
   Pose2 robot;
   double floor_z_m = 0.0;        // floor height under the robot [m]
   double sim_time_s = 0.0;       // simulated time since the start [s]
