@@ -14,6 +14,13 @@
 
 namespace dsgx::app {
 
+planner::ClearanceConfig clearanceConfig(const AppConfig& cfg, const mesh::Scene& scene) {
+  planner::ClearanceConfig c = cfg.planner.clearance;
+  c.robot_radius_m = scene.ground_truth.robot.radius_m;
+  c.max_height_m = scene.ground_truth.robot.height_m;
+  return c;
+}
+
 planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene& scene,
                                         std::uint64_t seed) {
   planner::DsgPlannerConfig p = cfg.planner;
@@ -27,8 +34,7 @@ planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene&
   p.viewpoints.seed = seed + p.viewpoints.seed;
   p.tsp.seed = seed + p.tsp.seed;
   p.navigation.seed = seed + p.navigation.seed;
-  p.clearance.robot_radius_m = scene.ground_truth.robot.radius_m;
-  p.clearance.max_height_m = scene.ground_truth.robot.height_m;
+  p.clearance = clearanceConfig(cfg, scene);
   p.place_graph.robot_radius_m = scene.ground_truth.robot.radius_m;
   // The utility's uncertain band: this run's map's single observations (band_from_map).
   planner::useMapBand(p.utility, cfg.front_end.map, "planner.utility");

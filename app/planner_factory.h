@@ -19,6 +19,10 @@ namespace dsgx::app {
 
 // The DSG planner's configuration for this scene and seed: the camera from the sensor and
 // agent sections, the robot's size from the scene's ground truth, seeds offset by `seed`.
+// The DSG planner's clearance band for this scene: planner.clearance with the scene robot's
+// radius and height (the frontier nodes of the DSG lie in the same band).
+planner::ClearanceConfig clearanceConfig(const AppConfig& cfg, const mesh::Scene& scene);
+
 planner::DsgPlannerConfig plannerConfig(const AppConfig& cfg, const mesh::Scene& scene,
                                         std::uint64_t seed);
 

@@ -27,9 +27,9 @@ builder::SessionConfig sessionConfig(const AppConfig& config, const mesh::Scene&
   s.dsg = config.dsg;
   s.dsg.footprint.camera_height_m = config.agent.camera_height_m;
   // The frontier nodes lie in the band the DSG planner checks for clearance (the robot's body).
-  const planner::ClearanceConfig clearance = plannerConfig(config, scene, 0).clearance;
-  s.dsg.frontiers.min_height_m = clearance.min_height_m;
-  s.dsg.frontiers.max_height_m = clearance.max_height_m;
+  planner::DsgPlannerConfig band = config.planner;
+  band.clearance = clearanceConfig(config, scene);
+  s.dsg.frontiers = planner::frontierLayerFor(band, s.dsg.frontiers);
   s.coverage_period_s = config.output.coverage_period_s;
   return s;
 }

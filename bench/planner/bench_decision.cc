@@ -112,11 +112,12 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
                  (quick ? ", quick profile" : ", full resolution") +
                  (state.range(1) != 0 ? ", fresh planner beside" : ""));
   for (auto _ : state) {
+    const DsgPlannerConfig config = plannerConfig(scene, sensor, agent_config);
     builder::SessionConfig session_config;
+    session_config.dsg.frontiers = frontierLayerFor(config);  // in the robot's band
     builder::MappingSession session(scene, sensor, session_config);
     builder::SimulatedAgent agent(agent_config, {start.position.head<2>(), start.yaw_rad},
                                   start.position.z());
-    const DsgPlannerConfig config = plannerConfig(scene, sensor, agent_config);
     ComparingPlanner planner(config, session_config.dsg.rooms, state.range(1) != 0);
     ExplorationConfig exploration;
     exploration.budget_s = budget_s;

@@ -1,9 +1,7 @@
 #include "dsgx/places/frontier_layer.h"
 
 #include <algorithm>
-#include <cassert>
 #include <limits>
-#include <optional>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -87,7 +85,8 @@ void FrontierLayer::updateComponents(const GridGeometry& geometry, bool full,
   // Blocks in or beside a changed one: a component reaching none of them is unchanged (its
   // voxels are, and no changed voxel can touch it).
   std::vector<BlockIndex> near;
-  for (const BlockIndex& b : extractor_.changedBlocks())
+  if (!full)
+    for (const BlockIndex& b : extractor_.changedBlocks())
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) near.emplace_back(b.x + dx, b.y + dy, b.z + dz);
@@ -141,31 +140,42 @@ void FrontierLayer::updateComponents(const GridGeometry& geometry, bool full,
 void FrontierLayer::writeNodes(const VoxelMap& map, dsg::SceneGraph& graph,
                                std::uint64_t stamp_ns) {
   core::ScopedTimer timer(timings_, "places/frontier_nodes");
-  // Nodes F<i> that stay are rewritten in place; the edge moves only when the nearest place did.
-  for (std::size_t i = clusters_.size(); i < written_; ++i) graph.removeNode(frontierNodeId(i));
+  // Nodes F<i> that stay are rewritten in place (their one edge kept when the nearest place is
+  // the same); whatever else is in the layer goes.
+  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kFrontierLayer))
+    if (dsg::NodeSymbol(id).index() >= clusters_.size()) graph.removeNode(id);
   NearestPlaceBatch nearest(graph, clusters_.size());  // the places do not change below
   for (std::size_t i = 0; i < clusters_.size(); ++i) {
     const FrontierCluster& c = clusters_[i];
     const dsg::NodeId id = frontierNodeId(i);
     dsg::PlaceNodeAttributes attrs = attributesOf(c, map.geometry(), stamp_ns);
+    const auto place = nearest.nearest(c.centroid);
     dsg::Node* node = graph.findNode(id);
-    std::optional<dsg::NodeId> linked;  // the place it is joined to now
+    if (node != nullptr && node->layer() != dsg::layout::kFrontierLayer) {
+      throw InputError("node " + dsg::NodeSymbol(id).str() + ": the frontier layer's id is taken "
+                       "by a node of layer " + dsg::layerName(node->layer()));
+    }
+    if (node != nullptr && node->as<dsg::PlaceNodeAttributes>() == nullptr) {
+      graph.removeNode(id);  // not what this layer writes: made anew below
+      node = nullptr;
+    }
     if (node == nullptr) {
       graph.addNode(dsg::layout::kFrontierLayer, id, std::move(attrs));
-    } else {
-      auto* stored = node->as<dsg::PlaceNodeAttributes>();
-      assert(stored != nullptr && "a frontier node holds PlaceNodeAttributes");
-      *stored = std::move(attrs);
-      for (const dsg::NodeId other : node->adjacent())
-        if (dsg::layout::isPlace(other)) linked = other;
+      if (place) graph.addEdge(id, place->id);
+      continue;
     }
-    const auto place = nearest.nearest(c.centroid);
-    const std::optional<dsg::NodeId> want = place ? std::optional(place->id) : std::nullopt;
-    if (linked == want) continue;
-    if (linked) graph.removeEdge(id, *linked);
-    if (want) graph.addEdge(id, *want);
+    *node->as<dsg::PlaceNodeAttributes>() = std::move(attrs);
+    bool linked = false;
+    const std::vector<dsg::NodeId> adjacent(node->adjacent().begin(), node->adjacent().end());
+    for (const dsg::NodeId other : adjacent) {
+      if (place && other == place->id) {
+        linked = true;
+        continue;
+      }
+      graph.removeEdge(id, other);  // an old nearest place, or an edge of someone else's
+    }
+    if (place && !linked) graph.addEdge(id, place->id);
   }
-  written_ = clusters_.size();
 }
 
 const FrontierCluster* FrontierLayer::findCluster(dsg::NodeId id) const {

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "dsgx/core/error.h"
 #include "dsgx/core/log.h"
 #include "dsgx/dsg/dsgx_layout.h"
 #include "dsgx/places/frontier_voxels.h"
@@ -47,6 +48,13 @@ dsg::NodeId roomOfCandidate(const dsg::SceneGraph& graph, dsg::NodeId id) {
 }
 
 }  // namespace
+
+places::FrontierLayerConfig frontierLayerFor(const DsgPlannerConfig& planner,
+                                             places::FrontierLayerConfig frontiers) {
+  frontiers.min_height_m = planner.clearance.min_height_m;
+  frontiers.max_height_m = planner.clearance.max_height_m;
+  return frontiers;
+}
 
 DsgPlanner::DsgPlanner(const DsgPlannerConfig& config, rooms::ObjectRoomModel model,
                        core::Timings* timings)
@@ -357,6 +365,8 @@ std::vector<Candidate> DsgPlanner::frontierCandidates(const PlannerState& state,
     const double frontier_utility = static_cast<double>(f.voxels) * std::log(2.0);
     if (aboveEpsilon(frontier_utility))
       out.push_back({f.id, by_voxels ? frontier_utility : own[f.id]});
+    else
+      ++last_.frontier_below_epsilon;
   }
   // By decreasing utility, as UtilityEvaluator::candidates (ties: the lower id).
   std::stable_sort(out.begin(), out.end(),
@@ -368,10 +378,21 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
   // The DSG's frontier nodes (places/frontier_layer.h), in id order = the layer's cluster order.
   std::vector<places::FrontierCluster> clusters;
   if (state.frontiers != nullptr) {
+    const places::FrontierConfig& band = state.frontiers->voxelConfig();
+    if (band.min_height_m != config_.clearance.min_height_m ||
+        band.max_height_m != config_.clearance.max_height_m)
+      throw InputError(fmt::format(
+          "dsg.frontiers: the frontier nodes lie {:.2f}-{:.2f} m above the floor, the robot "
+          "drives in planner.clearance's {:.2f}-{:.2f} m (build the DSG with "
+          "planner::frontierLayerFor)",
+          band.min_height_m, band.max_height_m, config_.clearance.min_height_m,
+          config_.clearance.max_height_m));
     for (const dsg::NodeId id : state.graph->nodeIds(dsg::layout::kFrontierLayer)) {
       const places::FrontierCluster* c = state.frontiers->findCluster(id);
       assert(c != nullptr && "every frontier node has its cluster");
-      if (c == nullptr) continue;
+      // A cluster smaller than what keeps a frontier goal alive would be replanned at once.
+      if (c == nullptr || c->voxels.size() < static_cast<std::size_t>(config_.frontier_min_voxels))
+        continue;
       clusters.push_back(*c);
       DSGX_DEBUG("planner: t {:.0f} s: frontier node {} centre ({:.2f}, {:.2f}, {:.2f}), {} voxels",
                  state.sim_time_s, dsg::NodeSymbol(id).str(), c->centroid.x(), c->centroid.y(),
@@ -395,7 +416,10 @@ std::vector<Candidate> DsgPlanner::frontierClusterCandidates(const PlannerState&
       if (opening) voxels += static_cast<double>(detail::unobservedBehind(*opening, *state.map));
     }
     const double frontier_utility = voxels * std::log(2.0);
-    if (!aboveEpsilon(frontier_utility)) continue;
+    if (!aboveEpsilon(frontier_utility)) {
+      ++last_.frontier_below_epsilon;
+      continue;
+    }
     out.push_back({t.place, by_voxels ? frontier_utility : (own ? own->own_utility : 0.0)});
     DSGX_DEBUG("planner: t {:.0f} s: frontier cluster at ({:.2f}, {:.2f}), {} voxels, place {}",
                state.sim_time_s, t.view.centre.x(), t.view.centre.y(), t.voxels.size(),
@@ -674,8 +698,10 @@ PlanResult DsgPlanner::decide(const PlannerState& state, const TerminationCondit
     result.message = fmt::format(
         "no entity has utility above {:.2f} with a viewpoint left{}", config_.utility.epsilon,
         config_.frontier_fallback
-            ? fmt::format(", no driving-height frontier place with one ({} such places)",
-                          last_.frontier_candidates)
+            ? fmt::format(", no driving-height frontier {} with one ({} such, {} more at or "
+                          "under it)",
+                          clusterSource() ? "node" : "place", last_.frontier_candidates,
+                          last_.frontier_below_epsilon)
             : std::string());
   } else {
     result.message = "no viewpoint of any candidate is reachable (navigation:";

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "synthetic_frames.h"
@@ -166,10 +167,13 @@ TEST(FrontierLayer, IncrementalClustersEqualFreshOnesThroughRandomChurn) {
       for (int k = 0; k < 25; ++k)
         set(GlobalIndex(cx + next(7) - 3, cy + next(7) - 3, 4 + next(8)), free);
     }
-    const FrontierLayerStats stats = layer.update(map, 0.0, graph, static_cast<unsigned>(step));
+    // From step 25 on the floor is 0.1 m higher: one full re-extraction, then incremental again.
+    const double floor_z = step < 25 ? 0.0 : 0.1;
+    const FrontierLayerStats stats = layer.update(map, floor_z, graph, static_cast<unsigned>(step));
     const std::vector<FrontierCluster> ref =
-        clusterFrontiers(extractAllFrontiers(map, voxelConfig(config), 0.0), map.geometry(),
+        clusterFrontiers(extractAllFrontiers(map, voxelConfig(config), floor_z), map.geometry(),
                          config.max_cluster_voxels, config.min_cluster_voxels);
+    if (step == 25) EXPECT_EQ(stats.components_kept, 0u) << "a new floor re-clusters everything";
     ASSERT_EQ(stats.nodes, ref.size()) << "step " << step;
     for (std::size_t k = 0; k < ref.size(); ++k) {
       const FrontierCluster* c = layer.findCluster(frontierNodeId(k));
@@ -226,6 +230,31 @@ TEST(FrontierLayer, ANodeJoinsItsNearestPlaceAndStaysOutOfThePlaces) {
   }
   EXPECT_EQ(edges, graph.nodeIds(layout::kFrontierLayer).size());
   EXPECT_EQ(graph.numEdges(), edges);
+
+  // The places change between updates (p0 goes, p2 comes near it), someone adds an edge of
+  // their own to a frontier node and a stray node to the layer: after the next update every
+  // frontier node has one edge, to its nearest place now, and the stray node is gone.
+  graph.removeNode(p0);
+  dsg::PlaceNodeAttributes moved = near;
+  moved.position = {1.5, 1.2, 0.6};
+  const dsg::NodeId p2 = dsg::NodeSymbol(layout::kPlacePrefix, 2).id();
+  graph.addNode(layout::kPlaceLayer, p2, moved);
+  const dsg::NodeId first = graph.nodeIds(layout::kFrontierLayer).front();
+  graph.addEdge(first, graph.hasEdge(first, p1) ? p2 : p1);
+  const dsg::NodeId stray = frontierNodeId(100000);
+  graph.addNode(layout::kFrontierLayer, stray, dsg::PlaceNodeAttributes{});
+  layer.update(map, 0.0, graph, 2);
+  EXPECT_FALSE(graph.hasNode(stray));
+  for (const dsg::NodeId id : graph.nodeIds(layout::kFrontierLayer)) {
+    const Eigen::Vector3d c = graph.getNode(id).attributes().position;
+    const dsg::NodeId expected = (c - moved.position).norm() <= (c - far.position).norm() ? p2 : p1;
+    EXPECT_EQ(graph.getNode(id).adjacent(), (std::set<dsg::NodeId>{expected}))
+        << dsg::NodeSymbol(id).str();
+  }
+  // The edges survive a JSON round trip.
+  const dsg::SceneGraph back = dsg::parseDsg(dsg::dumpDsg(graph));
+  for (const dsg::NodeId id : graph.nodeIds(layout::kFrontierLayer))
+    EXPECT_EQ(back.getNode(id).adjacent(), graph.getNode(id).adjacent());
 }
 
 TEST(FrontierLayer, NodesKeepTheirPartitionThroughJson) {

@@ -31,13 +31,15 @@ Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed,
   sensor.noise.depth_noise_coeff_per_m = 0.0025;
   sensor.noise.label_confusion_probability = 0.1;
   sensor.noise.seed = seed;
-  builder::MappingSession session(scene, sensor, {});
-  const mesh::StartPose start = *scene.ground_truth.start;
-  builder::SimulatedAgent agent({}, {start.position.head<2>(), start.yaw_rad}, start.position.z());
   DsgPlannerConfig pc = base;
   pc.viewpoints.seed += seed;
   pc.tsp.seed += seed;
   pc.navigation.seed += seed;
+  builder::SessionConfig session_config;
+  session_config.dsg.frontiers = frontierLayerFor(pc);  // the fallback's frontier nodes
+  builder::MappingSession session(scene, sensor, session_config);
+  const mesh::StartPose start = *scene.ground_truth.start;
+  builder::SimulatedAgent agent({}, {start.position.head<2>(), start.yaw_rad}, start.position.z());
   DsgPlanner planner(pc);
   ExplorationConfig ec;
   ec.budget_s = budget_s;

@@ -194,8 +194,11 @@ void addEdges(Context& ctx, ViewScene& out) {
     if (a == ctx.drawn.end() || b == ctx.drawn.end()) continue;
     const Role ra = ctx.roles.at(key.lo), rb = ctx.roles.at(key.hi);
     if (ra == rb) {
-      if (ra == Role::kPlace)
-        out.lines.push_back({a->second, b->second, kEdgeColor, static_cast<float>(ctx.cfg.place_edge_px)});
+      if (ra == Role::kPlace) {
+        const bool frontier = dsg::layout::isFrontier(key.lo) || dsg::layout::isFrontier(key.hi);
+        out.lines.push_back({a->second, b->second, frontier ? kFrontierColor : kEdgeColor,
+                             static_cast<float>(ctx.cfg.place_edge_px)});
+      }
       else if (ra == Role::kRoom)
         out.lines.push_back({a->second, b->second, kEdgeColor, static_cast<float>(ctx.cfg.room_edge_px)});
       continue;  // agent odometry is drawn as the trajectory; others have no sibling edges

@@ -15,8 +15,9 @@
 //   frontier_scale       the extent of the voxels' axis-aligned box, voxel faces included [m]
 //   orientation          the rotation of x onto the cluster's principal axis
 //   num_frontier_voxels  the cluster's voxels
-//   edge                 to the place nearest the centroid (places::findNearestPlace; none
-//                        before the first place), not a parent edge
+//   edge                 to the place nearest the centroid (places::findNearestPlace: the
+//                        sphere holding it, else the nearest centre; none before the first
+//                        place), not a parent edge; its only edge (the layer removes others)
 // The nodes are rebuilt after every update: ids F0, F1, ... follow the clusters' order
 // (clusterFrontiers: by their first voxel), so an id names a cluster of this update only.
 // The voxels themselves stay here (findCluster), beside the voxel map they index, not in the
@@ -104,7 +105,6 @@ class FrontierLayer {
   FrontierExtractor extractor_;
   std::vector<Component> components_;
   std::vector<FrontierCluster> clusters_;  // clusters_[i] is node F<i>
-  std::size_t written_ = 0;                // frontier nodes in the graph after the last update
 };
 
 // The frontier node id of cluster `index` ('F' symbol).

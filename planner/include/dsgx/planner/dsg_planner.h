@@ -62,6 +62,7 @@
 
 #include "dsgx/core/config.h"
 #include "dsgx/core/timing.h"
+#include "dsgx/places/frontier_layer.h"
 #include "dsgx/places/index.h"
 #include "dsgx/planner/navigator.h"
 #include "dsgx/planner/place_paths.h"
@@ -290,10 +291,19 @@ struct DsgPlannerConfig {
   }
 };
 
+// The DSG's frontier layer in the robot's band: `frontiers` with its heights set to the DSG
+// planner's clearance band (planner.clearance.min_height_m / max_height_m), so that the
+// fallback's frontier nodes lie where the robot drives. Pass the result to the DSG builder
+// (builder::DsgBuilderConfig::frontiers); DsgPlanner::plan() throws InputError when the
+// frontier layer it is given has another band.
+places::FrontierLayerConfig frontierLayerFor(const DsgPlannerConfig& planner,
+                                             places::FrontierLayerConfig frontiers = {});
+
 // What the last decision saw (for logs, summary.json and tests).
 struct DecisionInfo {
   std::size_t candidates = 0;
   std::size_t frontier_candidates = 0;  // frontier places or clusters of the fallback (0: not run)
+  std::size_t frontier_below_epsilon = 0;  // frontier ones left out by frontier_above_epsilon
   std::size_t coarse_candidates = 0;    // candidates above coarse_epsilon_nats (coarse pass on)
   std::size_t stalled_groups = 0;       // candidate groups in stalled rooms
   std::size_t groups = 0;
