@@ -129,6 +129,7 @@ void FrontierLayer::updateComponents(const GridGeometry& geometry, bool full,
   }
   components_ = std::move(kept);
   stats.components = components_.size();
+  previous_.swap(clusters_);
   clusters_.clear();
   for (const Component& c : components_)
     clusters_.insert(clusters_.end(), c.pieces.begin(), c.pieces.end());
@@ -140,17 +141,25 @@ void FrontierLayer::updateComponents(const GridGeometry& geometry, bool full,
 void FrontierLayer::writeNodes(const VoxelMap& map, dsg::SceneGraph& graph,
                                std::uint64_t stamp_ns) {
   core::ScopedTimer timer(timings_, "places/frontier_nodes");
-  // Nodes F<i> that stay are rewritten in place (their one edge kept when the nearest place is
-  // the same); whatever else is in the layer goes.
-  for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kFrontierLayer))
-    if (dsg::NodeSymbol(id).index() >= clusters_.size()) graph.removeNode(id);
+  // Nodes F<i> that stay are rewritten in place, or left as they are when their cluster is the
+  // last update's F<i> (their one edge kept when the nearest place is the same); whatever else
+  // is in the layer goes.
+  if (graph.numNodes(dsg::layout::kFrontierLayer) > clusters_.size())
+    for (const dsg::NodeId id : graph.nodeIds(dsg::layout::kFrontierLayer))
+      if (dsg::NodeSymbol(id).index() >= clusters_.size()) graph.removeNode(id);
   NearestPlaceBatch nearest(graph, clusters_.size());  // the places do not change below
   for (std::size_t i = 0; i < clusters_.size(); ++i) {
     const FrontierCluster& c = clusters_[i];
     const dsg::NodeId id = frontierNodeId(i);
-    dsg::PlaceNodeAttributes attrs = attributesOf(c, map.geometry(), stamp_ns);
     const auto place = nearest.nearest(c.centroid);
     dsg::Node* node = graph.findNode(id);
+    const bool same = i < previous_.size() && previous_[i].voxels == c.voxels;
+    if (same && node != nullptr && node->layer() == dsg::layout::kFrontierLayer &&
+        node->as<dsg::PlaceNodeAttributes>() != nullptr) {
+      const auto& adjacent = node->adjacent();
+      if (place && adjacent.size() == 1 && *adjacent.begin() == place->id) continue;
+    }
+    dsg::PlaceNodeAttributes attrs = attributesOf(c, map.geometry(), stamp_ns);
     if (node != nullptr && node->layer() != dsg::layout::kFrontierLayer) {
       throw InputError("node " + dsg::NodeSymbol(id).str() + ": the frontier layer's id is taken "
                        "by a node of layer " + dsg::layerName(node->layer()));
@@ -164,7 +173,7 @@ void FrontierLayer::writeNodes(const VoxelMap& map, dsg::SceneGraph& graph,
       if (place) graph.addEdge(id, place->id);
       continue;
     }
-    *node->as<dsg::PlaceNodeAttributes>() = std::move(attrs);
+    if (!same) *node->as<dsg::PlaceNodeAttributes>() = std::move(attrs);
     bool linked = false;
     const std::vector<dsg::NodeId> adjacent(node->adjacent().begin(), node->adjacent().end());
     for (const dsg::NodeId other : adjacent) {

@@ -104,10 +104,13 @@ TEST(FrontierLayer, NodesAreTheClustersOfAFreshExtractionFrameByFrame) {
   dsg::SceneGraph graph;
   const FrontierLayerConfig config = bandConfig();
   FrontierLayer layer(config);
-  std::size_t most = 0, kept = 0;
+  std::size_t most = 0, kept = 0, unchanged = 0;
+  std::vector<FrontierCluster> previous;
+  std::vector<std::uint64_t> stamps;  // when each F<k>'s cluster last changed
   for (int i = 0; i < 10; ++i) {
     map.integrate(scene.render(camera(), poseOf(i)));
-    const FrontierLayerStats stats = layer.update(map, 0.0, graph, 1000u * static_cast<unsigned>(i));
+    const std::uint64_t stamp = 1000u * static_cast<unsigned>(i);
+    const FrontierLayerStats stats = layer.update(map, 0.0, graph, stamp);
     const std::vector<FrontierCluster> ref =
         clusterFrontiers(extractAllFrontiers(map, voxelConfig(config), 0.0), map.geometry(),
                          config.max_cluster_voxels, config.min_cluster_voxels);
@@ -123,16 +126,25 @@ TEST(FrontierLayer, NodesAreTheClustersOfAFreshExtractionFrameByFrame) {
       EXPECT_TRUE(c->centroid == ref[k].centroid) << "frame " << i << " cluster " << k;
       EXPECT_TRUE(c->principal_axis == ref[k].principal_axis);
       expectNodeOf(graph, ids[k], ref[k], map.geometry());
+      const bool same = k < previous.size() && previous[k].voxels == ref[k].voxels;
+      if (k >= stamps.size()) stamps.push_back(stamp);
+      if (!same) stamps[k] = stamp;
+      unchanged += same ? 1 : 0;
+      EXPECT_EQ(graph.getNode(ids[k]).as<dsg::PlaceNodeAttributes>()->last_update_time_ns, stamps[k])
+          << "frame " << i << " cluster " << k;
       EXPECT_GE(ref[k].voxels.size(), 5u);
       EXPECT_LE(ref[k].voxels.size(), 60u);
     }
     EXPECT_EQ(layer.findCluster(frontierNodeId(ref.size())), nullptr);
     most = std::max(most, ref.size());
+    previous = ref;
+    stamps.resize(ref.size());
     kept += stats.components_kept;
     EXPECT_LE(stats.components_kept, stats.components);
   }
   EXPECT_GT(most, 3u);  // the scene does have frontier to cluster
   EXPECT_GT(kept, 0u);  // and some updates kept components without clustering them again
+  EXPECT_GT(unchanged, 0u);  // and some nodes were left as they were
   EXPECT_EQ(graph.numNodes(layout::kPlaceLayer), 0u);  // no place was made up
 }
 

@@ -15,6 +15,7 @@
 //   frontier_scale       the extent of the voxels' axis-aligned box, voxel faces included [m]
 //   orientation          the rotation of x onto the cluster's principal axis
 //   num_frontier_voxels  the cluster's voxels
+//   last_update_time_ns  the update that last changed its cluster
 //   edge                 to the place nearest the centroid (places::findNearestPlace: the
 //                        sphere holding it, else the nearest centre; none before the first
 //                        place), not a parent edge; its only edge (the layer removes others)
@@ -79,7 +80,8 @@ class FrontierLayer {
                          const std::string& prefix = "dsg.frontiers");
 
   // Brings the frontier nodes of `graph` up to date with `map` (floor height under the robot
-  // [m]; stamp = the nodes' last_update_time_ns). A disabled layer does nothing.
+  // [m]; stamp = last_update_time_ns of the nodes whose cluster changed). One layer writes
+  // one graph. A disabled layer does nothing.
   FrontierLayerStats update(const VoxelMap& map, double floor_z_m, dsg::SceneGraph& graph,
                             std::uint64_t stamp_ns);
 
@@ -104,7 +106,8 @@ class FrontierLayer {
   core::Timings* timings_;
   FrontierExtractor extractor_;
   std::vector<Component> components_;
-  std::vector<FrontierCluster> clusters_;  // clusters_[i] is node F<i>
+  std::vector<FrontierCluster> clusters_;   // clusters_[i] is node F<i>
+  std::vector<FrontierCluster> previous_;  // the last update's clusters_
 };
 
 // The frontier node id of cluster `index` ('F' symbol).
