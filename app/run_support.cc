@@ -27,9 +27,7 @@ builder::SessionConfig sessionConfig(const AppConfig& config, const mesh::Scene&
   s.dsg = config.dsg;
   s.dsg.footprint.camera_height_m = config.agent.camera_height_m;
   // The frontier nodes lie in the band the DSG planner checks for clearance (the robot's body).
-  planner::DsgPlannerConfig band = config.planner;
-  band.clearance = clearanceConfig(config, scene);
-  s.dsg.frontiers = planner::frontierLayerFor(band, s.dsg.frontiers);
+  s.dsg.frontiers = planner::frontierLayerFor(clearanceConfig(config, scene), s.dsg.frontiers);
   s.coverage_period_s = config.output.coverage_period_s;
   return s;
 }

@@ -36,6 +36,16 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Renders tour pose i (camera kCameraHeightM above floor_z_m, pitched kPitchRad) into the map.
+template <class Tour>
+void integrateTourFrame(places::FrontEnd& front_end, const render::Sensor& sensor,
+                        const Tour& tour, int i, double floor_z_m) {
+  const auto& p = tour[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d eye(p.xy.x(), p.xy.y(), floor_z_m + kCameraHeightM);
+  front_end.processFrame(sensor.render(render::sensorPose(eye, p.yaw_rad, kPitchRad),
+                                       static_cast<std::uint64_t>(i)));
+}
+
 void BM_FrontierIncrementalVsFull(benchmark::State& state) {
   const mesh::Scene scene = mesh::loadScene("office_600", mesh::ImportConfig{});
   const render::Sensor sensor(scene, render::SensorConfig{});
@@ -49,10 +59,7 @@ void BM_FrontierIncrementalVsFull(benchmark::State& state) {
     bool mismatch = false;
     const int frames = std::min<int>(kWarmupFrames + kMeasuredFrames, static_cast<int>(tour.size()));
     for (int i = 0; i < frames; ++i) {
-      const auto& p = tour[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d eye(p.xy.x(), p.xy.y(), floor_z + kCameraHeightM);
-      front_end.processFrame(sensor.render(render::sensorPose(eye, p.yaw_rad, kPitchRad),
-                                           static_cast<std::uint64_t>(i)));
+      integrateTourFrame(front_end, sensor, tour, i, floor_z);
       const auto t_inc = Clock::now();
       const FrontierUpdateStats s = incremental.update(front_end.map(), floor_z);
       const double inc = msSince(t_inc);
@@ -108,10 +115,7 @@ void BM_FrontierLayerVsFreshClustering(benchmark::State& state) {
     bool mismatch = false;
     const int frames = std::min<int>(kWarmupFrames + kMeasuredFrames, static_cast<int>(tour.size()));
     for (int i = 0; i < frames; ++i) {
-      const auto& p = tour[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d eye(p.xy.x(), p.xy.y(), floor_z + kCameraHeightM);
-      front_end.processFrame(sensor.render(render::sensorPose(eye, p.yaw_rad, kPitchRad),
-                                           static_cast<std::uint64_t>(i)));
+      integrateTourFrame(front_end, sensor, tour, i, floor_z);
       const auto t_layer = Clock::now();
       const places::FrontierLayerStats s = layer.update(front_end.map(), floor_z, graph, 0);
       const double ms = msSince(t_layer);

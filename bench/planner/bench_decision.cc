@@ -114,7 +114,7 @@ void BM_DecisionIncrementalVsFull(benchmark::State& state) {
   for (auto _ : state) {
     const DsgPlannerConfig config = plannerConfig(scene, sensor, agent_config);
     builder::SessionConfig session_config;
-    session_config.dsg.frontiers = frontierLayerFor(config);  // in the robot's band
+    session_config.dsg.frontiers = frontierLayerFor(config.clearance);  // in the robot's band
     builder::MappingSession session(scene, sensor, session_config);
     builder::SimulatedAgent agent(agent_config, {start.position.head<2>(), start.yaw_rad},
                                   start.position.z());

@@ -49,10 +49,10 @@ dsg::NodeId roomOfCandidate(const dsg::SceneGraph& graph, dsg::NodeId id) {
 
 }  // namespace
 
-places::FrontierLayerConfig frontierLayerFor(const DsgPlannerConfig& planner,
+places::FrontierLayerConfig frontierLayerFor(const ClearanceConfig& clearance,
                                              places::FrontierLayerConfig frontiers) {
-  frontiers.min_height_m = planner.clearance.min_height_m;
-  frontiers.max_height_m = planner.clearance.max_height_m;
+  frontiers.min_height_m = clearance.min_height_m;
+  frontiers.max_height_m = clearance.max_height_m;
   return frontiers;
 }
 

@@ -36,7 +36,7 @@ Explored explore(const mesh::Scene& scene, double budget_s, std::uint64_t seed,
   pc.tsp.seed += seed;
   pc.navigation.seed += seed;
   builder::SessionConfig session_config;
-  session_config.dsg.frontiers = frontierLayerFor(pc);  // the fallback's frontier nodes
+  session_config.dsg.frontiers = frontierLayerFor(pc.clearance);  // the fallback's frontier nodes
   builder::MappingSession session(scene, sensor, session_config);
   const mesh::StartPose start = *scene.ground_truth.start;
   builder::SimulatedAgent agent({}, {start.position.head<2>(), start.yaw_rad}, start.position.z());

@@ -292,11 +292,11 @@ struct DsgPlannerConfig {
 };
 
 // The DSG's frontier layer in the robot's band: `frontiers` with its heights set to the DSG
-// planner's clearance band (planner.clearance.min_height_m / max_height_m), so that the
-// fallback's frontier nodes lie where the robot drives. Pass the result to the DSG builder
+// planner's clearance band (DsgPlannerConfig::clearance min_height_m / max_height_m), so that
+// the fallback's frontier nodes lie where the robot drives. Pass the result to the DSG builder
 // (builder::DsgBuilderConfig::frontiers); DsgPlanner::plan() throws InputError when the
 // frontier layer it is given has another band.
-places::FrontierLayerConfig frontierLayerFor(const DsgPlannerConfig& planner,
+places::FrontierLayerConfig frontierLayerFor(const ClearanceConfig& clearance,
                                              places::FrontierLayerConfig frontiers = {});
 
 // What the last decision saw (for logs, summary.json and tests).
