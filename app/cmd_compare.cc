@@ -175,13 +175,13 @@ std::vector<CompareRun> unfinishedRuns(const fs::path& dir, const std::vector<Co
 int runCompare(const GlobalOptions& global, const CompareOptions& opt) {
   if (!opt.collect.empty()) {
     if (opt.plan_only) throw InputError("--collect: cannot be combined with --plan");
-    const fs::path dir(opt.collect);
+    const fs::path dir = fs::absolute(opt.collect).lexically_normal();
     return collect(dir, readManifest(dir));
   }
   if (!opt.resume.empty()) {
     if (opt.plan_only) throw InputError("--resume: cannot be combined with --plan");
     const fs::path dir = fs::absolute(opt.resume).lexically_normal();
-    const std::vector<CompareRun> runs = readManifest(dir, "--resume");
+    const std::vector<CompareRun> runs = readManifest(dir, "--resume", /*anchor=*/true);
     const std::vector<CompareRun> pending = unfinishedRuns(dir, runs);
     std::cout << fmt::format("compare --resume: {} of {} runs left to do\n", pending.size(), runs.size());
     return runAndCollect(dir, runs, pending, opt);

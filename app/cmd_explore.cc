@@ -47,6 +47,7 @@ int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
     if (const auto b = mesh::findBundledScene(scene_name); b && b->budget_s > 0)
       cfg.exploration.budget_s = b->budget_s;
   }
+  checkOutputFolder(opt.out);
   cfg.sensor.noise.seed = opt.seed;
   core::Timings timings;
   mesh::Scene scene;
@@ -111,6 +112,8 @@ int runExplore(const GlobalOptions& global, const ExploreOptions& opt) {
       {"decision_share_of_sim_time",
        session.lastTimeS() > 0 ? result.decision_cpu_s / session.lastTimeS() : 0.0},
       {"planner_upkeep_time_s", result.upkeep_cpu_s},
+      {"decision_map_time_s", result.decision_map_cpu_s},
+      {"decision_time_excluding_map_s", result.decision_cpu_s - result.decision_map_cpu_s},
       {"distance_m", agent.distanceTravelledM()},
       {"decision_log", decisions}};
   const fs::path dir(opt.out);

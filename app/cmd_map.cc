@@ -1,6 +1,6 @@
 // `dsgx map`: passive mapping. The robot follows a given trajectory (`--trajectory T.tum`, one
 // frame per line: the camera poses `dsgx explore` writes, so mapping an exploration's
-// trajectory again reproduces its map) or its own exhaustive tour from the ground truth
+// trajectory again reproduces its map to millimetres: the file rounds poses) or its own exhaustive tour from the ground truth
 // (`--tour`: every room, a full turn in place at each, and a look at each object no room
 // viewpoint sees: render/tour_visibility.h) — the reference "exhaustive"
 // DSG that explorers are compared with. Same sensor, front end and DSG stages as `dsgx explore`.
@@ -53,6 +53,7 @@ int runMap(const GlobalOptions& global, const MapOptions& opt) {
     throw InputError("dsgx map: give exactly one of --trajectory FILE and --tour");
   const auto wall_start = std::chrono::steady_clock::now();
   AppConfig cfg = loadAppConfig(global);
+  checkOutputFolder(opt.out);
   cfg.sensor.noise.seed = opt.seed;
   core::Timings timings;
   mesh::Scene scene;

@@ -1,8 +1,10 @@
 // Scene commands: `dsgx scenes`, `dsgx scene info`, `dsgx scene convert`,
 // `dsgx scene plan`, `dsgx scene generate office`.
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -222,8 +224,10 @@ void addSceneGenerate(CLI::App* group, AppContext& ctx) {
   gen->require_subcommand(1);
   auto* office = gen->add_subcommand("office", "An office floor: corridors, offices, meeting "
                                                "rooms, kitchenette, bathrooms, furniture");
-  auto area = std::make_shared<double>(-1.0);
-  auto seed = std::make_shared<long long>(-1);
+  // Unset unless given: every given value, negative or NaN included, goes to the generator's
+  // validation (generator.area_m2's range names the key).
+  auto area = std::make_shared<std::optional<double>>();
+  auto seed = std::make_shared<std::optional<long long>>();  // CLI11 would wrap -1 for unsigned
   auto out = std::make_shared<std::string>();
   auto name = std::make_shared<std::string>();
   office->add_option("--area-m2", *area, "Floor area in m2");
@@ -234,8 +238,11 @@ void addSceneGenerate(CLI::App* group, AppContext& ctx) {
     ctx.action = [&ctx, area, seed, out, name]() {
       const AppConfig app_cfg = loadAppConfig(ctx.global);
       mesh::OfficeConfig cfg = app_cfg.generator;
-      if (*area >= 0) cfg.area_m2 = *area;
-      if (*seed >= 0) cfg.seed = static_cast<std::uint64_t>(*seed);
+      if (*area) cfg.area_m2 = **area;
+      if (*seed) {
+        if (**seed < 0) throw InputError(fmt::format("--seed: {} is not a non-negative integer", **seed));
+        cfg.seed = static_cast<std::uint64_t>(**seed);
+      }
       core::Timings timings;
       core::ScopedTimer timer(&timings, "mesh/generate");
       mesh::Scene scene = mesh::generateOffice(cfg);

@@ -1,5 +1,6 @@
 // `dsgx spectral replay|criteria`: spectral pose-graph uncertainty (thesis ch. 4). Input errors
 // of the spectral library (PoseGraphError) become dsgx::InputError, i.e. exit code 2.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -42,6 +44,19 @@ sp::PoseGraph load(const std::string& file) {
     DSGX_INFO("{}: skipped {} '{}' line(s)", file, count, tag);
   if (report.poses_from_odometry) DSGX_INFO("{}: no vertices, poses composed from edges", file);
   if (g.numNodes() < 2) throw InputError(file + ": needs at least two nodes");
+  if (g.numEdges() == 0)
+    throw InputError(fmt::format("{}: {} nodes and no edge (a truncated file?); the criteria "
+                                 "need a connected graph", file, g.numNodes()));
+  const std::vector<std::size_t> component = g.components();
+  const std::size_t count = *std::max_element(component.begin(), component.end()) + 1;
+  if (count > 1) {
+    std::size_t first = 0;
+    while (component[first] == 0) ++first;
+    throw InputError(fmt::format(
+        "{}: the graph is not connected: {} nodes, {} edges, {} components (vertex {} is not "
+        "reachable from vertex {}; a truncated file?); the FIM anchored at one node would be "
+        "singular", file, g.numNodes(), g.numEdges(), count, g.nodes()[first].id, g.nodes()[0].id));
+  }
   return g;
 }
 
@@ -133,8 +148,12 @@ int runCriteria(const CriteriaOptions& o) {
     std::printf("optimised: cost %.6g -> %.6g in %d iterations\n", opt.initial_cost,
                 opt.final_cost, opt.iterations);
   std::printf("%-8s %16s %16s %16s\n", "", "FIM Y", "L_gamma(p)", "L_gamma(inf) bound");
-  auto row = [](const char* name, double a, double b, double c) {
-    std::printf("%-8s %16.8g %16.8g %16.8g\n", name, a, b, c);
+  // A NaN is a criterion not estimated (the Laplacian's A-opt; the FIM's with --no-a-opt).
+  auto cell = [](double v) {
+    return std::isnan(v) ? std::string("not estimated") : fmt::format("{:.8g}", v);
+  };
+  auto row = [&cell](const char* name, double a, double b, double c) {
+    std::printf("%-8s %16s %16s %16s\n", name, cell(a).c_str(), cell(b).c_str(), cell(c).c_str());
   };
   row("T-opt", fim.t, lap.t, bound.t);
   row("D-opt", fim.d, lap.d, bound.d);

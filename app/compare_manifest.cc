@@ -89,6 +89,13 @@ std::string CompareRun::commandLine() const {
   return line;
 }
 
+std::string CompareRun::portableCommand() const {
+  CompareRun r = *this;
+  for (std::size_t i = 0; i + 1 < r.argv.size(); ++i)
+    if (r.argv[i] == "--out") r.argv[i + 1] = out;
+  return r.commandLine();
+}
+
 nlohmann::json CompareRun::toJson() const {
   return {{"scene", scene},     {"planner", planner}, {"seed", seed},
           {"budget_s", budget_s}, {"profile", profile}, {"out", out},
@@ -117,6 +124,19 @@ CompareRun CompareRun::fromJson(const nlohmann::json& j, const std::string& wher
   }
 }
 
+CompareRun CompareRun::anchoredAt(const fs::path& dir) const {
+  CompareRun r = *this;
+  bool anchored = false;
+  for (std::size_t i = 0; i + 1 < argv.size(); ++i)
+    if (argv[i] == "--out") {
+      r.argv[i + 1] = (dir / out).string();
+      anchored = true;
+    }
+  if (!anchored) throw InputError(fmt::format("run {}: its argv has no --out value", out));
+  r.manifest_command = commandLine();
+  return r;
+}
+
 std::vector<CompareRun> planComparison(const ComparePlanRequest& request) {
   std::vector<CompareRun> runs;
   for (const auto& scene : request.scenes) {
@@ -134,7 +154,7 @@ void writeManifest(const fs::path& dir, const std::vector<CompareRun>& runs) {
   core::writeFileAtomic(dir / kManifestFile, text);
 }
 
-std::vector<CompareRun> readManifest(const fs::path& dir, const std::string& option) {
+std::vector<CompareRun> readManifest(const fs::path& dir, const std::string& option, bool anchor) {
   const fs::path file = dir / kManifestFile;
   if (!fs::is_regular_file(file))
     throw InputError(fmt::format("{} {}: no {} there (write one with `dsgx compare --plan "
@@ -151,7 +171,16 @@ std::vector<CompareRun> readManifest(const fs::path& dir, const std::string& opt
     } catch (const nlohmann::json::exception& e) {
       throw InputError(fmt::format("{}: {}", where, e.what()));
     }
-    runs.push_back(CompareRun::fromJson(j, where));
+    const CompareRun run = CompareRun::fromJson(j, where);
+    if (!anchor) {
+      runs.push_back(run);
+      continue;
+    }
+    try {
+      runs.push_back(run.anchoredAt(dir));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", where, e.what()));
+    }
   }
   if (runs.empty()) throw InputError(fmt::format("{} {}: {} lists no run", option, dir.string(), file.string()));
   return runs;

@@ -41,10 +41,21 @@ struct CompareRun {
   std::string profile;
   std::string out;       // output folder relative to the comparison folder: scene/planner/seed
   std::vector<std::string> argv;  // the exact command, argv[0] = the dsgx binary
+  // The command as the manifest line wrote it, when argv was re-anchored (anchoredAt); an
+  // older run_status.json (without portable_command) recording it also counts as this run's.
+  std::string manifest_command;
 
   bool exhaustive() const { return planner == kExhaustiveColumn; }
+  // This run with its `--out` argument pointing at DIR/out: a comparison folder that was
+  // copied or moved (or fetched from a cluster) then runs into itself, not into the folder
+  // the manifest was planned in. Throws InputError when argv has no `--out` value.
+  CompareRun anchoredAt(const std::filesystem::path& dir) const;
   // argv joined into one POSIX shell line (single-quoted where needed).
   std::string commandLine() const;
+  // commandLine() with every --out value replaced by `out` (relative to the comparison
+  // folder): the same for this run wherever its folder is, so a finished run is recognised
+  // after the folder was copied, moved or reached through another path.
+  std::string portableCommand() const;
   nlohmann::json toJson() const;
   // Throws InputError naming `where` (file:line) on a malformed line.
   static CompareRun fromJson(const nlohmann::json& j, const std::string& where);
@@ -67,9 +78,11 @@ std::vector<CompareRun> planComparison(const ComparePlanRequest& request);
 // DIR/manifest.jsonl, one run per line (written atomically).
 void writeManifest(const std::filesystem::path& dir, const std::vector<CompareRun>& runs);
 // Throws InputError naming `option` (the command-line option that gave DIR) when DIR has no
-// manifest or an empty one, and file:line on a bad line.
+// manifest or an empty one, and file:line on a bad line. With `anchor` (for runs to be
+// started: --resume) every run comes back anchored at DIR (CompareRun::anchoredAt), whatever
+// folder the manifest was planned in.
 std::vector<CompareRun> readManifest(const std::filesystem::path& dir,
-                                     const std::string& option = "--collect");
+                                     const std::string& option = "--collect", bool anchor = false);
 
 // The folder name of a scene in the comparison: a bundled scene's name, or a scene file's stem.
 std::string sceneKey(const std::string& scene);

@@ -64,7 +64,8 @@ pid_t spawnRun(const CompareRun& run, const fs::path& run_dir, RunExit& exit) {
 
 void recordExit(const CompareRun& run, const fs::path& run_dir, const RunExit& exit) {
   nlohmann::json j = {{"exit_code", exit.exit_code}, {"signal", exit.signal},
-                      {"wall_time_s", exit.wall_time_s}, {"command", run.commandLine()}};
+                      {"wall_time_s", exit.wall_time_s}, {"command", run.commandLine()},
+                      {"portable_command", run.portableCommand()}};
   if (!exit.error.empty()) j["error"] = exit.error;
   try {
     core::writeFileAtomic(run_dir / kRunStatusFile, j.dump(2) + "\n");
@@ -80,8 +81,12 @@ bool runExitedCleanly(const CompareRun& run, const fs::path& dir) {
   if (!fs::is_regular_file(status)) return false;
   try {
     const auto j = nlohmann::json::parse(core::readFile(status));
-    return j.value("exit_code", -1) == 0 && j.value("signal", 0) == 0 &&
-           j.value("command", std::string()) == run.commandLine();
+    if (j.value("exit_code", -1) != 0 || j.value("signal", 0) != 0) return false;
+    if (j.contains("portable_command"))
+      return j["portable_command"].get<std::string>() == run.portableCommand();
+    const std::string command = j.value("command", std::string());  // older statuses
+    return command == run.commandLine() ||
+           (!run.manifest_command.empty() && command == run.manifest_command);
   } catch (const std::exception&) {
     return false;  // unreadable: the run is done again
   }

@@ -274,6 +274,10 @@ const std::vector<MetricRow>& tableRows() {
       // published comparisons time the decision only; shown so that nothing is hidden.
       {"Decision-making time (s)", "Own map upkeep CPU (s)", "summary", "planner_upkeep_time_s",
        Better::kNone, F::kSeconds, "", true},
+      // Decision time without the map work a published system does outside its decision
+      // (SSMI's 2D projection, done by its mapping node after every cloud; here at decisions).
+      {"Decision-making time (s)", "Decision CPU without own map work (s)", "summary",
+       "decision_time_excluding_map_s", Better::kLower, F::kSeconds, "", true},
       {"Run", "Simulated time (s)", "summary", "sim_time_s", Better::kNone, F::kSeconds, "", false},
   };
   return rows;
@@ -305,7 +309,10 @@ std::string renderMarkdown(const ComparisonTable& table) {
         "exhaustive tour is one deterministic run, the ceiling, and is not ranked. Decision time "
         "is the deciding thread's CPU time in plan() and the re-plan polls; own map upkeep is "
         "its CPU time in a strategy's per-frame map update (SSMI's semantic octree; zero for "
-        "planners that read only the shared front end and DSG).\n";
+        "planners that read only the shared front end and DSG). Decision time without own map "
+        "work leaves out the map work a published system does outside its decision and dsgx "
+        "does at the decision (SSMI's octree projected onto its 2D grid: the published mapping "
+        "node publishes that grid after every cloud).\n";
   for (const auto& t : table.scenes) {
     md += fmt::format("\n## {} (budget {:g} s simulated, seeds {})\n\n", t.scene, t.budget_s,
                       fmt::join(t.seeds, ", "));

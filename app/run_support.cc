@@ -1,6 +1,10 @@
 #include "run_support.h"
 
 #include <csignal>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
 
 #include "dsgx/core/error.h"
 #include "dsgx/mesh/scene_io.h"
@@ -13,6 +17,21 @@ volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onSignal(int) { g_interrupted = 1; }
 
 }  // namespace
+
+void checkOutputFolder(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        throw InputError(p == fs::absolute(dir, ec).lexically_normal()
+                             ? fmt::format("{} {}: exists and is not a folder", option, dir)
+                             : fmt::format("{} {}: {} is not a folder", option, dir, p.string()));
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
 
 std::string defaultSceneName() {
   for (const auto& s : mesh::bundledScenes())

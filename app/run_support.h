@@ -11,6 +11,11 @@ namespace dsgx::app {
 // The bundled scene index.json marks as the default.
 std::string defaultSceneName();
 
+// Checks, before any work starts, that the output folder `dir` given by `option` can be made
+// (the nearest existing one of it and its parents is a folder), so that a run of minutes does
+// not fail at its end; throws InputError naming both otherwise. Creates nothing.
+void checkOutputFolder(const std::string& dir, const std::string& option = "--out");
+
 // The session configuration out of the application's sections.
 builder::SessionConfig sessionConfig(const AppConfig& config, const mesh::Scene& scene);
 

@@ -9,6 +9,7 @@
 
 #include "dsgx/core/error.h"
 #include "dsgx/core/io.h"
+#include "dsgx/core/log.h"
 #include "dsgx/mesh/ground_truth_builder.h"
 #include "dsgx/version.h"
 
@@ -137,6 +138,17 @@ Scene loadScene(const std::string& name_or_path, const ImportConfig& config) {
   if (auto bundled = findBundledScene(name_or_path)) scene.name = bundled->name;
   if (!gt_path.empty() && fs::exists(gt_path)) {
     scene.ground_truth = readGroundTruth(gt_path);
+    // The sidecar's robot (and its footprint) wins; say so when the user set import keys
+    // (values other than their defaults) that differ from it.
+    const auto& robot = scene.ground_truth.robot;
+    const ImportConfig defaults;
+    const bool set = config.robot_radius_m != defaults.robot_radius_m ||
+                     config.robot_height_m != defaults.robot_height_m;
+    if (set && (config.robot_radius_m != robot.radius_m || config.robot_height_m != robot.height_m))
+      DSGX_WARN("{}: import.robot_radius_m / robot_height_m ({} / {} m) are not used: the "
+                "ground truth's robot ({} / {} m) and footprint are (delete or regenerate the "
+                ".gt.json to use other values)", gt_path.string(), config.robot_radius_m,
+                config.robot_height_m, robot.radius_m, robot.height_m);
   } else if (scene.ground_truth.footprint.empty()) {
     GroundTruthConfig gc;
     gc.robot_radius_m = config.robot_radius_m;

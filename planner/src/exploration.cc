@@ -86,6 +86,7 @@ void ExplorationLoop::observe() {
 ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
                                        const std::function<void(double)>& on_step) {
   ExplorationResult result;
+  const double map_cpu0 = planner_.decisionMapCpuS();  // this run's share only
   spectral::StoppingCriterion stopping(config_.stopping);
   const EsdfClearance clearance(session_.frontEnd().esdf().layer(), clearance_config_);
   const bool map_navigation = ground_truth_ == nullptr;
@@ -182,6 +183,7 @@ ExplorationResult ExplorationLoop::run(const std::function<bool()>& interrupted,
     if (on_step) on_step(agent_.timeS());
   }
   result.upkeep_cpu_s = upkeep_cpu_s_;
+  result.decision_map_cpu_s = planner_.decisionMapCpuS() - map_cpu0;
   return result;
 }
 

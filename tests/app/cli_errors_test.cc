@@ -77,6 +77,17 @@ TEST_F(CliErrors, CorruptJsonAndG2oNameTheFileAndPlace) {
   const std::string dangling = write("dangling.g2o", "VERTEX_SE2 0 0 0 0\n"
                                                      "EDGE_SE2 0 5 1 0 0 1 0 0 1 0 1\n");
   expectError("spectral criteria " + dangling, "dangling.g2o:2");
+  // Cut before its edges (vertices first, as g2o files are): no edge, not NaN criteria.
+  const std::string cut = write("cut.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"
+                                           "VERTEX_SE2 2 2 0 0\n");
+  expectError("spectral criteria " + cut, "cut.g2o: 3 nodes and no edge");
+  const std::string split = write("split.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"
+                                               "VERTEX_SE2 7 2 0 0\nVERTEX_SE2 8 3 0 0\n"
+                                               "EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n"
+                                               "EDGE_SE2 7 8 1 0 0 1 0 0 1 0 1\n");
+  expectError("spectral criteria " + split, "vertex 7 is not reachable from vertex 0");
+  expectError("spectral replay " + split + " --out " + path("replay"), "2 components");
+  EXPECT_FALSE(fs::exists(path("replay") + "/summary.json"));
   const std::string tum = write("bad.tum", "0 0 0 0 0 0 0 1\n1 a 0 0\n");
   expectError("map --scene studio --trajectory " + tum + " --out " + path("map"), "bad.tum:2");
   EXPECT_FALSE(fs::exists(path("map") + "/dsg.json"));
@@ -93,6 +104,17 @@ TEST_F(CliErrors, BadOptionsAndConfigValuesNameTheKey) {
   expectError("--set dsg.frontiers.enable=false explore --out " + path("o"), "dsg.frontiers.enable");
   expectError("--set dsg.frontiers.max_cluster_voxels=1 explore --out " + path("o"),
               "dsg.frontiers.max_cluster_voxels");
+  // An --out that is a file (or lies under one) fails before the run, not after minutes of it.
+  const std::string file = write("a_file", "not a folder\n");
+  expectError("explore --out " + file, "exists and is not a folder");
+  expectError("map --tour --out " + file + "/sub", "is not a folder");
+  expectError("scene generate office --area-m2 -5 --out " + path("g"), "generator.area_m2");
+  expectError("scene generate office --seed -1 --out " + path("g"), "--seed");
+  EXPECT_FALSE(fs::exists(path("g")));
+  // Keys the app derives from another section are refused, naming that section.
+  expectError("--set planner.viewpoints.max_range_m=8 explore --out " + path("o"),
+              "sensor.camera.max_range_m");
+  expectError("--set planner.clearance.robot_radius_m=0.5 config dump", "ground-truth robot");
   const std::string cfg = write("bad.yaml", "planner:\n  max_viewpoints: many\n");
   expectError("--config " + cfg + " explore --out " + path("o"), "planner.max_viewpoints");
   EXPECT_FALSE(fs::exists(path("o") + "/dsg.json"));

@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "compare_manifest.h"
+#include "compare_pool.h"
 #include "compare_test_util.h"
 #include "dsgx/core/error.h"
 
@@ -62,6 +65,61 @@ TEST(CompareManifest, RoundTrip) {
   const auto back = readManifest(dir);
   ASSERT_EQ(back.size(), runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(back[i].toJson(), runs[i].toJson()) << i;
+  std::filesystem::remove_all(dir);
+}
+
+// A comparison folder copied elsewhere (or planned here and fetched back from a cluster) runs
+// into itself: every --out is re-anchored at the folder read, and a run finished under the
+// manifest's own command still counts as finished.
+TEST(CompareManifest, ACopiedFolderRunsIntoItself) {
+  const auto dir = test::freshDir("compare_manifest_copied");
+  const auto runs = planComparison(request());  // planned for /tmp/cmp
+  writeManifest(dir, runs);
+  const auto back = readManifest(dir, "--resume", /*anchor=*/true);
+  ASSERT_EQ(back.size(), runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(back[i].argv.back(), (dir / runs[i].out).string()) << i;
+    EXPECT_EQ(back[i].argv[back[i].argv.size() - 2], "--out");
+    EXPECT_EQ(back[i].manifest_command, runs[i].commandLine());
+    EXPECT_NE(back[i].commandLine(), runs[i].commandLine());
+    EXPECT_EQ(back[i].portableCommand(), runs[i].portableCommand());  // wherever the folder is
+  }
+  // Status files as written since the portable command (any folder of this run counts) and
+  // older ones (the manifest's command or the anchored one counts).
+  const CompareRun& run = back[1];
+  std::filesystem::create_directories(dir / run.out);
+  const auto status = [&](const nlohmann::json& j) {
+    core::writeFileAtomic(dir / run.out / kRunStatusFile, j.dump());
+    return runExitedCleanly(run, dir);
+  };
+  const auto old = [](const std::string& command) {
+    return nlohmann::json{{"exit_code", 0}, {"signal", 0}, {"command", command}};
+  };
+  EXPECT_TRUE(status(old(runs[1].commandLine())));
+  EXPECT_TRUE(status(old(run.commandLine())));
+  EXPECT_FALSE(status(old(runs[2].commandLine())));
+  CompareRun elsewhere = runs[1].anchoredAt("/somewhere/else");
+  nlohmann::json moved = old(elsewhere.commandLine());
+  moved["portable_command"] = elsewhere.portableCommand();
+  EXPECT_TRUE(status(moved));  // finished in a folder this one was copied from
+  moved["portable_command"] = runs[2].portableCommand();
+  EXPECT_FALSE(status(moved));
+  moved["portable_command"] = run.portableCommand();
+  moved["exit_code"] = 2;
+  EXPECT_FALSE(status(moved));
+  // --collect reads lines as written.
+  EXPECT_EQ(readManifest(dir)[1].argv, runs[1].argv);
+  // A hand-written line without --out cannot be anchored: its line is named.
+  auto j = runs[0].toJson();
+  j["argv"] = std::vector<std::string>{"/opt/dsgx/bin/dsgx", "map", "--scene", "studio"};
+  core::writeFileAtomic(dir / kManifestFile, j.dump() + "\n");
+  try {
+    readManifest(dir, "--resume", /*anchor=*/true);
+    FAIL() << "a line without --out accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.jsonl:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -94,6 +94,26 @@ TEST(Config, OutOfRangeNamesKeyValueAndRange) {
   EXPECT_DOUBLE_EQ(c.voxel_size_m, 0.1) << "a rejected value must not be applied";
 }
 
+// A whole number too large for the key's integer type is refused as given, never wrapped.
+TEST(Config, IntegersOutsideTheTypeAreNamedAsGiven) {
+  TestConfig c;
+  for (const nlohmann::json& v : {nlohmann::json(1e12), nlohmann::json(1000000000000LL),
+                                  nlohmann::json(-3000000000LL)}) {
+    const auto msg = errorOf([&] { config::loadConfig(c, nlohmann::json{{"inner", {{"count", v}}}}); });
+    EXPECT_NE(msg.find("inner.count"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(v.dump()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("does not fit"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(c.inner.count, 3) << "a rejected value must not be applied";
+  // Unsigned: a negative float is a wrong value, 2^63 fits, 1e30 does not.
+  EXPECT_NE(errorOf([&] { config::loadConfig(c, nlohmann::json{{"seed", -2.0}}); }).find("seed"),
+            std::string::npos);
+  config::loadConfig(c, nlohmann::json{{"seed", 9223372036854775808ULL}});
+  EXPECT_EQ(c.seed, 9223372036854775808ULL);
+  EXPECT_NE(errorOf([&] { config::loadConfig(c, nlohmann::json{{"seed", 1e30}}); }).find("does not fit"),
+            std::string::npos);
+}
+
 TEST(Config, WrongTypeAndBadEnumAreErrors) {
   TestConfig c;
   EXPECT_NE(errorOf([&] { config::loadConfig(c, nlohmann::json{{"enabled", "maybe"}}); })

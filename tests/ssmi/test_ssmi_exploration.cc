@@ -48,6 +48,10 @@ TEST(SsmiExploration, ExploresTheStudio) {
   // The octree integration of every frame (hundreds of rays each) is timed as SSMI's own map
   // upkeep, apart from its decision time.
   EXPECT_GT(result.upkeep_cpu_s, 0.1);
+  // The 2D projection at each decision is decision time, also reported apart as map work.
+  EXPECT_GT(result.decision_map_cpu_s, 0.0);
+  EXPECT_LT(result.decision_map_cpu_s, result.decision_cpu_s);
+  EXPECT_EQ(result.decision_map_cpu_s, planner.decisionMapCpuS());
   ASSERT_FALSE(result.decisions.empty());
   EXPECT_NE(result.decisions.front().message.find("frontiers"), std::string::npos);
   // The camera's own cell, crossed by every ray of the last frame, is free.

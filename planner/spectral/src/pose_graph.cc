@@ -67,6 +67,25 @@ std::size_t PoseGraph::indexOf(long id) const {
   return it->second;
 }
 
+std::vector<std::size_t> PoseGraph::components() const {
+  // Union-find over the edges, then components renumbered by their first node.
+  std::vector<std::size_t> parent(nodes_.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&parent](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const Edge& e : edges_) parent[root(e.from)] = root(e.to);
+  std::vector<std::size_t> label(nodes_.size()), number(nodes_.size(), nodes_.size());
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    std::size_t& n = number[root(i)];
+    if (n == nodes_.size()) n = next++;
+    label[i] = n;
+  }
+  return label;
+}
+
 PoseGraph PoseGraph::prefix(std::size_t n) const {
   PoseGraph g(kind_);
   n = std::min(n, nodes_.size());

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "dsgx/core/error.h"
+#include "dsgx/planner/exploration.h"
 #include "dsgx/render/frame.h"
 #include "dsgx/ssmi/mutual_information.h"
 
@@ -190,8 +191,16 @@ planner::PlanResult SsmiPlanner::plan(const planner::PlannerState& state,
   std::vector<Frontier> frontiers;
   OccupancyGrid2D grid;
   {
+    // Two parts: the published system projects the octree in its mapping node after every
+    // cloud (its 2D map topic) and finds contours in the exploration node at each plan; here
+    // both run at the decision and count as decision time (README, "Decision time").
     core::ScopedTimer t(timings_, "ssmi/frontiers");
-    grid = projectOctree(octree_, state.floor_z_m, config_.grid_min_height_m, config_.grid_max_height_m);
+    {
+      core::ScopedTimer tp(timings_, "ssmi/frontiers_project");
+      const double cpu0 = planner::threadCpuSeconds();
+      grid = projectOctree(octree_, state.floor_z_m, config_.grid_min_height_m, config_.grid_max_height_m);
+      projection_cpu_s_ += planner::threadCpuSeconds() - cpu0;
+    }
     frontiers = findFrontiers(grid, config_.min_frontier_cells, config_.max_frontier_cells);
   }
   last_.frontiers = frontiers.size();

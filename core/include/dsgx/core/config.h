@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -113,15 +114,35 @@ T convert(const std::string& key, const nlohmann::json& j) {
     if (!j.is_boolean()) throw bad();
     return j.get<bool>();
   } else if constexpr (std::is_integral_v<T>) {
-    if (j.is_number_integer() || j.is_number_unsigned()) {
-      if constexpr (std::is_unsigned_v<T>) {
-        if (j.is_number_integer() && j.get<std::int64_t>() < 0) throw bad();
-      }
-      return j.get<T>();
+    // A whole number outside T's range is refused as it was given (no wrap-around).
+    using Limits = std::numeric_limits<T>;
+    auto tooLarge = [&]() {
+      std::ostringstream s;
+      s << "config key '" << key << "': value " << j.dump() << " does not fit this key's integer "
+        << "range [" << +Limits::min() << ", " << +Limits::max() << "]";
+      return InputError(s.str());
+    };
+    auto fits = [](long double v) {
+      return v >= static_cast<long double>(Limits::min()) && v <= static_cast<long double>(Limits::max());
+    };
+    if (j.is_number_unsigned()) {
+      const std::uint64_t u = j.get<std::uint64_t>();
+      if (!fits(static_cast<long double>(u))) throw tooLarge();
+      return static_cast<T>(u);
+    }
+    if (j.is_number_integer()) {
+      const std::int64_t i = j.get<std::int64_t>();
+      if (std::is_unsigned_v<T> && i < 0) throw bad();
+      if (!fits(static_cast<long double>(i))) throw tooLarge();
+      return static_cast<T>(i);
     }
     if (j.is_number_float()) {
-      double d = j.get<double>();
-      if (std::floor(d) == d) return static_cast<T>(d);
+      const double d = j.get<double>();
+      if (std::isfinite(d) && std::floor(d) == d) {
+        if (std::is_unsigned_v<T> && d < 0) throw bad();
+        if (!fits(d)) throw tooLarge();
+        return static_cast<T>(d);
+      }
     }
     throw bad();
   } else if constexpr (std::is_floating_point_v<T>) {

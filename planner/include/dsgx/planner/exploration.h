@@ -88,6 +88,8 @@ struct ExplorationResult {
   // semantic octree), kept apart from decision time as the published comparisons do; zero for
   // planners that read only the shared front end and DSG.
   double upkeep_cpu_s = 0.0;
+  // Of decision_cpu_s, the part Planner::decisionMapCpuS() reports as map work.
+  double decision_map_cpu_s = 0.0;
   std::vector<Viewpoint> goals;      // viewpoints the robot was sent to, in order
   std::vector<Viewpoint> last_tour;  // the planner's last intended order
 };

@@ -104,6 +104,12 @@ class Planner {
   // is frame.T_world_sensor): for strategies that keep a map of their own (SSMI's semantic
   // octree). Not counted as decision time.
   virtual void observe(const render::Frame& frame) {}
+  // Of the decision time so far, the deciding thread's CPU time spent on the strategy's own
+  // map work that its published system does per map update, outside the decision (SSMI's
+  // octree projected onto the 2D grid; its mapping node publishes that grid after every
+  // cloud) [s]. Still counted as decision time; reported apart so both accountings can be
+  // read (summary.json `decision_map_time_s`). Zero for planners without such work.
+  virtual double decisionMapCpuS() const { return 0.0; }
 };
 
 }  // namespace dsgx::planner

@@ -75,6 +75,10 @@ class PoseGraph {
   // The sub-graph of the first `n` nodes (by index) and every edge among them.
   PoseGraph prefix(std::size_t n) const;
 
+  // Connected component of every node (by index; components numbered 0, 1, ... in order of
+  // their first node). A graph whose FIM or reduced Laplacian is evaluated must have one.
+  std::vector<std::size_t> components() const;
+
  private:
   PoseKind kind_;
   std::vector<Node> nodes_;

@@ -193,6 +193,10 @@ class SsmiPlanner : public planner::Planner {
   bool shouldReplan(const planner::PlannerState& state) override;
   // Integrates the frame into the semantic octree (timer "ssmi/integrate").
   void observe(const render::Frame& frame) override;
+  // CPU time of the octree's projection onto the 2D grid at the decisions so far [s]: the
+  // published mapping node's work (it publishes the grid after every cloud), done here only
+  // when a decision needs it.
+  double decisionMapCpuS() const override { return projection_cpu_s_; }
 
   // Information of one pose [nats] and the number of rays cast.
   double poseInformation(const planner::Pose2& pose, double floor_z_m, std::size_t* rays = nullptr) const;
@@ -231,6 +235,7 @@ class SsmiPlanner : public planner::Planner {
   std::vector<FailedGoal> failed_;
   std::optional<planner::Pose2> current_goal_;
   SsmiDecisionInfo last_;
+  double projection_cpu_s_ = 0.0;
 };
 
 }  // namespace dsgx::ssmi
