@@ -34,7 +34,7 @@ namespace dsgx::app {
 // What every run writes beside the DSG.
 struct OutputConfig {
   double coverage_period_s = 5.0;  // simulated time between coverage samples [s]
-  double map_px_per_m = 40.0;      // map.png scale [pixels / m]
+  double map_px_per_m = 40.0;      // map.png scale [pixels / m] (longer side kept 1200-4000 px)
   bool dsg_with_mesh = false;      // also store the mesh in dsg.json (the `mesh` key)
 
   template <class V>
@@ -42,7 +42,9 @@ struct OutputConfig {
     using config::Range;
     v.field("coverage_period_s", coverage_period_s, "simulated time between coverage samples [s]",
             Range{0.1, 3600.0});
-    v.field("map_px_per_m", map_px_per_m, "map.png scale [pixels / m]", Range{5.0, 400.0});
+    v.field("map_px_per_m", map_px_per_m,
+            "map.png scale [pixels / m], within what keeps its longer side 1200-4000 px",
+            Range{5.0, 400.0});
     v.field("dsg_with_mesh", dsg_with_mesh, "store the mesh in dsg.json too");
   }
 };

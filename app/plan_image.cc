@@ -250,6 +250,11 @@ PlanOverlay overlayFromDsg(const dsg::SceneGraph& graph) {
   return o;
 }
 
+double planScale(double pixels_per_m, double width_m, double height_m) {
+  const double longer = std::max({width_m, height_m, 1e-6});
+  return std::clamp(pixels_per_m, kPlanMinSidePx / longer, kPlanMaxSidePx / longer);
+}
+
 void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
                     double pixels_per_m, const PlanOverlay* overlay) {
   const Eigen::AlignedBox3f b = scene.bounds();
@@ -257,8 +262,7 @@ void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
   Projection px;
   px.lo = b.min().head<2>().cast<double>() - Eigen::Vector2d::Constant(margin);
   px.hi = b.max().head<2>().cast<double>() + Eigen::Vector2d::Constant(margin);
-  const double max_side_px = 4000.0;
-  px.scale = std::min(pixels_per_m, max_side_px / std::max(px.hi.x() - px.lo.x(), px.hi.y() - px.lo.y()));
+  px.scale = planScale(pixels_per_m, px.hi.x() - px.lo.x(), px.hi.y() - px.lo.y());
   const int w = std::max(1, static_cast<int>(std::ceil((px.hi.x() - px.lo.x()) * px.scale)));
   const int h = std::max(1, static_cast<int>(std::ceil((px.hi.y() - px.lo.y()) * px.scale)));
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));

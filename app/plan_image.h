@@ -61,7 +61,13 @@ struct PlanOverlay {
 // `aabb` metadata, else a 0.2 m box at the position) and the agent keyframes as trajectory.
 PlanOverlay overlayFromDsg(const dsg::SceneGraph& graph);
 
-// `pixels_per_m` sets the scale; the image is cropped to the scene's bounds plus a margin.
+// `pixels_per_m` sets the scale, within the bounds that keep the image's longer side between
+// kPlanMinSidePx (small scenes would come out a few hundred pixels wide, their labels on top of
+// each other) and kPlanMaxSidePx; the image is cropped to the scene's bounds plus a margin.
+inline constexpr double kPlanMinSidePx = 1200.0;
+inline constexpr double kPlanMaxSidePx = 4000.0;
+// The scale writePlanImage uses for a plan `width_m` × `height_m` (margin included) [px / m].
+double planScale(double pixels_per_m, double width_m, double height_m);
 void writePlanImage(const mesh::Scene& scene, const std::filesystem::path& png,
                     double pixels_per_m = 40.0, const PlanOverlay* overlay = nullptr);
 

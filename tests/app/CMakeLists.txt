@@ -37,3 +37,9 @@ dsgx_add_test(test_planner_factory
   LIBS dsgx::core dsgx::mesh dsgx::render dsgx::builder dsgx::eval dsgx::planner
        dsgx::baselines dsgx::ssmi dsgx::render_gl CLI11::CLI11 fmt::fmt)
 target_include_directories(test_planner_factory PRIVATE ${PROJECT_SOURCE_DIR}/app)
+
+# map.png / plan.png: the scale's bounds and a drawn plan of a bundled scene.
+dsgx_add_test(test_plan_image
+  SOURCES plan_image_test.cc ${PROJECT_SOURCE_DIR}/app/plan_image.cc
+  LIBS dsgx::core dsgx::dsg dsgx::mesh dsgx::render OpenCV::imgcodecs OpenCV::imgproc)
+target_include_directories(test_plan_image PRIVATE ${PROJECT_SOURCE_DIR}/app)
