@@ -89,11 +89,26 @@ std::string CompareRun::commandLine() const {
   return line;
 }
 
-std::string CompareRun::portableCommand() const {
-  CompareRun r = *this;
+namespace {
+
+// `run` with every --out value set to `value`; nullopt when argv has no --out value.
+std::optional<CompareRun> withOut(const CompareRun& run, const std::string& value) {
+  CompareRun r = run;
+  bool found = false;
   for (std::size_t i = 0; i + 1 < r.argv.size(); ++i)
-    if (r.argv[i] == "--out") r.argv[i + 1] = out;
-  return r.commandLine();
+    if (r.argv[i] == "--out") {
+      r.argv[i + 1] = value;
+      found = true;
+    }
+  if (!found) return std::nullopt;
+  return r;
+}
+
+}  // namespace
+
+std::string CompareRun::portableCommand() const {
+  const auto r = withOut(*this, out);
+  return r ? r->commandLine() : commandLine();
 }
 
 nlohmann::json CompareRun::toJson() const {
@@ -125,16 +140,10 @@ CompareRun CompareRun::fromJson(const nlohmann::json& j, const std::string& wher
 }
 
 CompareRun CompareRun::anchoredAt(const fs::path& dir) const {
-  CompareRun r = *this;
-  bool anchored = false;
-  for (std::size_t i = 0; i + 1 < argv.size(); ++i)
-    if (argv[i] == "--out") {
-      r.argv[i + 1] = (dir / out).string();
-      anchored = true;
-    }
-  if (!anchored) throw InputError(fmt::format("run {}: its argv has no --out value", out));
-  r.manifest_command = commandLine();
-  return r;
+  auto r = withOut(*this, (dir / out).string());
+  if (!r) throw InputError(fmt::format("run {}: its argv has no --out value", out));
+  r->manifest_command = commandLine();
+  return *r;
 }
 
 std::vector<CompareRun> planComparison(const ComparePlanRequest& request) {

@@ -21,12 +21,12 @@ extern "C" void onSignal(int) { g_interrupted = 1; }
 void checkOutputFolder(const std::string& dir, const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  for (fs::path p = fs::absolute(dir, ec).lexically_normal(); !p.empty(); p = p.parent_path()) {
+  const fs::path target = fs::absolute(dir, ec).lexically_normal();
+  for (fs::path p = target; !p.empty(); p = p.parent_path()) {
     if (fs::exists(p, ec)) {
       if (!fs::is_directory(p, ec))
-        throw InputError(p == fs::absolute(dir, ec).lexically_normal()
-                             ? fmt::format("{} {}: exists and is not a folder", option, dir)
-                             : fmt::format("{} {}: {} is not a folder", option, dir, p.string()));
+        throw InputError(p == target ? fmt::format("{} {}: exists and is not a folder", option, dir)
+                                     : fmt::format("{} {}: {} is not a folder", option, dir, p.string()));
       return;
     }
     if (p == p.parent_path()) return;
